@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.16)
+project(rpc_over_lcm LANGUAGES C CXX)
+
+# ---------------------------------------------------------------------------
+# Build settings: C++17, Release (-O3) by default, warnings on.
+# ---------------------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-deprecated-copy)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(RPC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RPC_BUILD_BENCH "Build the benchmarks" ON)
+
+# Absolute path of the source tree, baked into binaries so tests and tools can
+# find config/ and URDFs wherever they are started from.
+add_compile_definitions(RPC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# ---------------------------------------------------------------------------
+# Dependencies (Debian packages; scripts/bootstrap.sh installs them).
+# ---------------------------------------------------------------------------
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+find_program(LCM_GEN lcm-gen REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Java COMPONENTS Development)
+
+if(RPC_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+endif()
+if(RPC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# rpc_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [TIMEOUT s])
+# One GoogleTest executable registered as one ctest entry.
+function(rpc_add_test name)
+  if(NOT RPC_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
+                       ENVIRONMENT "RPC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;RPC_TEST_BIN_DIR=${CMAKE_BINARY_DIR}/tests")
+  if(T_LABELS)
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()
+
+# rpc_add_bench(NAME SOURCES a.cpp LIBS lib1)
+function(rpc_add_bench name)
+  if(NOT RPC_BUILD_BENCH)
+    return()
+  endif()
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark Threads::Threads)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endfunction()
+
+# ---------------------------------------------------------------------------
+# Components. Each folder owns its CMakeLists.txt; folders appear as the
+# components are built, so optional ones are added only when present.
+# ---------------------------------------------------------------------------
+add_subdirectory(lcmtypes)
+foreach(dir
+    lib/runtime lib/model lib/qp lib/interp lib/planning lib/wbc lib/estimation lib/can
+    lib/sim
+    sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor
+    tests bench)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
