@@ -77,6 +77,23 @@ function(rpc_add_bench name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endfunction()
 
+# RPC_ONLY (developer option): a list of folders to configure, e.g.
+# -DRPC_ONLY="lib/runtime;tests/runtime" to build one component while another
+# is half-written. Empty (the default, and CI): everything.
+set(RPC_ONLY "" CACHE STRING "Only configure these folders (developer option)")
+function(rpc_selected dir out)
+  if(NOT RPC_ONLY OR dir STREQUAL "tests" OR dir STREQUAL "bench" OR dir STREQUAL "tests/common")
+    set(${out} TRUE PARENT_SCOPE)
+  else()
+    list(FIND RPC_ONLY ${dir} _i)
+    if(_i GREATER -1)
+      set(${out} TRUE PARENT_SCOPE)
+    else()
+      set(${out} FALSE PARENT_SCOPE)
+    endif()
+  endif()
+endfunction()
+
 # ---------------------------------------------------------------------------
 # Components. Each folder owns its CMakeLists.txt; folders appear as the
 # components are built, so optional ones are added only when present.
@@ -88,6 +105,9 @@ foreach(dir
     sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor
     tests bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
+    rpc_selected(${dir} _sel)
+    if(_sel)
+      add_subdirectory(${dir})
+    endif()
   endif()
 endforeach()

@@ -1,0 +1,46 @@
+#include "rpc/runtime/log.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+namespace rpc::runtime {
+namespace {
+// The process name is process-wide by nature; a fixed buffer, set once at start-up.
+char g_name[64] = "rpc";
+
+void vlog(const char* level, const char* fmt, va_list ap) {
+  char line[1024];
+  int n = std::snprintf(line, sizeof(line), "[%s] %s", g_name, level);
+  if (n < 0) return;
+  if (n < static_cast<int>(sizeof(line))) std::vsnprintf(line + n, sizeof(line) - n, fmt, ap);
+  std::fprintf(stderr, "%s\n", line);
+}
+}  // namespace
+
+void set_log_name(const char* name) {
+  std::strncpy(g_name, name, sizeof(g_name) - 1);
+  g_name[sizeof(g_name) - 1] = '\0';
+}
+
+void log_info(const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vlog("", fmt, ap);
+  va_end(ap);
+}
+
+void log_warn(const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vlog("warning: ", fmt, ap);
+  va_end(ap);
+}
+
+void log_error(const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vlog("error: ", fmt, ap);
+  va_end(ap);
+}
+
+}  // namespace rpc::runtime

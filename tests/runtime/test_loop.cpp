@@ -1,0 +1,73 @@
+// RateLoop deadlines and LoopStats percentiles.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include "alloc_counter.hpp"
+#include "rpc/runtime/clock.hpp"
+#include "rpc/runtime/loop_stats.hpp"
+#include "rpc/runtime/rate_loop.hpp"
+
+using rpc::runtime::LoopStats;
+using rpc::runtime::RateLoop;
+
+// Absolute deadlines: N ticks can never finish before N periods, and a tick
+// that overruns is counted as a miss instead of shortening later periods.
+TEST(RateLoop, AbsoluteDeadlinesAndMisses) {
+  RateLoop loop(0.002);
+  const int64_t t0 = rpc::runtime::mono_ns();
+  loop.start();
+  for (int i = 0; i < 50; ++i) EXPECT_TRUE(loop.wait() || i > 0);
+  const int64_t elapsed = rpc::runtime::mono_ns() - t0;
+  EXPECT_GE(elapsed, 50LL * 2000000 - 100000);
+  const int64_t misses_before = loop.misses();
+  usleep(5000);  // overrun by > 2 periods
+  EXPECT_FALSE(loop.wait());
+  EXPECT_EQ(loop.misses(), misses_before + 1);
+  EXPECT_EQ(loop.ticks(), 51);
+}
+
+TEST(RateLoop, RejectsNonPositivePeriod) { EXPECT_THROW(RateLoop(0.0), std::invalid_argument); }
+
+TEST(LoopStats, PercentilesOverWindow) {
+  LoopStats stats(100);
+  for (int i = 1; i <= 100; ++i) stats.record_compute_us(static_cast<double>(i));
+  rpc::process_status_t msg;
+  stats.fill(msg);
+  EXPECT_NEAR(msg.compute_p50_us, 50.0, 1.0);
+  EXPECT_NEAR(msg.compute_p99_us, 99.0, 1.0);
+  EXPECT_DOUBLE_EQ(msg.compute_max_us, 100.0);
+  EXPECT_EQ(msg.ticks, 100);
+  // The window slides: 100 more samples of 1 us replace the old ones.
+  for (int i = 0; i < 100; ++i) stats.record_compute_us(1.0);
+  stats.fill(msg);
+  EXPECT_DOUBLE_EQ(msg.compute_max_us, 1.0);
+}
+
+TEST(LoopStats, CountersAndErrorReachTheMessage) {
+  LoopStats stats(10);
+  stats.add_dropped(3);
+  stats.add_rejected(2);
+  stats.add_deadline_misses(1);
+  stats.set_error("command timeout: damping");
+  stats.set_state(rpc::process_status_t::STATE_DEGRADED);
+  rpc::process_status_t msg;
+  stats.fill(msg);
+  EXPECT_EQ(msg.messages_dropped, 3);
+  EXPECT_EQ(msg.messages_rejected, 2);
+  EXPECT_EQ(msg.deadline_misses, 1);
+  EXPECT_EQ(msg.last_error, "command timeout: damping");
+  EXPECT_EQ(+msg.state, +rpc::process_status_t::STATE_DEGRADED);
+}
+
+TEST(LoopStats, TickBookkeepingDoesNotAllocate) {
+  LoopStats stats(1000);
+  rpc::test::AllocGuard guard;
+  for (int i = 0; i < 5000; ++i) {
+    stats.tick_begin();
+    stats.tick_end();
+    stats.add_dropped(1);
+  }
+  stats.set_error("an error that is copied into a fixed buffer");
+  EXPECT_EQ(guard.count(), 0u);
+}
