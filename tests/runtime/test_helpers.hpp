@@ -25,12 +25,12 @@ inline std::string unique_udpm_url(int salt) {
 
 inline std::string test_bin(const std::string& name) {
   const char* d = std::getenv("RPC_TEST_BIN_DIR");
-  return std::string(d != nullptr ? d : ".") + "/" + name;
+  return (d != nullptr ? std::string(d) : std::string(RPC_BINARY_DIR) + "/tests") + "/" + name;
 }
 
 inline std::string bin(const std::string& name) {
   const char* d = std::getenv("RPC_BIN_DIR");
-  return std::string(d != nullptr ? d : ".") + "/" + name;
+  return (d != nullptr ? std::string(d) : std::string(RPC_BINARY_DIR) + "/bin") + "/" + name;
 }
 
 /// Starts `argv[0]` with the given arguments; returns its pid (or -1).

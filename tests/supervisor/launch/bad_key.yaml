@@ -1,0 +1,3 @@
+processes:
+  - name: alpha
+    exce: rpc_heartbeat

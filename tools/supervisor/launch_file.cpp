@@ -1,0 +1,94 @@
+#include "launch_file.hpp"
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "rpc/runtime/config.hpp"
+
+namespace rpc::supervisor {
+namespace {
+bool is_executable(const std::string& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(p.c_str(), X_OK) == 0;
+}
+}  // namespace
+
+std::vector<std::string> list_launches(const std::string& dir) {
+  std::vector<std::string> out;
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (dirent* e = ::readdir(d)) {
+      const std::string n = e->d_name;
+      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".yaml") == 0) out.push_back(n.substr(0, n.size() - 5));
+    }
+    ::closedir(d);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+LaunchFile load_launch(const std::string& dir, const std::string& name) {
+  const auto names = list_launches(dir);
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string msg = "unknown launch '" + name + "'; available launches in " + dir + ":";
+    for (const auto& n : names) msg += "\n  " + n;
+    throw std::runtime_error(msg);
+  }
+  using rpc::runtime::Config;
+  LaunchFile lf;
+  lf.name = name;
+  lf.path = dir + "/" + name + ".yaml";
+  const Config cfg = Config::load(lf.path);
+  cfg.check_keys({"description", "lcm_url", "processes"});
+  lf.description = cfg.get_or<std::string>("description", "");
+  lf.lcm_url = cfg.get_or<std::string>("lcm_url", "");
+  for (const Config& p : cfg.list("processes")) {
+    p.check_keys({"name", "exec", "args", "wait_ready", "ready_timeout", "role"});
+    ProcessSpec s;
+    s.name = p.get<std::string>("name");
+    s.exec = p.get<std::string>("exec");
+    if (p.has("args")) s.args = p.get_vector<std::string>("args");
+    s.wait_ready = p.get_or<bool>("wait_ready", true);
+    s.ready_timeout_s = p.get_or<double>("ready_timeout", 10.0);
+    const std::string role = p.get_or<std::string>("role", "service");
+    if (role != "service" && role != "scenario") {
+      throw rpc::runtime::ConfigError(p.where("role", "expected service or scenario, got '" + role + "'"));
+    }
+    s.scenario = role == "scenario";
+    for (const auto& other : lf.processes) {
+      if (other.name == s.name) throw rpc::runtime::ConfigError(p.where("name", "duplicate name '" + s.name + "'"));
+    }
+    lf.processes.push_back(std::move(s));
+  }
+  if (lf.processes.empty()) throw rpc::runtime::ConfigError(lf.path + ": processes: empty");
+  return lf;
+}
+
+void resolve_binaries(LaunchFile& launch, const std::string& bin_dir, const std::string& repo_root) {
+  for (auto& p : launch.processes) {
+    std::vector<std::string> candidates;
+    if (!p.exec.empty() && p.exec[0] == '/') {
+      candidates.push_back(p.exec);
+    } else {
+      candidates.push_back(bin_dir + "/" + p.exec);
+      candidates.push_back(repo_root + "/" + p.exec);
+    }
+    p.resolved.clear();
+    for (const auto& c : candidates) {
+      if (is_executable(c)) {
+        p.resolved = c;
+        break;
+      }
+    }
+    if (p.resolved.empty()) {
+      throw std::runtime_error("process '" + p.name + "': binary '" + p.exec + "' not found (looked in " +
+                               candidates.front() + (candidates.size() > 1 ? " and " + candidates[1] : "") +
+                               "); build first: ./rpc setup");
+    }
+  }
+}
+
+}  // namespace rpc::supervisor

@@ -1,0 +1,50 @@
+// Launch file: the ordered list of processes the supervisor starts.
+//
+//   config/launch/<name>.yaml
+//   description: humanoid in MuJoCo, balancing      # optional
+//   lcm_url: udpm://239.255.76.67:7667?ttl=0         # optional
+//   processes:
+//     - name: sim_bridge            # also the PROCESS_STATUS name it publishes
+//       exec: sim_bridge            # binary in <build>/bin, or a path relative to the repo
+//       args: [--config, config/sim/humanoid_mujoco.yaml]
+//       wait_ready: true            # wait for its first PROCESS_STATUS (default true)
+//       ready_timeout: 10           # [s]
+//       role: service               # service (default): must not exit;
+//                                   # scenario: its exit ends the run (0 = success)
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rpc::supervisor {
+
+struct ProcessSpec {
+  std::string name;
+  std::string exec;        // as written
+  std::string resolved;    // absolute path of the binary
+  std::vector<std::string> args;
+  bool wait_ready = true;
+  double ready_timeout_s = 10.0;
+  bool scenario = false;
+};
+
+struct LaunchFile {
+  std::string name;
+  std::string path;
+  std::string description;
+  std::string lcm_url;
+  std::vector<ProcessSpec> processes;
+};
+
+/// Names of the launch files (without .yaml) in `dir`, sorted.
+std::vector<std::string> list_launches(const std::string& dir);
+
+/// Loads `<dir>/<name>.yaml`. Throws rpc::runtime::ConfigError for a bad file
+/// and std::runtime_error for an unknown name (listing the available ones).
+LaunchFile load_launch(const std::string& dir, const std::string& name);
+
+/// Resolves every `exec` against `bin_dir` and `repo_root`; throws
+/// std::runtime_error naming the first process whose binary is missing.
+void resolve_binaries(LaunchFile& launch, const std::string& bin_dir, const std::string& repo_root);
+
+}  // namespace rpc::supervisor

@@ -1,0 +1,159 @@
+// rpc_supervisor: starts the processes of a launch file, watches them and stops
+// them all cleanly. Run through the ./rpc script at the repo root.
+//
+//   rpc_supervisor up LAUNCH [--log FILE] [--lcm URL] [--duration S]
+//                  [--launch-dir DIR] [--bin-dir DIR] [--stop-timeout S]
+//   rpc_supervisor list [--launch-dir DIR]
+//   rpc_supervisor check-lcm [--lcm URL]
+//
+// Exit codes: 0 clean stop (Ctrl-C, --duration, scenario succeeded), 1 a process
+// failed, 2 bad usage / unknown launch / missing binary / bad launch file,
+// 3 LCM cannot start or multicast does not loop back.
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "launch_file.hpp"
+#include <unistd.h>
+
+#include "process_group.hpp"
+#include "rpc/process_status_t.hpp"
+#include "rpc/runtime/config.hpp"
+#include "rpc/runtime/lcm_node.hpp"
+#include "rpc/runtime/log.hpp"
+#include "rpc/runtime/shutdown.hpp"
+
+namespace {
+
+using rpc::supervisor::LaunchFile;
+using rpc::supervisor::ProcessGroup;
+
+struct Options {
+  std::string command;
+  std::string launch;
+  std::string log_file;
+  std::string lcm_url;
+  std::string launch_dir = std::string(RPC_SOURCE_DIR) + "/config/launch";
+  std::string bin_dir = std::string(RPC_BINARY_DIR) + "/bin";
+  double duration_s = 0.0;
+  double stop_timeout_s = 5.0;
+};
+
+void usage() {
+  std::fprintf(stderr,
+               "usage: rpc up LAUNCH [--log FILE] [--lcm URL] [--duration S] [--launch-dir DIR]\n"
+               "       rpc list\n"
+               "       rpc check-lcm [--lcm URL]\n");
+}
+
+bool parse(int argc, char** argv, Options& o) {
+  if (argc < 2) return false;
+  o.command = argv[1];
+  int i = 2;
+  if (o.command == "up") {
+    if (argc < 3 || argv[2][0] == '-') return false;
+    o.launch = argv[2];
+    i = 3;
+  }
+  for (; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) return false;
+    const std::string v = argv[++i];
+    if (a == "--log") o.log_file = v;
+    else if (a == "--lcm") o.lcm_url = v;
+    else if (a == "--duration") o.duration_s = std::atof(v.c_str());
+    else if (a == "--launch-dir") o.launch_dir = v;
+    else if (a == "--bin-dir") o.bin_dir = v;
+    else if (a == "--stop-timeout") o.stop_timeout_s = std::atof(v.c_str());
+    else return false;
+  }
+  return o.command == "up" || o.command == "list" || o.command == "check-lcm";
+}
+
+// Publishes a probe on a private channel and waits for it to come back: on
+// udpm this proves that multicast loops back on this machine.
+bool check_lcm(const std::string& url) {
+  try {
+    rpc::runtime::LcmNode node(url);
+    const std::string ch = "RPC_SUPERVISOR_PROBE_" + std::to_string(::getpid());
+    bool heard = false;
+    node.subscribe<rpc::process_status_t>(ch, [&](const rpc::process_status_t&, const rpc::runtime::RxInfo&) {
+      heard = true;
+    });
+    rpc::process_status_t probe;
+    probe.name = "supervisor-probe";
+    for (int attempt = 0; attempt < 5 && !heard; ++attempt) {
+      node.publish(ch, probe);
+      node.handle_timeout(200);
+    }
+    if (heard) return true;
+    std::fprintf(stderr, "supervisor: LCM started on %s but its own messages do not come back:\n",
+                 node.url().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "supervisor: %s\n", e.what());
+  }
+  std::fprintf(stderr,
+               "supervisor: multicast is not routed on loopback. Fix (as root):\n"
+               "    ip link set lo up\n"
+               "    ip route add 224.0.0.0/4 dev lo\n");
+  return false;
+}
+
+int run_up(const Options& o) {
+  LaunchFile launch;
+  try {
+    launch = rpc::supervisor::load_launch(o.launch_dir, o.launch);
+    rpc::supervisor::resolve_binaries(launch, o.bin_dir, RPC_SOURCE_DIR);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "supervisor: %s\n", e.what());
+    return 2;
+  }
+  const std::string url = rpc::runtime::resolve_lcm_url(!o.lcm_url.empty() ? o.lcm_url : launch.lcm_url);
+  if (!check_lcm(url)) return 3;
+  ::setenv("LCM_DEFAULT_URL", url.c_str(), 1);
+
+  rpc::runtime::LcmNode node(url);
+  ProcessGroup group(node, o.stop_timeout_s);
+  std::printf("supervisor: launch '%s'%s%s on %s\n", launch.name.c_str(),
+              launch.description.empty() ? "" : ": ", launch.description.c_str(), url.c_str());
+  if (!o.log_file.empty()) {
+    rpc::supervisor::ProcessSpec logger;
+    logger.name = "lcm-logger";
+    logger.resolved = "/usr/bin/lcm-logger";
+    logger.args = {"-q", "-f", "--lcm-url=" + url, o.log_file};
+    logger.wait_ready = false;
+    if (!group.start(logger)) return group.stop_all(1);
+    std::printf("supervisor: logging every channel to %s\n", o.log_file.c_str());
+  }
+  for (const auto& spec : launch.processes) {
+    if (rpc::runtime::shutdown_requested()) return group.stop_all(0);
+    if (!group.start(spec)) return group.stop_all(1);
+  }
+  std::printf("supervisor: all %zu processes running; Ctrl-C stops them\n", launch.processes.size());
+  std::fflush(stdout);
+  return group.stop_all(group.watch(o.duration_s));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rpc::runtime::set_log_name("supervisor");
+  Options o;
+  if (!parse(argc, argv, o)) {
+    usage();
+    return 2;
+  }
+  rpc::runtime::install_shutdown_handlers();
+  if (o.command == "list") {
+    for (const auto& n : rpc::supervisor::list_launches(o.launch_dir)) std::printf("%s\n", n.c_str());
+    return 0;
+  }
+  if (o.command == "check-lcm") {
+    const bool ok = check_lcm(rpc::runtime::resolve_lcm_url(o.lcm_url));
+    if (ok) std::printf("supervisor: LCM ok on %s\n", rpc::runtime::resolve_lcm_url(o.lcm_url).c_str());
+    return ok ? 0 : 3;
+  }
+  return run_up(o);
+}
