@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Idempotent set-up: installs the Debian packages in scripts/packages.txt that
+# are missing (as root with apt-get; otherwise prints the exact command and
+# stops), configures the build in ./build (Release, -O3) and builds it.
+# A second run changes nothing and takes seconds.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${RPC_BUILD_DIR:-$root/build}"
+jobs="${RPC_JOBS:-$(nproc)}"
+
+mapfile -t wanted < <(grep -vE '^\s*(#|$)' "$root/scripts/packages.txt")
+missing=()
+for p in "${wanted[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -eq 0 ]; then
+    echo "bootstrap: installing ${missing[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    if ! apt-get install -y --no-install-recommends "${missing[@]}"; then
+      apt-get update
+      apt-get install -y --no-install-recommends "${missing[@]}"
+    fi
+  else
+    echo "bootstrap: missing Debian packages. Run as root:"
+    echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends ${missing[*]}"
+    exit 1
+  fi
+fi
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+fi
+cmake --build "$build" -j "$jobs"

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Runs the ctest suite of BUILD_DIR. As root with unshare available, the run
+# gets a network namespace of its own (loopback up, multicast routed to lo), so
+# its LCM traffic can never meet another run's or a live robot's.
+set -euo pipefail
+build="$1"; shift
+jobs="${RPC_TEST_JOBS:-2}"
+run="ctest --test-dir $build --output-on-failure -j $jobs $*"
+if [ "$(id -u)" -eq 0 ] && command -v unshare >/dev/null && unshare -n true 2>/dev/null; then
+  exec unshare -n bash -c "ip link set lo up && ip route add 224.0.0.0/4 dev lo && $run"
+fi
+exec bash -c "$run"
