@@ -53,6 +53,7 @@ void LoopStats::fill(process_status_t& msg) {
     msg.compute_max_us = *std::max_element(first, last);
   }
   msg.utime = robot_utime_;
+  msg.seq = robot_seq_;
   msg.wall_utime = wall_us();
   msg.state = state_;
   msg.ticks = ticks_;

@@ -29,7 +29,10 @@ class LoopStats {
   void add_deadline_misses(int64_t n) { deadline_misses_ += n; }
   void add_dropped(int64_t n) { dropped_ += n; }
   void add_rejected(int64_t n) { rejected_ += n; }
-  void set_robot_utime(int64_t utime) { robot_utime_ = utime; }
+  void set_robot_tick(int64_t utime, int64_t seq) {
+    robot_utime_ = utime;
+    robot_seq_ = seq;
+  }
   /// Records the last error (truncated to the buffer size).
   void set_error(const char* text);
   void set_state(int8_t state) { state_ = state; }
@@ -55,6 +58,7 @@ class LoopStats {
   int64_t dropped_ = 0;
   int64_t rejected_ = 0;
   int64_t robot_utime_ = 0;
+  int64_t robot_seq_ = 0;
   int8_t state_ = process_status_t::STATE_STARTING;
   int64_t last_fill_ns_ = 0;
   int64_t last_fill_ticks_ = 0;

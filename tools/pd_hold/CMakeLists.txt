@@ -1,0 +1,2 @@
+add_executable(rpc_pd_hold pd_hold_main.cpp)
+target_link_libraries(rpc_pd_hold PRIVATE rpc_runtime)
