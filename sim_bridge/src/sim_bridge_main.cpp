@@ -1,4 +1,4 @@
-// sim_bridge --config config/sim/<robot>_<engine>.yaml [--lcm URL] [--name NAME]
+// sim_bridge --config config/sim/<robot>_<engine>.yaml [--mode lockstep|realtime] [--lcm URL] [--name NAME]
 //
 // Publishes SENSORS, GROUND_TRUTH every servo tick, ROBOT_DESCRIPTION at 1 Hz,
 // PROCESS_STATUS at 10 Hz; consumes JOINT_COMMAND, ESTOP, DISTURBANCE and
@@ -182,7 +182,12 @@ int main(int argc, char** argv) {
       return args.help ? 0 : 2;
     }
     install_shutdown_handlers();
-    const auto cfg = rpc::sim_bridge::load_sim_config(args.config);
+    auto cfg = rpc::sim_bridge::load_sim_config(args.config);
+    if (args.has("mode")) {  // --mode lockstep|realtime overrides the file (demos run in real time)
+      const std::string mode = args.get("mode");
+      if (mode != "lockstep" && mode != "realtime") throw std::invalid_argument("--mode: expected lockstep or realtime");
+      cfg.lockstep = mode == "lockstep";
+    }
     SimBridgeProcess p(cfg, args);
     return p.run();
   } catch (const std::exception& e) {
