@@ -1,0 +1,45 @@
+# Controller: humanoid, IHWBC (format: controller/include/rpc/controller/controller_config.hpp)
+robot: humanoid
+urdf: config/robots/humanoid/humanoid.urdf
+floating_base: true
+wbc: ihwbc
+servo_dt: 0.001
+joint_gains: {kp: 20, kd: 1}
+torso_frame: torso
+com_height: 0.69
+nominal_posture:
+  l_hip_pitch: -0.35
+  l_knee_distal: 0.35
+  l_ankle_pitch: -0.35
+  r_hip_pitch: -0.35
+  r_knee_distal: 0.35
+  r_ankle_pitch: -0.35
+  l_shoulder_roll: 0.15
+  r_shoulder_roll: -0.15
+  l_elbow: -0.6
+  r_elbow: -0.6
+rolling_joints: [[l_knee_proximal, l_knee_distal], [r_knee_proximal, r_knee_distal]]
+contacts:
+  - {name: l_foot, type: surface, frame: l_foot_contact, mu: 0.6, half_length: 0.08, half_width: 0.04, max_fz: 800}
+  - {name: r_foot, type: surface, frame: r_foot_contact, mu: 0.6, half_length: 0.08, half_width: 0.04, max_fz: 800}
+tasks:
+  - {name: com, type: com, kp: [100, 100, 100], kd: [20, 20, 20], weight: [100, 100, 100]}
+  - {name: torso_ori, type: link_ori, frame: torso, kp: 100, kd: 20, weight: 50}
+  - {name: r_hand_pos, type: link_pos, frame: r_hand_contact, kp: 100, kd: 20, weight: 5}
+  - {name: r_hand_ori, type: link_ori, frame: r_hand_contact, kp: 50, kd: 10, weight: 1}
+  - {name: joint, type: joint, kp: 50, kd: 10, weight: 0.5}
+locomotion:
+  initialize_duration: 0.3
+  stand_up_duration: 0.7
+  contact_ramp_duration: 0.05
+  sway_amplitude: [0, 0.03, 0]
+  sway_frequency: 0.4
+manipulation:
+  hands:
+    - {name: r_hand, pos_task: r_hand_pos, ori_task: r_hand_ori, reference: torso, duration: 2.0}
+ihwbc:
+  lambda_qddot: 1.0e-6
+  lambda_rf: 1.0e-6
+  w_contact: 1000
+  integrator: {vel_cutoff_hz: 2, pos_cutoff_hz: 1, max_pos_err: 0.2}
+wbic: {w_floating: 1.0, w_rf: 1.0e-6}

@@ -1,0 +1,69 @@
+// HandTrajectoryManager: moves an end-effector (a LinkPosTask + LinkOriTask
+// pair) to a target pose along a minimum-jerk position curve and a Hermite
+// quaternion curve, then holds it. The target may be given in the world or in
+// the torso frame; a torso-frame target is re-expressed in the world at every
+// tick with the torso's current pose, so the hand stays put relative to the
+// torso while the robot walks.
+// Real-time safety: plan() and update() do not allocate.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "rpc/interp/hermite_quaternion_curve.hpp"
+#include "rpc/interp/min_jerk_curve_vec.hpp"
+#include "rpc/wbc/task.hpp"
+
+namespace rpc::controller {
+
+class HandTrajectoryManager {
+ public:
+  HandTrajectoryManager(rpc::wbc::Task& pos, rpc::wbc::Task& ori, bool torso_reference)
+      : pos_(pos), ori_(ori), torso_ref_(torso_reference) {}
+
+  /// From (p0, q0) to (p1, q1), both in the reference frame (world or torso).
+  void plan(double t0, double duration, const Eigen::Vector3d& p0, const Eigen::Quaterniond& q0,
+            const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1) {
+    pos_curve_ = rpc::interp::MinJerkCurveVec<3>(t0, t0 + duration, p0, p1);
+    ori_curve_ = rpc::interp::HermiteQuaternionCurve(t0, t0 + duration, q0, Eigen::Vector3d::Zero(), q1,
+                                                     Eigen::Vector3d::Zero());
+    t1_ = t0 + duration;
+  }
+  /// Sets the tasks' desired values; X_WT: current torso pose (ignored for a
+  /// world reference).
+  void update(double t, const Eigen::Matrix3d& R_WT, const Eigen::Vector3d& p_WT) {
+    Eigen::Vector3d p, v, a, w, dw;
+    Eigen::Quaterniond q;
+    pos_curve_.evaluate(t, p, v, a);
+    ori_curve_.evaluate(t, q, w, dw);
+    if (torso_ref_) {
+      p = R_WT * p + p_WT;
+      v = R_WT * v;
+      a = R_WT * a;
+      q = Eigen::Quaterniond(R_WT) * q;
+      w = R_WT * w;
+      dw = R_WT * dw;
+    }
+    pos_.set_desired_pos(p);
+    pos_.set_desired_vel(v);
+    pos_.set_desired_acc(a);
+    ori_.set_desired_pos(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()));
+    ori_.set_desired_vel(w);
+    ori_.set_desired_acc(dw);
+  }
+  bool done(double t) const { return t >= t1_; }
+  bool torso_reference() const { return torso_ref_; }
+  Eigen::Vector3d target_pos() const { return pos_curve_.position(pos_curve_.t1()); }
+  Eigen::Quaterniond target_ori() const { return ori_curve_.orientation(ori_curve_.t1()); }
+  rpc::wbc::Task& pos_task() { return pos_; }
+  rpc::wbc::Task& ori_task() { return ori_; }
+
+ private:
+  rpc::wbc::Task& pos_;
+  rpc::wbc::Task& ori_;
+  bool torso_ref_;
+  rpc::interp::MinJerkCurveVec<3> pos_curve_;
+  rpc::interp::HermiteQuaternionCurve ori_curve_;
+  double t1_ = 0.0;
+};
+
+}  // namespace rpc::controller

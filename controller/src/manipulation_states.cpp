@@ -1,0 +1,72 @@
+#include "rpc/controller/manipulation_states.hpp"
+
+#include "rpc/controller/control_architecture.hpp"
+#include "rpc/wbc/link_pos_task.hpp"
+
+namespace rpc::controller {
+
+void hand_pose(const ControlArchitecture& arch, int index, Eigen::Vector3d& p, Eigen::Quaterniond& q) {
+  auto& arch_nc = const_cast<ControlArchitecture&>(arch);
+  HandTrajectoryManager& h = *arch_nc.hands()[static_cast<std::size_t>(index)];
+  const auto* pos = dynamic_cast<const rpc::wbc::LinkPosTask*>(&h.pos_task());
+  const auto& X_WH = arch.robot().frame_pose(pos->tracked_frame());
+  p = X_WH.p;
+  q = Eigen::Quaterniond(X_WH.R);
+  if (h.torso_reference()) {
+    const Eigen::Matrix3d R_WT = arch.torso_orientation().toRotationMatrix();
+    p = R_WT.transpose() * (p - arch.torso_position());
+    q = Eigen::Quaterniond(R_WT.transpose()) * q;
+  }
+}
+
+bool reach_to(ControlArchitecture& arch, int index, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
+              double duration, double now, const char** reason) {
+  if (index < 0 || index >= static_cast<int>(arch.hands().size())) {
+    if (reason != nullptr) *reason = "no such hand";
+    return false;
+  }
+  if (!p.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3 || !(duration > 0.0)) {
+    if (reason != nullptr) *reason = "target must be finite, unit quaternion, duration > 0";
+    return false;
+  }
+  if (!arch.manipulation().request("Reach", reason)) return false;
+  HandTrajectoryManager& h = *arch.hands()[static_cast<std::size_t>(index)];
+  h.plan(now, duration, h.target_pos(), h.target_ori(), p, q.normalized());
+  return true;
+}
+
+HandHoldState::HandHoldState(ControlArchitecture& arch) : State("Hold"), arch_(arch) {}
+
+void HandHoldState::first_visit(double now) {
+  if (initialized_) return;  // after a Reach, hold its target
+  for (int i = 0; i < static_cast<int>(arch_.hands().size()); ++i) {
+    Eigen::Vector3d p;
+    Eigen::Quaterniond q;
+    hand_pose(arch_, i, p, q);
+    arch_.hands()[static_cast<std::size_t>(i)]->plan(now, 1e-3, p, q, p, q);
+  }
+  initialized_ = true;
+}
+
+void HandHoldState::one_step(double now) {
+  const Eigen::Matrix3d R = arch_.torso_orientation().toRotationMatrix();
+  const Eigen::Vector3d p = arch_.torso_position();
+  for (auto& h : arch_.hands()) h->update(now, R, p);
+}
+
+HandReachState::HandReachState(ControlArchitecture& arch) : State("Reach"), arch_(arch) {}
+
+void HandReachState::one_step(double now) {
+  const Eigen::Matrix3d R = arch_.torso_orientation().toRotationMatrix();
+  const Eigen::Vector3d p = arch_.torso_position();
+  for (auto& h : arch_.hands()) h->update(now, R, p);
+}
+
+bool HandReachState::end_of_state(double now) const {
+  for (const auto& h : const_cast<ControlArchitecture&>(arch_).hands()) {
+    if (!h->done(now)) return false;
+  }
+  return true;
+}
+
+}  // namespace rpc::controller

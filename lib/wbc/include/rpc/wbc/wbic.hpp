@@ -1,0 +1,104 @@
+// Wbic: whole-body impulse control (Kim et al. 2019, "Highly dynamic quadruped
+// locomotion via whole-body impulse control and model predictive control").
+//
+// 1. Constraint stack Jc* = [Jc of the ACTIVE contacts (inactive rows zeroed); J_int]
+//    (nc = nf + ni rows), treated as the highest priority (zero acceleration):
+//      kinematic:  N_0 = I - Jc*^+ Jc*,                  dq_0 = 0, qdot_0 = 0
+//      dynamic:    N_0 = I - Jbar_c Jc*,  Jbar_c = M^-1 Jc*^T (Jc* M^-1 Jc*^T)^+,
+//                  qddot_0 = Jbar_c (-Jc*dot v)
+// 2. Tasks in container order (index 0 first; disabled tasks skipped), with
+//    J_pre = J_i N_{i-1}:
+//      dq_i     = dq_{i-1}    + J_pre^+ (e_i - J_i dq_{i-1})            (kinematic
+//      qdot_i   = qdot_{i-1}  + J_pre^+ (xdot_des_i - J_i qdot_{i-1})    pseudo-inverse)
+//      qddot_i  = qddot_{i-1} + Jbar_pre (xddot_cmd_i - Jdot_i v - J_i qddot_{i-1})
+//      N_i = N_{i-1} - J_pre^+ J_pre (kin.),  N_i = N_{i-1} - Jbar_pre J_pre (dyn.),
+//    J^+ = J^T (J J^T)^+ and Jbar = M^-1 J^T (J M^-1 J^T)^+ (PseudoInverse, eigen
+//    thresholded). e_i is the task position error (x_des - x, rotation vector).
+// 3. QP over x = [delta_f (6, floating base only); F_r (nf)]:
+//      min  w_floating ||delta_f||^2 + w_rf ||F_r - F_r_des||^2
+//      s.t. S_f (M (qddot_cmd + S_f^T delta_f) + nle - Jc^T F_r) = 0,
+//           F_k = 0 for inactive contacts,  U F_r >= lower (cones, Fz <= max).
+// 4. qddot = qddot_cmd + S_f^T delta_f; tau_full = M qddot + nle - Jc^T F_r;
+//    tau_a and the internal force via InternalForceProjection (rolling knee: zero
+//    passive torque), so  M qddot + nle = S_a^T tau_a + Jc^T F_r + J_int^T lambda.
+// Command (actuated joints, model order): q_des = q + dq, qd_des = qdot_cmd,
+// tau_ff = tau_a.
+// Sizes fixed at construction; solve() never allocates. On failure (QP not
+// optimal) returns false and keeps the previous outputs.
+#pragma once
+
+#include <vector>
+
+#include "rpc/qp/qp_solver.hpp"
+#include "rpc/wbc/actuation.hpp"
+#include "rpc/wbc/contact_stack.hpp"
+#include "rpc/wbc/internal_force_projection.hpp"
+#include "rpc/wbc/joint_command.hpp"
+#include "rpc/wbc/pseudo_inverse.hpp"
+#include "rpc/wbc/tci_container.hpp"
+
+namespace rpc::wbc {
+
+struct WbicConfig {
+  double w_floating = 1.0;  ///< weight of the floating-base acceleration correction
+  double w_rf = 1e-6;       ///< weight of the reaction-force deviation from F_r_des
+};
+
+class Wbic {
+ public:
+  /// Sizes everything from robot.model() and tci (which must be complete).
+  Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& config = WbicConfig());
+
+  /// One tick. Preconditions: robot.update(q, v) and tci.update_all(robot, q, v).
+  bool solve(const RobotSystem& robot, const TCIContainer& tci, const VecRef& q, const VecRef& v);
+
+  const JointCommand& command() const { return cmd_; }
+  const Eigen::VectorXd& qddot() const { return qddot_; }          ///< nv (incl. delta_f)
+  const Eigen::VectorXd& qddot_cmd() const { return qddot_cmd_; }  ///< nv, before delta_f
+  const Eigen::VectorXd& delta_q() const { return dq_; }           ///< nv
+  const Eigen::VectorXd& qdot_cmd() const { return qdot_cmd_; }    ///< nv
+  const Eigen::VectorXd& reaction_forces() const { return F_; }
+  const Eigen::VectorXd& internal_forces() const { return lambda_; }
+  const Eigen::VectorXd& torques() const { return tau_a_; }
+  const Eigen::VectorXd& delta_f() const { return delta_f_; }
+  rpc::qp::QpStatus status() const { return status_; }
+  const Actuation& actuation() const { return act_; }
+
+  void set_weights(double w_floating, double w_rf) { config_ = {w_floating, w_rf}; }
+  const WbicConfig& config() const { return config_; }
+
+ private:
+  struct TaskWorkspace {
+    TaskWorkspace(int d, int nv);
+    Eigen::MatrixXd Jpre, Jpre_pinv, L, L_pinv, MinvJT, Jbar;
+    Eigen::VectorXd r;
+    PseudoInverse pinv;
+  };
+
+  void constraint_projection(const RobotSystem& robot);
+  void prioritize(const TCIContainer& tci);
+  void task_step(const Task& t, TaskWorkspace& w);
+  bool solve_qp(const RobotSystem& robot);
+  void finish(const RobotSystem& robot, const VecRef& q);
+
+  WbicConfig config_;
+  Actuation act_;
+  InternalForceProjection proj_;
+  ContactStack cs_;
+  int nv_, nf_, ni_, nc_, na_, nfb_, n_qp_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd Minv_, Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
+  Eigen::MatrixXd N_kin_, N_dyn_;
+  Eigen::VectorXd Jc_dot_v_;
+  PseudoInverse pinv_c_;
+  std::vector<TaskWorkspace> ws_;
+  rpc::qp::QpSolver qp_;
+  rpc::qp::QpStatus status_ = rpc::qp::QpStatus::InvalidInput;
+  Eigen::MatrixXd G_, CE_, CI_;
+  Eigen::VectorXd g0_, ce0_, ci0_;
+  Eigen::VectorXi warm_;
+  Eigen::VectorXd dq_, qdot_cmd_, qddot_cmd_, qddot_, F_, delta_f_, lambda_, tau_full_, tau_a_;
+  JointCommand cmd_;
+};
+
+}  // namespace rpc::wbc

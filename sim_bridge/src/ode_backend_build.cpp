@@ -1,0 +1,297 @@
+// OdeBackend construction: bodies, joints, geoms, couplings, feet and IMU.
+// See ode_backend.hpp for the modelling choices.
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "ode_backend_detail.hpp"
+#include "rpc/model/kinematics.hpp"
+
+namespace rpc::sim_bridge {
+
+using ode_detail::to_ode_rotation;
+using rpc::model::SE3;
+
+namespace {
+
+/// Bound of the damping motor row [N m or N]: never reached in practice.
+constexpr double kDampingMaxEffort = 1.0e4;
+
+std::runtime_error build_error(const SimRobotSpec& spec, const std::string& what) {
+  return std::runtime_error("OdeBackend(" + spec.urdf_path + "): " + what);
+}
+
+SE3 to_se3(const urdf::Pose& pose) {
+  const Eigen::Quaterniond quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+  return {quat.normalized().toRotationMatrix(),
+          Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z)};
+}
+
+/// ODE geom for one urdfdom primitive (not yet attached to a body).
+dGeomID create_primitive(const SimRobotSpec& spec, const std::string& link,
+                         const urdf::Geometry& g) {
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(g);
+      return dCreateBox(nullptr, box.dim.x, box.dim.y, box.dim.z);
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cyl = static_cast<const urdf::Cylinder&>(g);
+      return dCreateCylinder(nullptr, cyl.radius, cyl.length);
+    }
+    case urdf::Geometry::SPHERE:
+      return dCreateSphere(nullptr, static_cast<const urdf::Sphere&>(g).radius);
+    default:
+      throw build_error(spec,
+                        "link '" + link + "': only box/cylinder/sphere <collision> are supported");
+  }
+}
+
+}  // namespace
+
+OdeBackend::OdeBackend(const SimRobotSpec& spec)
+    : spec_(spec),
+      model_(rpc::model::Model::from_urdf(spec.urdf_path, spec.floating_base
+                                                              ? rpc::model::BaseType::kFloating
+                                                              : rpc::model::BaseType::kFixed)),
+      data_(model_) {
+  if (!(spec_.timestep > 0.0)) throw build_error(spec_, "timestep must be > 0");
+  if (spec_.ground_friction < 0.0) throw build_error(spec_, "ground_friction must be >= 0");
+  if (spec_.joint_damping < 0.0) throw build_error(spec_, "joint_damping must be >= 0");
+  // ODE 0.16 counts nested dInitODE2/dCloseODE pairs (checked), so every
+  // backend owns one pair and no process-wide helper is needed.
+  if (dInitODE2(0) == 0 || dAllocateODEDataForThread(dAllocateMaskAll) == 0) {
+    throw build_error(spec_, "dInitODE2 failed");
+  }
+  world_ = dWorldCreate();
+  const Eigen::Vector3d& g = model_.gravity();
+  dWorldSetGravity(world_, g.x(), g.y(), g.z());
+  dWorldSetERP(world_, kJointErp);
+  dWorldSetCFM(world_, kJointCfm);
+  contact_group_ = dJointGroupCreate(0);
+  ground_ = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
+
+  for (const auto& j : model_.joints()) joint_names_.push_back(j.name);
+  q_model_ = rpc::model::neutral_configuration(model_);
+  v_model_ = Eigen::VectorXd::Zero(model_.nv());
+  ext_force_W_.assign(model_.num_bodies(), Eigen::Vector3d::Zero());
+  ext_torque_W_.assign(model_.num_bodies(), Eigen::Vector3d::Zero());
+  ext_active_.assign(model_.num_bodies(), 0);
+  try {
+    build_bodies();
+    build_joints();
+    build_geoms();
+    setup_feet_and_imu();
+    build_couplings();
+  } catch (...) {
+    release();
+    throw;
+  }
+  contacts_ = std::make_unique<ContactPool>(static_cast<int>(geoms_.size()) * kMaxContactsPerGeom);
+  foot_readings_.resize(feet_.size());
+  // Start in the neutral posture (joints 0 clamped into their limits), base at
+  // the world origin; callers place the robot with set_state() before stepping.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(num_joints());
+  Eigen::VectorXd q0(num_joints());
+  for (int j = 0; j < num_joints(); ++j) q0[j] = q_model_[model_.joints()[j].idx_q];
+  set_state(BaseState{}, q0, zero);
+}
+
+OdeBackend::~OdeBackend() { release(); }
+
+void OdeBackend::release() {
+  destroy_couplings();
+  for (GeomSlot& g : geoms_) dGeomDestroy(g.id);
+  geoms_.clear();
+  if (ground_ != nullptr) dGeomDestroy(ground_);
+  if (contact_group_ != nullptr) dJointGroupDestroy(contact_group_);
+  if (world_ != nullptr) dWorldDestroy(world_);  // destroys bodies and joints
+  ground_ = nullptr;
+  contact_group_ = nullptr;
+  world_ = nullptr;
+  dCloseODE();
+}
+
+void OdeBackend::build_bodies() {
+  // All bodies are created at q = 0 (base at the identity): joints created
+  // there read angle 0 at the URDF zero.
+  Eigen::VectorXd q_zero = Eigen::VectorXd::Zero(model_.nq());
+  if (model_.floating_base()) q_zero[3] = 1.0;
+  rpc::model::forward_kinematics(model_, data_, q_zero);
+  bodies_.resize(model_.num_bodies());
+  for (int b = 0; b < model_.num_bodies(); ++b) {
+    const rpc::model::Body& mb = model_.bodies()[b];
+    BodySlot& slot = bodies_[b];
+    slot.com_B = mb.com_B;
+    slot.mass = mb.mass;
+    if (mb.joint_type == rpc::model::JointType::kWeld) continue;  // welded root: the world
+    if (!(mb.mass > 0.0)) throw build_error(spec_, "body '" + mb.name + "' has no mass");
+    slot.id = dBodyCreate(world_);
+    dMass m;
+    const Eigen::Matrix3d& I = mb.I_com_B;
+    dMassSetParameters(&m, mb.mass, 0.0, 0.0, 0.0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
+                       I(1, 2));
+    if (dMassCheck(&m) == 0)
+      throw build_error(spec_, "body '" + mb.name + "' has an invalid inertia");
+    dBodySetMass(slot.id, &m);
+    const SE3& X_WB = data_.X_WB[b];
+    const Eigen::Vector3d c_W = X_WB.act_point(mb.com_B);
+    dMatrix3 R;
+    to_ode_rotation(X_WB.R, R);
+    dBodySetPosition(slot.id, c_W.x(), c_W.y(), c_W.z());
+    dBodySetRotation(slot.id, R);
+  }
+}
+
+void OdeBackend::build_joints() {
+  // Precondition: bodies at q = 0 and data_ holds their kinematics (build_bodies).
+  std::vector<bool> passive(model_.joints().size(), false);
+  for (const auto& [p, d] : spec_.coupled) passive[model_.joint_index(p)] = true;
+  joints_.resize(model_.joints().size());
+  for (std::size_t j = 0; j < model_.joints().size(); ++j) {
+    const rpc::model::Joint& mj = model_.joints()[j];
+    const rpc::model::Body& child = model_.bodies()[mj.body];
+    dBodyID b_child = bodies_[mj.body].id;
+    dBodyID b_parent = child.parent >= 0 ? bodies_[child.parent].id : nullptr;
+    const SE3& X_WJ = data_.X_WB[mj.body];  // joint frame = child link frame at q = 0
+    const Eigen::Vector3d axis_W = X_WJ.R * child.axis;
+    JointSlot& slot = joints_[j];
+    slot.prismatic = mj.type == rpc::model::JointType::kPrismatic;
+    // body1 = child, body2 = parent: ODE's angle, rate, torque and force are
+    // then those of the child relative to the parent (URDF convention).
+    const int lo = dParamLoStop, hi = dParamHiStop;
+    if (slot.prismatic) {
+      slot.id = dJointCreateSlider(world_, nullptr);
+      dJointAttach(slot.id, b_child, b_parent);
+      dJointSetSliderAxis(slot.id, axis_W.x(), axis_W.y(), axis_W.z());
+    } else {
+      slot.id = dJointCreateHinge(world_, nullptr);
+      dJointAttach(slot.id, b_child, b_parent);
+      dJointSetHingeAnchor(slot.id, X_WJ.p.x(), X_WJ.p.y(), X_WJ.p.z());
+      dJointSetHingeAxis(slot.id, axis_W.x(), axis_W.y(), axis_W.z());
+    }
+    auto set_param = [&](int param, double value) {
+      if (slot.prismatic) {
+        dJointSetSliderParam(slot.id, param, value);
+      } else {
+        dJointSetHingeParam(slot.id, param, value);
+      }
+    };
+    const double lim = slot.prismatic ? INFINITY : M_PI;  // ODE hinge stops live in [-pi, pi]
+    if (!passive[j] && std::isfinite(mj.lower) && std::isfinite(mj.upper) && mj.lower < mj.upper) {
+      set_param(lo, std::max(mj.lower, -lim));
+      set_param(hi, std::min(mj.upper, lim));
+    }
+    if (spec_.joint_damping > 0.0) {
+      // Implicit viscous damping: motor row driving qd -> 0 with CFM = 1/d
+      // (ERP/CFM spring-damper mapping with kp = 0: CFM = 1 / kd).
+      set_param(dParamVel, 0.0);
+      set_param(dParamFMax, kDampingMaxEffort);
+      set_param(dParamCFM, 1.0 / spec_.joint_damping);
+    }
+  }
+}
+
+void OdeBackend::build_geoms() {
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(spec_.urdf_path);
+  if (!urdf) throw build_error(spec_, "urdfdom could not parse the file");
+  std::vector<urdf::LinkSharedPtr> links;
+  urdf->getLinks(links);
+  for (const urdf::LinkSharedPtr& link : links) {
+    const rpc::model::Frame& frame = model_.frames()[model_.frame_index(link->name)];
+    const BodySlot& body = bodies_[frame.body];
+    for (const urdf::CollisionSharedPtr& col : link->collision_array) {
+      if (!col || !col->geometry) continue;
+      if (body.id == nullptr) continue;  // welded root: part of the static world
+      const SE3 X_BG = frame.X_BF * to_se3(col->origin);
+      GeomSlot slot;
+      slot.id = create_primitive(spec_, link->name, *col->geometry);
+      slot.body = frame.body;
+      geoms_.push_back(slot);
+      dGeomSetBody(slot.id, body.id);
+      // Offsets are relative to the ODE body frame: at the CoM, link axes.
+      const Eigen::Vector3d p = X_BG.p - body.com_B;
+      dMatrix3 R;
+      to_ode_rotation(X_BG.R, R);
+      dGeomSetOffsetPosition(slot.id, p.x(), p.y(), p.z());
+      dGeomSetOffsetRotation(slot.id, R);
+    }
+  }
+}
+
+void OdeBackend::setup_feet_and_imu() {
+  for (const std::string& name : spec_.foot_frames) {
+    const rpc::model::Frame& frame = model_.frames()[model_.frame_index(name)];
+    FootSlot foot;
+    foot.body = frame.body;
+    foot.X_BS = frame.X_BF;
+    if (bodies_[frame.body].foot < 0) bodies_[frame.body].foot = static_cast<int>(feet_.size());
+    feet_.push_back(foot);
+  }
+  bool has_imu = false;
+  for (const rpc::model::Frame& f : model_.frames()) has_imu = has_imu || f.name == spec_.imu_frame;
+  if (has_imu) {
+    const rpc::model::Frame& frame = model_.frames()[model_.frame_index(spec_.imu_frame)];
+    imu_body_ = frame.body;
+    X_BI_ = frame.X_BF;
+  } else if (model_.floating_base()) {
+    throw build_error(spec_, "imu_frame '" + spec_.imu_frame + "' is not a link of the URDF");
+  } else {
+    imu_body_ = 0;  // fixed base without an IMU link: the root link frame
+    X_BI_ = SE3();
+  }
+}
+
+void OdeBackend::build_couplings() {
+  // Needs the hinges of both joints; anchors and axes are read back from ODE so
+  // this works at any configuration (construction and set_state).
+  if (coupled_joints_.empty()) {
+    for (const auto& [passive_name, driver_name] : spec_.coupled) {
+      const int p = model_.joint_index(passive_name);
+      const int d = model_.joint_index(driver_name);
+      const auto& jp = model_.joints()[p];
+      const auto& jd = model_.joints()[d];
+      const int mid = jp.body;
+      if (jp.type != rpc::model::JointType::kRevolute ||
+          jd.type != rpc::model::JointType::kRevolute || model_.bodies()[jd.body].parent != mid) {
+        throw build_error(spec_,
+                          "coupled pair (" + passive_name + ", " + driver_name +
+                              "): needs two revolute joints, the passive one's child being the "
+                              "driver's parent (rolling knee)");
+      }
+      coupled_joints_.emplace_back(p, d);
+    }
+  }
+  for (const auto& [p, d] : coupled_joints_) {
+    dVector3 a1, a2, axis_p, axis_d;
+    dJointGetHingeAnchor(joints_[p].id, a1);
+    dJointGetHingeAnchor(joints_[d].id, a2);
+    dJointGetHingeAxis(joints_[p].id, axis_p);
+    dJointGetHingeAxis(joints_[d].id, axis_d);
+    if (ode_detail::to_eigen(axis_p).dot(ode_detail::to_eigen(axis_d)) < 1.0 - 1e-9 ||
+        (ode_detail::to_eigen(a2) - ode_detail::to_eigen(a1)).norm() < 1e-6) {
+      throw build_error(spec_, "coupled pair (" + joint_names_[p] + ", " + joint_names_[d] +
+                                   "): axes must be parallel, equally oriented and apart");
+    }
+    const int thigh = model_.bodies()[model_.joints()[p].body].parent;
+    dBodyID b1 = thigh >= 0 ? bodies_[thigh].id : nullptr;
+    dBodyID b2 = bodies_[model_.joints()[d].body].id;
+    dJointID t = dJointCreateTransmission(world_, nullptr);
+    dJointAttach(t, b1, b2);
+    dJointSetTransmissionMode(t, dTransmissionParallelAxes);
+    dJointSetTransmissionRatio(t, 1.0);
+    dJointSetTransmissionAnchor1(t, a1[0], a1[1], a1[2]);
+    dJointSetTransmissionAnchor2(t, a2[0], a2[1], a2[2]);
+    dJointSetTransmissionAxis(t, axis_p[0], axis_p[1], axis_p[2]);
+    dJointSetTransmissionBacklash(t, 0.0);
+    couplings_.push_back(t);
+  }
+}
+
+void OdeBackend::destroy_couplings() {
+  for (dJointID t : couplings_) dJointDestroy(t);
+  couplings_.clear();
+}
+
+}  // namespace rpc::sim_bridge

@@ -1,0 +1,68 @@
+// Private parts of OdeBackend shared by ode_backend.cpp (runtime) and
+// ode_backend_build.cpp (construction). Not installed, not a public header.
+#pragma once
+
+#include <ode/ode.h>
+
+#include <type_traits>
+#include <vector>
+
+#include "rpc/sim_bridge/ode_backend.hpp"
+
+static_assert(std::is_same<dReal, double>::value,
+              "OdeBackend needs ODE built in double precision (dDOUBLE)");
+
+namespace rpc::sim_bridge {
+
+struct OdeBackend::BodySlot {
+  dBodyID id = nullptr;  ///< nullptr for a fixed-base robot's welded root
+  Eigen::Vector3d com_B = Eigen::Vector3d::Zero();  ///< CoM in the link frame
+  double mass = 0.0;
+  int foot = -1;  ///< index into feet_ if this body carries a sole frame
+};
+
+struct OdeBackend::JointSlot {
+  dJointID id = nullptr;
+  bool prismatic = false;
+};
+
+struct OdeBackend::GeomSlot {
+  dGeomID id = nullptr;
+  int body = -1;  ///< rpc::model body index
+};
+
+struct OdeBackend::FootSlot {
+  int body = -1;         ///< rpc::model body index
+  rpc::model::SE3 X_BS;  ///< sole frame in the link frame of `body`
+};
+
+/// Contacts of one step: dContact records (inputs to the contact joints), the
+/// model body each belongs to, and the dJointFeedback ODE fills during the step.
+struct OdeBackend::ContactPool {
+  explicit ContactPool(int capacity) : contact(capacity), body(capacity, -1), feedback(capacity) {}
+  int capacity() const { return static_cast<int>(contact.size()); }
+  std::vector<dContact> contact;
+  std::vector<int> body;
+  std::vector<dJointFeedback> feedback;
+};
+
+namespace ode_detail {
+
+inline Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+/// ODE 3x4 row-major rotation (dMatrix3) -> Eigen.
+inline Eigen::Matrix3d to_eigen_rotation(const dReal* R) {
+  Eigen::Matrix3d out;
+  out << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+  return out;
+}
+
+inline void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 out) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[4 * r + c] = R(r, c);
+    out[4 * r + 3] = 0.0;
+  }
+}
+
+}  // namespace ode_detail
+}  // namespace rpc::sim_bridge

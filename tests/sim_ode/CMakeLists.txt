@@ -1,0 +1,5 @@
+# ODE backend of sim_bridge (issue 4).
+rpc_add_test(test_ode_backend
+  SOURCES test_ode_backend.cpp test_ode_contact.cpp
+  LIBS rpc_sim_ode rpc_model rpc_test_alloc_counter
+  TIMEOUT 600)

@@ -1,0 +1,2 @@
+add_executable(rpc_scenario scenario_main.cpp)
+target_link_libraries(rpc_scenario PRIVATE rpc_runtime)
