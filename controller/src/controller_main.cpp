@@ -1,4 +1,4 @@
-// controller --config config/controller/<robot>.yaml [--input state|ground_truth]
+// controller --config config/controller/<robot>.yaml [--input state|ground_truth] [--wbc ihwbc|wbic]
 //            [--lcm URL] [--name NAME]
 //
 // Event-driven: every STATE (or, with --input ground_truth, every matching
@@ -246,7 +246,8 @@ int main(int argc, char** argv) {
       return args.help ? 0 : 2;
     }
     install_shutdown_handlers();
-    const auto cfg = rpc::controller::load_controller_config(args.config);
+    auto cfg = rpc::controller::load_controller_config(args.config);
+    if (args.has("wbc")) cfg.wbc = args.get("wbc");  // --wbc ihwbc|wbic overrides the file
     ControllerProcess p(cfg, args);
     return p.run();
   } catch (const std::exception& e) {

@@ -1,0 +1,1 @@
+rpc_add_bench(bench_qp SOURCES bench_qp.cpp LIBS rpc_qp)
