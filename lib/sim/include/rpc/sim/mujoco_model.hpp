@@ -25,6 +25,8 @@
 // pos/quat/size) is copied back BY NAME from the full-precision URDF-loaded
 // model and mj_setConst() recomputes the derived constants; the dynamics then
 // still agree with rpc::model to ~1e-15 (tested).
+// Not thread-safe: mj_saveLastXML uses MuJoCo's global last-loaded model, so
+// load models from one thread at a time (configuration time only anyway).
 // Extending (sim_bridge): add fields to MujocoModelOptions and handle them in
 // make_mujoco_urdf() (URDF level) or via mjcf_extra (MJCF level).
 #pragma once
