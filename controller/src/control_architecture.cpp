@@ -5,6 +5,7 @@
 
 #include "rpc/controller/locomotion_states.hpp"
 #include "rpc/controller/manipulation_states.hpp"
+#include "rpc/controller/walking_states.hpp"
 #include "rpc/runtime/clock.hpp"
 #include "rpc/runtime/config.hpp"
 #include "rpc/wbc/actuation.hpp"
@@ -169,6 +170,14 @@ void ControlArchitecture::build_states() {
     locomotion_.add(std::make_unique<StandUpState>(*this));
     locomotion_.add(std::make_unique<BalanceState>(*this));
     locomotion_.add(std::make_unique<SwayingState>(*this));
+    if (cfg_.walking.enabled()) {
+      walking_ = std::make_unique<WalkingCoordinator>(*this, cfg_.walking);
+      for (bool left : {true, false}) {
+        locomotion_.add(std::make_unique<ContactTransitionStartState>(*this, *walking_, left));
+        locomotion_.add(std::make_unique<SingleSupportSwingState>(*this, *walking_, left));
+        locomotion_.add(std::make_unique<ContactTransitionEndState>(*this, *walking_, left));
+      }
+    }
     locomotion_.set_initial("Initialize");
   } else if (posture_ != nullptr) {  // fixed base: posture only
     auto init = std::make_unique<InitializeState>(*this);
@@ -228,6 +237,7 @@ bool ControlArchitecture::update(double t, const Eigen::VectorXd& q, const Eigen
   q_ = q;
   v_ = v;
   robot_->update(q_, v_);
+  if (walking_ != nullptr) walking_->pre_step(t);
   locomotion_.step(t);
   manipulation_.step(t);
   if (posture_ != nullptr) posture_->update(t);

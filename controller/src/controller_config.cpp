@@ -115,7 +115,7 @@ void load_wbc(const Config& c, ControllerConfig& cfg) {
 ControllerConfig load_controller_config(const std::string& path) {
   const Config c = Config::load(path);
   c.check_keys({"robot", "urdf", "floating_base", "wbc", "servo_dt", "joint_gains", "nominal_posture", "torso_frame",
-                "com_height", "rolling_joints", "contacts", "tasks", "locomotion", "manipulation", "ihwbc", "wbic"});
+                "com_height", "rolling_joints", "contacts", "tasks", "locomotion", "manipulation", "ihwbc", "wbic", "walking"});
   ControllerConfig cfg;
   cfg.file = path;
   cfg.robot = c.get<std::string>("robot");
@@ -158,6 +158,7 @@ ControllerConfig load_controller_config(const std::string& path) {
   if (c.has("locomotion")) load_locomotion(c.child("locomotion"), cfg);
   if (c.has("manipulation")) load_manipulation(c.child("manipulation"), cfg);
   load_wbc(c, cfg);
+  if (c.has("walking")) load_walking_config(c.child("walking"), cfg.walking);
   return cfg;
 }
 

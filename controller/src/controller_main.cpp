@@ -6,6 +6,15 @@
 // JOINT_COMMAND with the tick's seq and utime. OPERATOR -> InterruptHandler,
 // GAINS -> TaskGainHandler, TELEOP -> hand targets; CONTROLLER_STATUS every
 // 20 ms of robot time, PROCESS_STATUS at 10 Hz.
+// Walking: an accepted walk command makes the WalkingCoordinator fill a plan
+// request, published here as PLAN_REQUEST (t_plan_start = tick time + margin);
+// LOCOMOTION_PLAN with that request_id is delivered to it. Lockstep handshake:
+// the first tick with utime >= t_plan_start is held (no JOINT_COMMAND, so the
+// sim waits) until the plan arrived or walking.plan_timeout wall seconds passed
+// (then the walk is refused and the tick runs in Balance). Every earlier tick
+// runs normally, so a run is reproducible whatever the planner's latency.
+// Measured foot contacts (STATE / GROUND_TRUTH foot_contact[0] = left, [1] =
+// right) feed the early-touchdown detection.
 #include <cmath>
 #include <cstdio>
 
@@ -13,6 +22,7 @@
 #include "rpc/controller/interrupt_handler.hpp"
 #include "rpc/controller/locomotion_states.hpp"
 #include "rpc/controller/manipulation_states.hpp"
+#include "plan_codec.hpp"
 #include "rpc/controller_status_t.hpp"
 #include "rpc/ground_truth_t.hpp"
 #include "rpc/joint_command_t.hpp"
@@ -62,6 +72,10 @@ class ControllerProcess {
     node_.subscribe<rpc::teleop_target_t>("TELEOP", [this](const rpc::teleop_target_t& m, const RxInfo&) {
       on_teleop(m);
     });
+    node_.subscribe<rpc::locomotion_plan_t>("LOCOMOTION_PLAN", [this](const rpc::locomotion_plan_t& m, const RxInfo&) {
+      on_plan(m);
+    });
+    if (arch_.walking() != nullptr) incoming_.reserve(arch_.config().walking.max_steps, 64 * arch_.config().walking.max_steps + 64);
     status_msg_.wbc = arch_.wbc().name();
   }
 
@@ -69,7 +83,8 @@ class ControllerProcess {
     stats_.set_state(rpc::process_status_t::STATE_RUNNING);
     log_info("%s with %s, %d joints; waiting for state", arch_.config().robot.c_str(), arch_.wbc().name(), nj_);
     while (!shutdown_requested()) {
-      node_.handle_timeout(20);
+      node_.handle_timeout(parked_ ? 2 : 20);
+      if (parked_) run_parked_tick();
       status_.maybe_publish();
     }
     stats_.set_state(rpc::process_status_t::STATE_STOPPING);
@@ -91,6 +106,8 @@ class ControllerProcess {
       s.base_ang_vel[k] = truth_.base_ang_vel[k];
     }
     for (int k = 0; k < 4; ++k) s.base_quat[k] = truth_.base_quat[k];
+    s.num_feet = truth_.num_feet;
+    s.foot_contact = truth_.foot_contact;
     s.num_joints = sensors_.num_joints;
     s.q = sensors_.q;
     s.qd = sensors_.qd;
@@ -122,6 +139,16 @@ class ControllerProcess {
   }
 
   void on_state(const rpc::state_t& s) {
+    rpc::controller::WalkingCoordinator* walk = arch_.walking();
+    if (walk != nullptr && walk->plan_due(static_cast<double>(s.utime) * 1e-6)) {
+      parked_state_ = s;  // wait for the plan (lockstep handshake), see the file comment
+      parked_ = true;
+      parked_deadline_us_ = mono_us() + static_cast<int64_t>(arch_.config().walking.plan_timeout * 1e6);
+      return;
+    }
+    if (walk != nullptr && s.num_feet >= 2 && s.foot_contact.size() >= 2) {
+      walk->set_measured_contacts(s.foot_contact[0], s.foot_contact[1]);
+    }
     if (!to_generalized(s)) {
       stats_.add_rejected(1);
       stats_.set_error("STATE rejected: NaN/Inf, bad quaternion or wrong joint count");
@@ -137,8 +164,9 @@ class ControllerProcess {
     if (!ok) stats_.set_error("WBC QP failed: previous command kept");
     fill_command(s);
     node_.publish("JOINT_COMMAND", cmd_);
+    last_utime_ = s.utime;
     if (s.utime >= next_status_utime_) {
-      publish_controller_status(s);
+      publish_controller_status(s.utime, s.seq);
       next_status_utime_ = s.utime + 20000;
     }
   }
@@ -157,6 +185,48 @@ class ControllerProcess {
     }
   }
 
+  void run_parked_tick() {
+    rpc::controller::WalkingCoordinator* walk = arch_.walking();
+    if (walk->awaiting_plan() && mono_us() < parked_deadline_us_) return;
+    if (walk->awaiting_plan()) {
+      walk->reject("the planner did not answer before the plan start");
+      stats_.set_error("walk refused: no LOCOMOTION_PLAN before the plan start");
+      log_warn("no LOCOMOTION_PLAN for request %d: staying in Balance", walk->pending_id());
+    }
+    parked_ = false;
+    on_state(parked_state_);
+  }
+
+  void publish_plan_request() {
+    rpc::controller::WalkingCoordinator* walk = arch_.walking();
+    rpc::controller::PlanRequest r;
+    if (walk == nullptr || !walk->take_request(r)) return;
+    node_.publish("PLAN_REQUEST", rpc::controller::to_message(r, last_seq_));
+    log_info("PLAN_REQUEST %d '%s', plan start %.3f s", r.request_id, r.command, r.t_start);
+  }
+
+  void on_plan(const rpc::locomotion_plan_t& m) {
+    rpc::controller::WalkingCoordinator* walk = arch_.walking();
+    if (walk == nullptr || !walk->awaiting_plan() || m.request_id != walk->pending_id()) return;
+    const char* reason = "";
+    if (!m.accepted) {
+      walk->reject("the planner rejected the request");
+      log_warn("plan %d rejected by the planner: %s", m.request_id, m.reason.c_str());
+      status_msg_.last_operator_accepted = false;
+      plan_reason_ = "planner: " + m.reason;
+      status_msg_.last_operator_reason = plan_reason_;
+      next_status_utime_ = 0;
+      return;
+    }
+    rpc::controller::from_message(m, incoming_);
+    if (!walk->deliver(incoming_, &reason)) {
+      walk->reject(reason);
+      log_warn("plan %d refused: %s", m.request_id, reason);
+      return;
+    }
+    log_info("plan %d: %d footsteps, %.2f s", m.request_id, static_cast<int>(m.num_footsteps), m.duration);
+  }
+
   void on_operator(const rpc::operator_command_t& m) {
     const char* reason = "";
     const bool ok = interrupts_.handle(m.command, now_, &reason);
@@ -166,7 +236,8 @@ class ControllerProcess {
     status_msg_.last_operator_reason = reason;
     log_info("operator '%s' (id %d): %s%s%s", m.command.c_str(), m.command_id, ok ? "accepted" : "refused",
              reason[0] != '\0' ? ": " : "", reason);
-    next_status_utime_ = 0;  // acknowledge on the next tick
+    publish_controller_status(last_utime_, last_seq_);  // acknowledge now
+    publish_plan_request();
   }
 
   void on_gains(const rpc::task_gains_t& m) {
@@ -176,7 +247,7 @@ class ControllerProcess {
     status_msg_.last_gains_ok = arch_.gains().last_ok();
     status_msg_.last_gains_reply = arch_.gains().reply();
     log_info("gains request %d: %s", m.request_id, arch_.gains().reply());
-    next_status_utime_ = 0;
+    publish_controller_status(last_utime_, last_seq_);  // acknowledge now
   }
 
   void on_teleop(const rpc::teleop_target_t& m) {
@@ -192,10 +263,10 @@ class ControllerProcess {
     if (m.gripper >= 0.0) arch_.set_gripper(m.gripper > 0.5, now_);
   }
 
-  void publish_controller_status(const rpc::state_t& s) {
+  void publish_controller_status(int64_t utime, int64_t seq) {
     auto& st = status_msg_;
-    st.utime = s.utime;
-    st.seq = s.seq;
+    st.utime = utime;
+    st.seq = seq;
     st.locomotion_state = arch_.locomotion().current_name();
     st.manipulation_state = arch_.manipulation().current_name();
     const auto& tci = arch_.tci();
@@ -231,8 +302,14 @@ class ControllerProcess {
   Eigen::VectorXd q_, v_;
   int nj_ = 0;
   int64_t last_seq_ = 0;
+  int64_t last_utime_ = 0;
   int64_t next_status_utime_ = 0;
   double now_ = 0.0;
+  rpc::controller::LocomotionPlan incoming_;
+  rpc::state_t parked_state_;
+  bool parked_ = false;
+  int64_t parked_deadline_us_ = 0;
+  std::string plan_reason_;
 };
 
 }  // namespace

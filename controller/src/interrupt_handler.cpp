@@ -4,6 +4,12 @@
 
 namespace rpc::controller {
 
+namespace {
+// Walking commands: forwarded to the planner as PLAN_REQUEST.command (string literals).
+constexpr const char* kWalkCommands[] = {"walk-forward", "walk-backward", "strafe-left", "strafe-right",
+                                         "turn-left",    "turn-right",    "step-in-place"};
+}  // namespace
+
 bool InterruptHandler::handle(const std::string& c, double now, const char** reason) {
   *reason = "";
   if (c == "sway") return arch_.locomotion().request("Swaying", reason);
@@ -19,10 +25,13 @@ bool InterruptHandler::handle(const std::string& c, double now, const char** rea
     *reason = "handled by the bridge";
     return true;
   }
-  if (c == "walk-forward" || c == "walk-backward" || c == "strafe-left" || c == "strafe-right" ||
-      c == "turn-left" || c == "turn-right" || c == "step-in-place") {
-    *reason = "walking needs the DCM planner, which this controller is not connected to yet";
-    return false;
+  for (const char* w : kWalkCommands) {
+    if (c != w) continue;
+    if (arch_.walking() == nullptr) {
+      *reason = "this robot's controller config has no walking section";
+      return false;
+    }
+    return arch_.walking()->request(w, now, reason);
   }
   if (c.rfind("mpc-", 0) == 0) {
     *reason = "MPC locomotion is not available yet";

@@ -109,6 +109,7 @@ void MujocoBackend::build_model() {
   m_.reset(mj_loadXML(path.c_str(), nullptr, err, sizeof(err)));
   std::remove(path.c_str());
   if (!m_) throw std::runtime_error("sim_bridge: MuJoCo rejected the generated model of '" + spec_.urdf_path + "': " + err);
+  rpc::sim::restore_precision(base.get(), m_.get());  // MJCF keeps 6 digits; copy the exact values back
   m_->opt.timestep = spec_.timestep;
   for (int g = 0; g < m_->ngeom; ++g) {
     m_->geom_friction[3 * g] = spec_.ground_friction;

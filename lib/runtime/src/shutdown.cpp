@@ -21,6 +21,7 @@ void install_shutdown_handlers() {
   sa.sa_flags = 0;  // no SA_RESTART: blocking calls return EINTR and loops re-check the flag
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);  // a closed terminal stops the process (and the supervisor its children)
   std::signal(SIGPIPE, SIG_IGN);
 }
 

@@ -4,7 +4,8 @@
 // INDEPENDENT state machines (locomotion and manipulation), and turns one
 // estimated state into one joint command per tick:
 //
-//   update(t, q, v):  robot.update(q, v) -> locomotion.step(t), manipulation.step(t)
+//   update(t, q, v):  robot.update(q, v) -> walking.pre_step(t) (a due plan starts the
+//                     walking states) -> locomotion.step(t), manipulation.step(t)
 //                     (states drive the managers, managers set task/contact
 //                     targets) -> gain ramps -> tci.update_all -> wbc.solve ->
 //                     joint command for every model joint.
@@ -30,6 +31,7 @@
 #include "rpc/controller/state_machine.hpp"
 #include "rpc/controller/task_gain_handler.hpp"
 #include "rpc/controller/task_weight_manager.hpp"
+#include "rpc/controller/walking_coordinator.hpp"
 #include "rpc/controller/wbc_solver.hpp"
 #include "rpc/model/robot_system.hpp"
 #include "rpc/wbc/tci_container.hpp"
@@ -70,6 +72,9 @@ class ControlArchitecture {
   rpc::wbc::Task* joint_task() { return joint_task_; }
   std::vector<std::unique_ptr<MaxNormalForceManager>>& force_managers() { return force_; }
   std::vector<std::unique_ptr<HandTrajectoryManager>>& hands() { return hands_; }
+  /// Walking (DCM plans, swing feet); null when the config has no `walking:`.
+  WalkingCoordinator* walking() { return walking_.get(); }
+  const WalkingCoordinator* walking() const { return walking_.get(); }
   int hand_index(const std::string& frame_or_name) const;
   const std::string& hand_frame(int i) const { return hand_frames_[static_cast<std::size_t>(i)]; }
 
@@ -109,6 +114,7 @@ class ControlArchitecture {
   std::vector<std::unique_ptr<MaxNormalForceManager>> force_;
   std::vector<std::unique_ptr<HandTrajectoryManager>> hands_;
   std::vector<std::string> hand_frames_;
+  std::unique_ptr<WalkingCoordinator> walking_;
   StateMachine locomotion_{"locomotion"};
   StateMachine manipulation_{"manipulation"};
   rpc::wbc::Task* joint_task_ = nullptr;

@@ -32,6 +32,7 @@
 //   ihwbc: {lambda_qddot: 1e-6, lambda_rf: 1e-6, w_contact: 1e3, torque_limits: false,
 //           integrator: {vel_cutoff_hz: 2, pos_cutoff_hz: 1, max_pos_err: 0.2}}
 //   wbic: {w_floating: 1.0, w_rf: 1e-6}
+//   walking: {feet: [...], swing_height: 0.05, ...}   # optional, see walking_config.hpp
 #pragma once
 
 #include <Eigen/Core>
@@ -39,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "rpc/controller/walking_config.hpp"
 #include "rpc/wbc/ihwbc.hpp"
 #include "rpc/wbc/wbic.hpp"
 
@@ -79,6 +81,7 @@ struct ControllerConfig {
   std::vector<HandSpec> hands;
   std::string gripper_joint;
   double gripper_open = 0.0, gripper_closed = 0.0;
+  WalkingConfig walking;  ///< `walking:` (walking_config.hpp); empty feet: no walking
   rpc::wbc::IhwbcConfig ihwbc;
   rpc::wbc::WbicConfig wbic;
 };

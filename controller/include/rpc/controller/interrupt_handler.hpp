@@ -4,7 +4,10 @@
 //   sway -> locomotion Swaying;  balance -> locomotion Balance;
 //   gripper-open / gripper-close -> the gripper joint target;
 //   release-fixture, estop, estop-release -> accepted, acted on by the bridges;
-//   walking and MPC commands -> refused until a planner is connected;
+//   walk-forward, walk-backward, strafe-left, strafe-right, turn-left, turn-right,
+//   step-in-place -> WalkingCoordinator::request (accepted in Balance only: the
+//     process publishes the PLAN_REQUEST, the plan starts the walking states);
+//   MPC commands -> refused (not available yet);
 //   anything else -> refused as unknown.
 // Real-time safety: handle() does not allocate (reasons are string literals).
 #pragma once

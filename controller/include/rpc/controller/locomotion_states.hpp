@@ -51,7 +51,10 @@ class BalanceState : public State {
   void first_visit(double now) override;
   void one_step(double now) override;
   bool end_of_state(double) const override { return false; }
-  bool accepts_interrupt(const std::string& target) const override { return target == "Swaying"; }
+  /// Swaying, or the first walking state of a plan (requested by the WalkingCoordinator).
+  bool accepts_interrupt(const std::string& target) const override {
+    return target == "Swaying" || target == "LeftContactTransitionStart" || target == "RightContactTransitionStart";
+  }
 
  private:
   ControlArchitecture& arch_;

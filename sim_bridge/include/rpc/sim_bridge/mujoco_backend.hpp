@@ -8,9 +8,8 @@
 //   * one <motor> per actuated joint (gear 1, ctrlrange = URDF effort limit);
 //     passive joints (effort limit 0) get none;
 //   * one joint equality per coupled pair: q_passive = q_driver (rolling knee).
-// MJCF stores 6 significant digits, so masses and inertias may differ from the
-// URDF by < 1e-6 relative: irrelevant for simulation (the oracle tests of the
-// robot model use the URDF load directly).
+// MJCF stores 6 significant digits; rpc::sim::restore_precision copies the
+// exact URDF numbers back into the reloaded model by name.
 // Contacts: only robot/ground pairs collide (no self-collision); friction on
 // every geom = spec.ground_friction; MuJoCo's default soft contacts.
 //

@@ -1,4 +1,4 @@
-// Clean shutdown on SIGINT / SIGTERM.
+// Clean shutdown on SIGINT / SIGTERM / SIGHUP.
 //
 // `install_shutdown_handlers()` installs async-signal-safe handlers that only
 // set a flag; the process loop polls `shutdown_requested()` and leaves its loop,

@@ -1,0 +1,60 @@
+// SwingFootManager: the end-effector manager of one foot. While the foot
+// swings, its LinkPos/LinkOri tasks (world frame, sole frame of the contact)
+// follow
+//   p(t) = p0 + (p1 - p0) m(s) + e_z h b(s),   s = (t - t0) / (t1 - t0),
+//   m(s) = 10 s^3 - 15 s^4 + 6 s^5 (minimum jerk, rest to rest),
+//   b(s) = 16 s^2 (1 - s)^2         (apex h at s = 1/2, zero end slopes),
+// with analytic velocity and acceleration, and a HermiteQuaternionCurve from
+// the lift-off orientation to the footstep's (zero end angular velocities).
+// p0, q0: the sole pose at lift-off; p1, q1: the planned footstep.
+// Outside swings the foot tasks are disabled and the contact is active; during
+// a swing the contact is inactive (the WBC drops its rows' forces to zero).
+// Real-time safety: lift_off(), update(), touch_down() do not allocate.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "rpc/interp/hermite_quaternion_curve.hpp"
+#include "rpc/interp/min_jerk_curve_vec.hpp"
+#include "rpc/model/robot_system.hpp"
+#include "rpc/planning/footstep.hpp"
+#include "rpc/wbc/contact.hpp"
+#include "rpc/wbc/task.hpp"
+
+namespace rpc::controller {
+
+class SwingFootManager {
+ public:
+  /// `frame`: tracked index of the sole (contact) frame in `robot`.
+  SwingFootManager(const rpc::model::RobotSystem& robot, int frame, rpc::wbc::Task& pos, rpc::wbc::Task& ori,
+                   rpc::wbc::Contact& contact);
+
+  /// Starts a swing over [t0, t1] to `target` with apex height h [m].
+  void lift_off(double t0, double t1, const rpc::planning::Footstep& target, double h);
+  void update(double t);
+  /// Ends the swing: tasks off, contact on.
+  void touch_down();
+  /// Current sole height above the target footstep, m.
+  double height_above_target() const;
+  /// Current sole pose (world).
+  Eigen::Vector3d sole_position() const { return robot_.frame_pose(frame_).p; }
+  Eigen::Quaterniond sole_orientation() const { return Eigen::Quaterniond(robot_.frame_pose(frame_).R); }
+  const rpc::planning::Footstep& target() const { return target_; }
+  bool swinging() const { return swinging_; }
+  double swing_start() const { return t0_; }
+  double swing_end() const { return t1_; }
+
+ private:
+  const rpc::model::RobotSystem& robot_;
+  int frame_;
+  rpc::wbc::Task& pos_;
+  rpc::wbc::Task& ori_;
+  rpc::wbc::Contact& contact_;
+  rpc::interp::MinJerkCurveVec<3> line_;
+  rpc::interp::HermiteQuaternionCurve ori_curve_;
+  rpc::planning::Footstep target_;
+  double t0_ = 0.0, t1_ = 1.0, h_ = 0.0;
+  bool swinging_ = false;
+};
+
+}  // namespace rpc::controller

@@ -1,0 +1,49 @@
+// WalkingConfig: the `walking:` section of config/controller/<robot>.yaml
+// (validated at start-up; errors name the file and key path).
+//
+//   walking:
+//     feet:                         # one entry per foot that can swing
+//       - {side: left, contact: l_foot, pos_task: l_foot_pos, ori_task: l_foot_ori}
+//       - {side: right, contact: r_foot, pos_task: r_foot_pos, ori_task: r_foot_ori}
+//     swing_height: 0.05            # apex of the swing above the straight line, m (> 0)
+//     plan_margin: 0.05             # plan start = request time + margin, s (> 0)
+//     plan_timeout: 1.0             # wall time the process waits for a due plan, s (> 0)
+//     touchdown_height: 0.01        # kinematic touchdown: sole below footstep z + this, m
+//     touchdown_min_phase: 0.5      # touchdown is only detected after this swing fraction
+//     max_steps: 32                 # capacity reserved for plans (footsteps), > 0
+//     dcm_feedback: 0.0             # k_xi of the CoM acceleration feedback (>= 0)
+//
+// The tasks named here must be link_pos / link_ori tasks of the `tasks:` list;
+// the walking managers keep them disabled except while their foot swings.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rpc::runtime {
+class Config;
+}
+
+namespace rpc::controller {
+
+struct WalkingFootSpec {
+  bool left = true;
+  std::string contact, pos_task, ori_task;
+};
+
+struct WalkingConfig {
+  std::vector<WalkingFootSpec> feet;  ///< empty: this robot does not walk
+  double swing_height = 0.05;
+  double plan_margin = 0.05;
+  double plan_timeout = 1.0;
+  double touchdown_height = 0.01;
+  double touchdown_min_phase = 0.5;
+  int max_steps = 32;
+  double dcm_feedback = 0.0;
+  bool enabled() const { return feet.size() == 2; }
+};
+
+/// Reads `walking:` (node `w`) into cfg; throws ConfigError naming the key.
+void load_walking_config(const rpc::runtime::Config& w, WalkingConfig& cfg);
+
+}  // namespace rpc::controller

@@ -1,0 +1,108 @@
+// WalkingCoordinator: the walking side of the ControlArchitecture. It owns the
+// DCM manager, one SwingFootManager per foot, the plan-request outbox and the
+// received plan, and tells the walking states where they are in the plan.
+//
+// Plan handshake (the process shell moves the messages, this class has no LCM):
+//   1. request(command, now): accepted only in Balance with no request pending;
+//      fills a PlanRequest with the current stance soles, CoM, DCM and base pose
+//      and t_start = now + walking.plan_margin; the shell take_request()s it and
+//      publishes PLAN_REQUEST.
+//   2. deliver(plan): the shell converts the LOCOMOTION_PLAN with the request's id
+//      (accepted ones only; rejected -> reject(reason)). The plan must start at the
+//      requested t_start and be consistent (phases, segments, footsteps).
+//   3. pre_step(t) (every tick, before the locomotion machine steps): at the first
+//      tick with t >= t_start, the locomotion machine is asked to enter the first
+//      walking state (Left/RightContactTransitionStart).
+//   In lockstep the shell does not run the tick at t >= t_start until the plan is
+//   delivered or walking.plan_timeout (wall) has passed (then reject()), so a run
+//   is reproducible; plan_due(t) tells it when to wait.
+// Walking-state bookkeeping: step() is the footstep being prepared / swung /
+// landed; swing_start/swing_end/transfer_end give plan times (robot time, s).
+// Real-time safety: pre_step(), the queries and update_dcm() do not allocate;
+// request() and deliver() are called from message handlers (deliver copies into
+// storage reserved for walking.max_steps).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "rpc/controller/dcm_manager.hpp"
+#include "rpc/controller/locomotion_plan.hpp"
+#include "rpc/controller/max_normal_force_manager.hpp"
+#include "rpc/controller/plan_request.hpp"
+#include "rpc/controller/swing_foot_manager.hpp"
+#include "rpc/controller/walking_config.hpp"
+
+namespace rpc::controller {
+
+class ControlArchitecture;
+
+class WalkingCoordinator {
+ public:
+  /// Throws ConfigError when the configured tasks / contacts do not exist.
+  WalkingCoordinator(ControlArchitecture& arch, const WalkingConfig& cfg);
+
+  // ---- handshake ----
+  bool request(const char* command, double now, const char** reason);
+  bool take_request(PlanRequest& out);
+  bool awaiting_plan() const { return awaiting_; }
+  /// True when the tick at time t must wait for the pending plan.
+  bool plan_due(double t) const { return awaiting_ && t >= pending_.t_start - 1e-7; }
+  int pending_id() const { return pending_.request_id; }
+  bool deliver(const LocomotionPlan& plan, const char** reason);
+  void reject(const char* reason);
+  const char* last_reason() const { return last_reason_; }
+
+  // ---- per tick ----
+  void pre_step(double t);
+  void update_dcm(double t);
+  /// Measured foot contacts (from STATE), when the input has them.
+  void set_measured_contacts(bool left, bool right) {
+    contact_meas_[0] = left;
+    contact_meas_[1] = right;
+    has_contact_meas_ = true;
+  }
+
+  // ---- for the walking states ----
+  const LocomotionPlan& plan() const { return plan_; }
+  bool walking() const { return walking_; }
+  int step() const { return step_; }
+  int num_steps() const { return static_cast<int>(plan_.footsteps.size()); }
+  const rpc::planning::Footstep& footstep(int i) const { return plan_.footsteps[static_cast<std::size_t>(i)]; }
+  bool step_is_left(int i) const { return footstep(i).side == rpc::planning::FootSide::Left; }
+  double swing_start(int i) const;
+  double swing_end(int i) const;
+  /// End of the double support after swing i (robot time).
+  double ds_end(int i) const;
+  double plan_end() const { return plan_.t_end(); }
+  void advance() { ++step_; }
+  SwingFootManager& foot(bool left) { return *feet_[left ? 0 : 1]; }
+  MaxNormalForceManager& force(bool left) { return *force_[left ? 0 : 1]; }
+  DcmManager& dcm() { return *dcm_; }
+  bool touchdown_detected(bool left, double now) const;
+  /// Ends the walk: holds the final CoM / torso in the floating-base manager.
+  void finish(double now);
+  const WalkingConfig& config() const { return cfg_; }
+  int plans_completed() const { return plans_completed_; }
+
+ private:
+  int phase_of_swing(int i) const;
+  bool check_plan(const LocomotionPlan& p, const char** reason) const;
+
+  ControlArchitecture& arch_;
+  WalkingConfig cfg_;
+  std::unique_ptr<DcmManager> dcm_;
+  std::array<std::unique_ptr<SwingFootManager>, 2> feet_;  ///< [left, right]
+  std::array<MaxNormalForceManager*, 2> force_{};
+  PlanRequest pending_;
+  LocomotionPlan plan_;
+  std::array<int, 64> swing_phase_{};
+  bool outgoing_ = false, awaiting_ = false, has_plan_ = false, walking_ = false;
+  int next_id_ = 1, step_ = 0, plans_completed_ = 0;
+  std::array<bool, 2> contact_meas_{};
+  bool has_contact_meas_ = false;
+  const char* last_reason_ = "";
+};
+
+}  // namespace rpc::controller

@@ -1,0 +1,64 @@
+#include "rpc/controller/swing_foot_manager.hpp"
+
+#include <algorithm>
+
+namespace rpc::controller {
+
+SwingFootManager::SwingFootManager(const rpc::model::RobotSystem& robot, int frame, rpc::wbc::Task& pos,
+                                   rpc::wbc::Task& ori, rpc::wbc::Contact& contact)
+    : robot_(robot), frame_(frame), pos_(pos), ori_(ori), contact_(contact) {
+  pos_.set_enabled(false);
+  ori_.set_enabled(false);
+}
+
+void SwingFootManager::lift_off(double t0, double t1, const rpc::planning::Footstep& target, double h) {
+  t0_ = t0;
+  t1_ = std::max(t1, t0 + 1e-3);
+  h_ = h;
+  target_ = target;
+  const Eigen::Vector3d p0 = sole_position();
+  const Eigen::Quaterniond q0 = sole_orientation();
+  line_ = rpc::interp::MinJerkCurveVec<3>(t0_, t1_, p0, target.position);
+  Eigen::Quaterniond q1 = target.orientation;
+  if (q0.dot(q1) < 0.0) q1.coeffs() = -q1.coeffs();
+  ori_curve_ = rpc::interp::HermiteQuaternionCurve(t0_, t1_, q0, Eigen::Vector3d::Zero(), q1, Eigen::Vector3d::Zero());
+  contact_.set_active(false);
+  pos_.set_enabled(true);
+  ori_.set_enabled(true);
+  swinging_ = true;
+  update(t0);
+}
+
+void SwingFootManager::update(double t) {
+  if (!swinging_) return;
+  Eigen::Vector3d p, v, a;
+  line_.evaluate(t, p, v, a);
+  const double T = t1_ - t0_;
+  const double s = std::clamp((t - t0_) / T, 0.0, 1.0);
+  const double b = 16.0 * s * s * (1.0 - s) * (1.0 - s);
+  const double db = 32.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / T;
+  const double ddb = 32.0 * (1.0 - 6.0 * s + 6.0 * s * s) / (T * T);
+  p.z() += h_ * b;
+  v.z() += h_ * db;
+  a.z() += (s > 0.0 && s < 1.0) ? h_ * ddb : 0.0;
+  pos_.set_desired_pos(p);
+  pos_.set_desired_vel(v);
+  pos_.set_desired_acc(a);
+  Eigen::Quaterniond q;
+  Eigen::Vector3d w, dw;
+  ori_curve_.evaluate(t, q, w, dw);
+  ori_.set_desired_pos(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()));
+  ori_.set_desired_vel(w);
+  ori_.set_desired_acc(dw);
+}
+
+void SwingFootManager::touch_down() {
+  pos_.set_enabled(false);
+  ori_.set_enabled(false);
+  contact_.set_active(true);
+  swinging_ = false;
+}
+
+double SwingFootManager::height_above_target() const { return sole_position().z() - target_.position.z(); }
+
+}  // namespace rpc::controller

@@ -1,0 +1,146 @@
+// rpc_console: the interactive operator console (ncurses; any terminal, tmux).
+//   ./rpc console [--config config/operator/console.yaml] [--lcm URL] [--name operator_console]
+// Shows PROCESS_STATUS of every process, CONTROLLER_STATUS, SENSORS.bridge_mode;
+// keys and the ':' command line send OPERATOR / GAINS / ESTOP through the
+// shared command table (see docs/operator_console.md). Publishes its own
+// PROCESS_STATUS (10 Hz) so the supervisor treats it as a process. Ctrl-C,
+// SIGTERM or ":quit" leave cleanly (the terminal is restored).
+#include <cstdio>
+
+#include "rpc/controller_status_t.hpp"
+#include "rpc/operator_console/command_parser.hpp"
+#include "rpc/operator_console/console_state.hpp"
+#include "rpc/operator_console/console_view.hpp"
+#include "rpc/operator_console/curses_screen.hpp"
+#include "rpc/operator_console/key_input.hpp"
+#include "rpc/operator_console/outgoing_publisher.hpp"
+#include "rpc/runtime/log.hpp"
+#include "rpc/runtime/loop_stats.hpp"
+#include "rpc/runtime/process_args.hpp"
+#include "rpc/runtime/shutdown.hpp"
+#include "rpc/runtime/status_publisher.hpp"
+#include "rpc/sensors_t.hpp"
+
+namespace {
+
+using namespace rpc::operator_console;
+using namespace rpc::runtime;
+
+constexpr int64_t kRedrawPeriodUs = 100000;  // 10 Hz
+
+class ConsoleProcess {
+ public:
+  ConsoleProcess(const ConsoleConfig& cfg, const ProcessArgs& args)
+      : cfg_(cfg),
+        table_(cfg_.mpc),
+        parser_(table_, cfg_.gains),
+        input_(table_),
+        node_(args.lcm_url),
+        view_(table_, cfg_, node_.url()),
+        factory_("console", MessageFactory::first_id_from_clock()),
+        stats_(200),
+        status_(node_, stats_, args.name) {
+    node_.subscribe<rpc::process_status_t>(
+        "PROCESS_STATUS", [this](const rpc::process_status_t& s, const RxInfo& rx) {
+          state_.on_process_status(s, rx.recv_mono_us);
+        });
+    node_.subscribe<rpc::controller_status_t>(
+        "CONTROLLER_STATUS", [this](const rpc::controller_status_t& s, const RxInfo& rx) {
+          state_.on_controller_status(s, rx.recv_mono_us);
+        });
+    node_.subscribe<rpc::sensors_t>("SENSORS", [this](const rpc::sensors_t& s, const RxInfo& rx) {
+      state_.on_bridge_mode(s.bridge_mode, s.utime, rx.recv_mono_us);
+    });
+  }
+
+  int run() {
+    CursesScreen screen;
+    stats_.set_state(rpc::process_status_t::STATE_RUNNING);
+    status_.publish_now();
+    int64_t next_draw_us = 0;
+    bool quit = false;
+    while (!shutdown_requested() && !quit) {
+      node_.handle_pending(20);
+      stats_.tick_begin();
+      bool dirty = false;
+      for (int key = screen.read_key(); key >= 0 && !quit; key = screen.read_key()) {
+        quit = handle(input_.feed(key));
+        dirty = true;
+      }
+      const int64_t now = mono_us();
+      if (dirty || now >= next_draw_us) {
+        screen.draw(view_.render(state_, input_, now, screen.cols()));
+        next_draw_us = now + kRedrawPeriodUs;
+      }
+      stats_.tick_end();
+      status_.maybe_publish();
+    }
+    stats_.set_state(rpc::process_status_t::STATE_STOPPING);
+    status_.publish_now();
+    return 0;
+  }
+
+ private:
+  /// Returns true when the console should quit.
+  bool handle(const InputAction& a) {
+    switch (a.kind) {
+      case InputAction::Kind::kQuit:
+        return true;
+      case InputAction::Kind::kNotice:
+        state_.on_notice(a.text, mono_us());
+        break;
+      case InputAction::Kind::kSubmit:
+        submit(a.text);
+        break;
+      case InputAction::Kind::kNone:
+        break;
+    }
+    return false;
+  }
+
+  void submit(const std::string& line) {
+    const ParseResult r = parser_.parse(line);
+    if (!r.ok) {
+      state_.on_refused(line, r.error, mono_us());
+      stats_.add_rejected(1);
+      return;
+    }
+    const Outgoing out = factory_.make(r.request, state_.robot_utime());
+    publish_outgoing(node_, out);
+    state_.on_sent(out, mono_us());
+  }
+
+  const ConsoleConfig cfg_;
+  const CommandTable table_;
+  const CommandParser parser_;
+  KeyInput input_;
+  LcmNode node_;
+  ConsoleView view_;
+  MessageFactory factory_;
+  ConsoleState state_;
+  LoopStats stats_;
+  StatusPublisher status_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const ProcessArgs args = parse_process_args(argc, argv, "operator_console");
+    set_log_name(args.name.c_str());
+    if (args.help) {
+      std::fprintf(
+          stderr,
+          "usage: rpc_console [--config config/operator/console.yaml] [--lcm URL] [--name NAME]\n");
+      return 0;
+    }
+    install_shutdown_handlers();
+    const ConsoleConfig cfg =
+        load_console_config(args.config.empty() ? default_console_config_path() : args.config);
+    ConsoleProcess p(cfg, args);
+    return p.run();
+  } catch (const std::exception& e) {
+    log_error("%s", e.what());
+    return 1;
+  }
+}

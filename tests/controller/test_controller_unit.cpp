@@ -1,0 +1,145 @@
+// ControlArchitecture in process: the state machines run Initialize -> StandUp
+// -> Balance, interrupts are accepted or refused with a reason, a controller
+// tick allocates no heap memory (balancing and swaying), and the gain handler
+// validates and ramps.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "alloc_counter.hpp"
+#include "rpc/controller/control_architecture.hpp"
+#include "rpc/controller/interrupt_handler.hpp"
+#include "rpc/model/kinematics.hpp"
+#include "rpc/runtime/config.hpp"
+
+using namespace rpc::controller;
+
+namespace {
+const std::string kRoot = RPC_SOURCE_DIR;
+
+ControllerConfig humanoid_config(const std::string& wbc) {
+  ControllerConfig c = load_controller_config(kRoot + "/config/controller/humanoid.yaml");
+  c.urdf = kRoot + "/" + c.urdf;
+  c.wbc = wbc;
+  return c;
+}
+
+// The standing configuration the simulator starts in (soles on z = 0).
+void standing_state(const ControlArchitecture& arch, Eigen::VectorXd& q, Eigen::VectorXd& v) {
+  const auto& model = arch.robot().model();
+  q = rpc::model::neutral_configuration(model);
+  for (const auto& [name, value] : arch.config().nominal_posture) {
+    q[model.joints()[static_cast<std::size_t>(model.joint_index(name))].idx_q] = value;
+  }
+  for (const char* p : {"l_knee_proximal", "r_knee_proximal"}) {
+    q[model.joints()[static_cast<std::size_t>(model.joint_index(p))].idx_q] = 0.35;
+  }
+  rpc::model::Data d(model);
+  rpc::model::forward_kinematics(model, d, q);
+  q[2] = -d.X_WF[static_cast<std::size_t>(model.frame_index("l_foot_contact"))].p.z();
+  v = Eigen::VectorXd::Zero(model.nv());
+}
+}  // namespace
+
+TEST(ControlArchitecture, StateSequenceAndInterrupts) {
+  ControlArchitecture arch(humanoid_config("ihwbc"));
+  InterruptHandler ih(arch);
+  Eigen::VectorXd q, v;
+  standing_state(arch, q, v);
+  const char* reason = "";
+  double t = 0.0;
+  for (int k = 0; k < 50; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  EXPECT_EQ(arch.locomotion().current_name(), "Initialize");
+  EXPECT_FALSE(ih.handle("sway", t, &reason)) << "sway is only accepted in Balance";
+  EXPECT_STREQ(reason, "not accepted in the current state");
+  for (int k = 0; k < 1200; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  EXPECT_EQ(arch.locomotion().current_name(), "Balance");
+  EXPECT_EQ(arch.manipulation().current_name(), "Hold");
+  EXPECT_TRUE(ih.handle("sway", t, &reason));
+  arch.update(t, q, v);
+  EXPECT_EQ(arch.locomotion().current_name(), "Swaying");
+  EXPECT_FALSE(ih.handle("jump", t, &reason));
+  EXPECT_STREQ(reason, "unknown command");
+  EXPECT_TRUE(ih.handle("balance", t, &reason));
+  arch.update(t, q, v);
+  EXPECT_EQ(arch.locomotion().current_name(), "Balance");
+  // Torques: the standing robot's weight is carried (sum of WBC forces ~ m g).
+  EXPECT_EQ(arch.wbc_failures(), 0);
+  EXPECT_TRUE(arch.tau_ff().allFinite());
+  const auto& model = arch.robot().model();
+  for (const char* p : {"l_knee_proximal", "r_knee_proximal"}) {
+    const int j = model.joint_index(p);
+    EXPECT_EQ(arch.kp()[j], 0.0) << "passive joints get no command";
+    EXPECT_EQ(arch.tau_ff()[j], 0.0);
+  }
+}
+
+class NoAllocTick : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NoAllocTick, BalanceAndSwayTicksDoNotAllocate) {
+  ControlArchitecture arch(humanoid_config(GetParam()));
+  InterruptHandler ih(arch);
+  Eigen::VectorXd q, v;
+  standing_state(arch, q, v);
+  double t = 0.0;
+  for (int k = 0; k < 1100; ++k, t += 0.001) arch.update(t, q, v);
+  ASSERT_EQ(arch.locomotion().current_name(), "Balance");
+  {
+    rpc::test::AllocGuard guard;
+    for (int k = 0; k < 200; ++k, t += 0.001) arch.update(t, q, v);
+    EXPECT_EQ(guard.count(), 0u) << GetParam() << " balance tick";
+  }
+  const char* reason = "";
+  ASSERT_TRUE(ih.handle("sway", t, &reason));
+  {
+    rpc::test::AllocGuard guard;
+    for (int k = 0; k < 200; ++k, t += 0.001) arch.update(t, q, v);
+    EXPECT_EQ(guard.count(), 0u) << GetParam() << " sway tick (including the state transition)";
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Wbc, NoAllocTick, ::testing::Values("ihwbc", "wbic"));
+
+TEST(TaskGainHandler, ValidatesRampsAndReplies) {
+  ControlArchitecture arch(humanoid_config("ihwbc"));
+  auto& g = arch.gains();
+  const double three[3] = {400, 400, 400};
+  EXPECT_FALSE(g.apply(1, "no_task", "kp", three, 3, 0.0, 0.0));
+  EXPECT_STREQ(g.reply(), "refused: unknown task");
+  EXPECT_FALSE(g.apply(2, "com", "ki", three, 3, 0.0, 0.0));
+  EXPECT_FALSE(g.apply(3, "com", "kp", three, 2, 0.0, 0.0));
+  EXPECT_STREQ(g.reply(), "refused: wrong number of values for this task");
+  const double neg[1] = {-1};
+  EXPECT_FALSE(g.apply(4, "com", "kp", neg, 1, 0.0, 0.0));
+  ASSERT_TRUE(g.apply(5, "com", "kp", three, 3, 1.0, 10.0));
+  EXPECT_STREQ(g.reply(), "com.kp = 400 400 400 (ramp 1.00 s)");
+  EXPECT_EQ(g.last_request_id(), 5);
+  auto& com = arch.tci().task("com");
+  g.update(10.5);
+  EXPECT_NEAR(com.kp()[0], 0.5 * (100 + 400), 1e-9);
+  g.update(11.0);
+  EXPECT_NEAR(com.kp()[2], 400, 1e-12);
+  EXPECT_EQ(g.active_ramps(), 0);
+}
+
+TEST(ControllerConfig, ErrorsNameFileAndKey) {
+  const std::string path = testing::TempDir() + "/bad_controller.yaml";
+  auto expect_error = [&](const std::string& text, const std::string& needle) {
+    {
+      std::ofstream f(path);
+      f << text;
+    }
+    try {
+      load_controller_config(path);
+      FAIL() << "expected an error containing " << needle;
+    } catch (const rpc::runtime::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  const std::string base = "robot: r\nurdf: u\nfloating_base: true\nservo_dt: 0.001\njoint_gains: {kp: 1, kd: 1}\n";
+  expect_error(base + "wbc: qp\ntasks: []\n", path + ": wbc: expected ihwbc or wbic");
+  expect_error(base + "wbc: ihwbc\ntasks:\n  - {name: a, type: spin}\n", path + ": tasks[0].type: unknown task type");
+  expect_error(base + "wbc: ihwbc\ntasks: []\ncontacts:\n  - {name: f, type: point, frame: x, mu: 0.5}\n",
+               path + ": contacts[0].max_fz: missing");
+  expect_error(base + "wbc: ihwbc\ntasks: []\nlocomotion: {sway_amplitude: [1, 2]}\n",
+               path + ": locomotion.sway_amplitude: expected 3 values");
+}
