@@ -1,8 +1,11 @@
-description: "humanoid in MuJoCo, real time; held by the PD-hold controller until the whole-body controller lands"
+description: "humanoid demo: MuJoCo (real time), KF estimator, IHWBC controller; keys: 1 sway, 2 balance (walking keys answer 'not connected' until the planner lands)"
 processes:
   - name: sim_bridge
     exec: sim_bridge
     args: [--config, config/sim/humanoid_mujoco.yaml, --mode, realtime]
-  - name: pd_hold
-    exec: rpc_pd_hold
-    args: [--kp, "2000", --kd, "10"]
+  - name: estimator
+    exec: estimator
+    args: [--config, config/estimator/humanoid.yaml]
+  - name: controller
+    exec: controller
+    args: [--config, config/controller/humanoid.yaml]

@@ -1,0 +1,5 @@
+description: quadruped in mujoco (real time), estimator, whole-body controller
+processes:
+  - {name: sim_bridge, exec: sim_bridge, args: [--config, config/sim/quadruped_mujoco.yaml, --mode, realtime]}
+  - {name: estimator, exec: estimator, args: [--config, config/estimator/quadruped.yaml]}
+  - {name: controller, exec: controller, args: [--config, config/controller/quadruped.yaml]}
