@@ -1,0 +1,5 @@
+rpc_add_bench(bench_mujoco_step SOURCES bench_mujoco_step.cpp LIBS rpc_sim_backend)
+add_executable(bench_lockstep_rtf bench_lockstep_rtf.cpp)
+target_link_libraries(bench_lockstep_rtf PRIVATE rpc_runtime)
+target_compile_definitions(bench_lockstep_rtf PRIVATE RPC_BINARY_DIR="${CMAKE_BINARY_DIR}")
+set_target_properties(bench_lockstep_rtf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -1,0 +1,29 @@
+# estimator: humanoid (format: lib/estimation/include/rpc/estimation/estimator_config.hpp,
+# equations and tuning: docs/estimator.md)
+mode: kf                      # kf | simple | cheater
+urdf: config/robots/humanoid/humanoid.urdf
+imu_frame: imu
+foot_frames: [l_foot_contact, r_foot_contact]   # same order as the sim config / SENSORS
+foot_type: surface
+foot_ground_height: 0.0       # sole frame on the ground
+initial_base_xy: [0, 0]
+servo_dt: 0.001
+gravity: 9.81
+com_height_nominal: 0.70      # [m] for omega = sqrt(g / z) in the DCM (standing CoM height 0.700)
+contact:
+  force_on: 60.0              # [N] (robot weight ~ 400 N)
+  force_off: 25.0
+  source: force               # force | schedule (LOCOMOTION_PLAN phases)
+simple:
+  velocity_filter: lowpass    # lowpass | moving_average
+  cutoff_hz: 40.0
+  window: 20
+kf:
+  accel_std: 2.0
+  foot_stance_std: 0.0005
+  foot_swing_std: 2.0
+  kin_pos_std: 0.003
+  kin_vel_std: 0.1
+  swing_meas_factor: 1000.0
+  init_pos_std: 0.01
+  init_vel_std: 0.1

@@ -1,0 +1,29 @@
+# estimator: quadruped (format: lib/estimation/include/rpc/estimation/estimator_config.hpp,
+# equations and tuning: docs/estimator.md)
+mode: kf                      # kf | simple | cheater
+urdf: config/robots/quadruped/quadruped.urdf
+imu_frame: imu
+foot_frames: [fl_foot, fr_foot, hl_foot, hr_foot]   # same order as the sim config / SENSORS
+foot_type: point
+foot_ground_height: 0.02      # foot frame = sphere centre, radius 0.02 m
+initial_base_xy: [0, 0]
+servo_dt: 0.001
+gravity: 9.81
+com_height_nominal: 0.26      # [m] (measured standing CoM height 0.256)
+contact:
+  force_on: 8.0               # [N] (robot weight ~ 90 N)
+  force_off: 3.0
+  source: force
+simple:
+  velocity_filter: lowpass
+  cutoff_hz: 40.0
+  window: 20
+kf:
+  accel_std: 2.0
+  foot_stance_std: 0.002
+  foot_swing_std: 2.0
+  kin_pos_std: 0.003
+  kin_vel_std: 0.05
+  swing_meas_factor: 1000.0
+  init_pos_std: 0.01
+  init_vel_std: 0.1

@@ -1,0 +1,161 @@
+#include "rpc/estimation/state_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "rpc/runtime/config.hpp"
+
+namespace rpc::estimation {
+
+namespace rm = rpc::model;
+
+namespace {
+
+// Loads the URDF and checks the configured frames, so that a wrong name fails at
+// start-up as "<file>: <key>: <what>".
+std::unique_ptr<const rm::Model> load_model(const EstimatorConfig& cfg) {
+  using rpc::runtime::ConfigError;
+  std::unique_ptr<const rm::Model> model;
+  try {
+    model =
+        std::make_unique<const rm::Model>(rm::Model::from_urdf(cfg.urdf, rm::BaseType::kFloating));
+  } catch (const std::exception& e) {
+    throw ConfigError(cfg.file + ": urdf: " + e.what());
+  }
+  auto check = [&](const std::string& frame, const char* key) {
+    try {
+      model->frame_index(frame);
+    } catch (const std::exception& e) {
+      throw ConfigError(cfg.file + ": " + key + ": " + e.what());
+    }
+  };
+  check(cfg.imu_frame, "imu_frame");
+  for (const auto& f : cfg.foot_frames) check(f, "foot_frames");
+  return model;
+}
+
+bool finite3(const Eigen::Vector3d& v) { return v.allFinite(); }
+
+}  // namespace
+
+StateEstimator::StateEstimator(const EstimatorConfig& cfg)
+    : cfg_(cfg),
+      model_(load_model(cfg)),
+      kin_(*model_, cfg.imu_frame, cfg.foot_frames, cfg.gravity),
+      contacts_(static_cast<int>(cfg.foot_frames.size()), cfg.contact.force_on,
+                cfg.contact.force_off),
+      validator_(static_cast<int>(model_->joints().size()),
+                 static_cast<int>(cfg.foot_frames.size())),
+      simple_(cfg),
+      kf_(cfg, static_cast<int>(cfg.foot_frames.size())),
+      omega_(std::sqrt(cfg.gravity / cfg.com_height_nominal)) {}
+
+void StateEstimator::init_state(rpc::state_t& out) const {
+  const auto nj = static_cast<std::size_t>(num_joints());
+  out.num_joints = static_cast<int16_t>(nj);
+  out.q.assign(nj, 0.0);
+  out.qd.assign(nj, 0.0);
+  out.num_feet = static_cast<int8_t>(num_feet());
+  out.foot_contact.assign(static_cast<std::size_t>(num_feet()), false);
+}
+
+UpdateResult StateEstimator::reject(const char* why) {
+  ++rejected_;
+  last_error_ = why;
+  return UpdateResult::kRejected;
+}
+
+UpdateResult StateEstimator::screen(const rpc::sensors_t& s, double& dt) {
+  last_verdict_ = validator_.check(s);
+  if (last_verdict_ == InputVerdict::kRepeat) return UpdateResult::kRepeat;
+  if (last_verdict_ != InputVerdict::kOk) return reject(to_string(last_verdict_));
+  dt = prev_utime_ < 0 ? cfg_.servo_dt : static_cast<double>(s.utime - prev_utime_) * 1e-6;
+  dt = std::clamp(dt, 1e-5, 0.05);
+  prev_utime_ = s.utime;
+  last_error_ = "";
+  return UpdateResult::kPublished;
+}
+
+UpdateResult StateEstimator::update(const rpc::sensors_t& s, rpc::state_t& out) {
+  double dt = 0.0;
+  const UpdateResult r = screen(s, dt);
+  if (r != UpdateResult::kPublished) return r;
+  const LegMeasurement& m = kin_.update(s);
+  contacts_.update(m.normal_force.data());
+  Eigen::Vector3d p, v;
+  int8_t kind = rpc::state_t::EST_KF;
+  if (cfg_.mode == EstimatorMode::kSimple) {
+    simple_.update(m, contacts_, dt);
+    p = simple_.position();
+    v = simple_.velocity();
+    kind = rpc::state_t::EST_SIMPLE;
+  } else {
+    kf_.update(m, contacts_, dt);
+    p = kf_.position();
+    v = kf_.velocity();
+  }
+  if (!fill_state(s, p, v, kind, out)) {
+    simple_.reset();
+    kf_.reset();
+    return reject("estimate not finite: filter re-initialised");
+  }
+  return UpdateResult::kPublished;
+}
+
+UpdateResult StateEstimator::update_cheater(const rpc::sensors_t& s, const rpc::ground_truth_t& gt,
+                                            rpc::state_t& out) {
+  if (gt.seq != s.seq || !validator_.ground_truth_ok(gt)) {
+    return reject("GROUND_TRUTH rejected: seq mismatch, NaN/Inf or foot count");
+  }
+  double dt = 0.0;
+  const UpdateResult r = screen(s, dt);
+  if (r != UpdateResult::kPublished) return r;
+  const Eigen::Quaterniond quat_WB(gt.base_quat[0], gt.base_quat[1], gt.base_quat[2],
+                                   gt.base_quat[3]);
+  const Eigen::Vector3d omega_W(gt.base_ang_vel[0], gt.base_ang_vel[1], gt.base_ang_vel[2]);
+  const LegMeasurement& m = kin_.compute(s, quat_WB, omega_W);
+  contacts_.update(m.normal_force.data());  // kept warm for a switch of mode; STATE uses gt
+  const Eigen::Vector3d p(gt.base_pos[0], gt.base_pos[1], gt.base_pos[2]);
+  const Eigen::Vector3d v(gt.base_lin_vel[0], gt.base_lin_vel[1], gt.base_lin_vel[2]);
+  if (!fill_state(s, p, v, rpc::state_t::EST_CHEATER, out))
+    return reject("cheater state not finite");
+  for (int i = 0; i < num_feet(); ++i)
+    out.foot_contact[static_cast<std::size_t>(i)] = gt.foot_contact[static_cast<std::size_t>(i)];
+  return UpdateResult::kPublished;
+}
+
+bool StateEstimator::fill_state(const rpc::sensors_t& s, const Eigen::Vector3d& p_W,
+                                const Eigen::Vector3d& v_W, int8_t kind, rpc::state_t& out) const {
+  const LegMeasurement& m = kin_.measurement();
+  const Eigen::Vector3d com = p_W + m.com_rel_W;
+  const Eigen::Vector3d vcom = v_W + m.vcom_rel_W;
+  const Eigen::Vector3d dcm = com + vcom / omega_;
+  if (!finite3(p_W) || !finite3(v_W) || !finite3(m.omega_W) || !m.quat_WB.coeffs().allFinite() ||
+      !finite3(dcm)) {
+    return false;
+  }
+  out.utime = s.utime;
+  out.seq = s.seq;
+  out.base_quat[0] = m.quat_WB.w();
+  out.base_quat[1] = m.quat_WB.x();
+  out.base_quat[2] = m.quat_WB.y();
+  out.base_quat[3] = m.quat_WB.z();
+  for (int k = 0; k < 3; ++k) {
+    out.base_pos[k] = p_W[k];
+    out.base_lin_vel[k] = v_W[k];
+    out.base_ang_vel[k] = m.omega_W[k];
+    out.com_pos[k] = com[k];
+    out.com_vel[k] = vcom[k];
+    out.dcm[k] = dcm[k];
+  }
+  std::copy(s.q.begin(), s.q.end(), out.q.begin());
+  std::copy(s.qd.begin(), s.qd.end(), out.qd.begin());
+  for (int i = 0; i < num_feet(); ++i)
+    out.foot_contact[static_cast<std::size_t>(i)] = contacts_.contact(i);
+  out.estimator = kind;
+  out.rejected_inputs = static_cast<int32_t>(rejected_);
+  return true;
+}
+
+}  // namespace rpc::estimation
