@@ -105,7 +105,7 @@ void ControlArchitecture::build_tasks() {
     else if (s.type == "joint") t = &tci_.emplace_task<rpc::wbc::JointTask>(*robot_, s.name);
     else if (s.type == "selected_joint") t = &tci_.emplace_task<rpc::wbc::SelectedJointTask>(*robot_, s.name, s.joints);
     else if (s.type == "cam") t = &tci_.emplace_task<rpc::wbc::CAMTask>(*robot_, s.name);
-    else if (s.type == "wbo") t = &tci_.emplace_task<rpc::wbc::WBOTask>(*robot_, s.name);
+    else if (s.type == "wbo") t = &tci_.emplace_task<rpc::wbc::WBOTask>(*robot_, s.frame.empty() ? cfg_.torso_frame : s.frame, s.name);
     set_gains(*t, s, cfg_.file);
     if ((s.type == "com" || s.type == "com_xy") && com == nullptr) com = t;
     if (s.type == "link_ori" && s.frame == cfg_.torso_frame) torso = t;
@@ -218,6 +218,16 @@ Eigen::Quaterniond ControlArchitecture::torso_orientation() const {
 Eigen::Vector3d ControlArchitecture::torso_position() const {
   if (torso_frame_ < 0) return Eigen::Vector3d::Zero();
   return robot_->frame_pose(torso_frame_).p;
+}
+
+void ControlArchitecture::torso_twist(Eigen::Vector3d& v_WT, Eigen::Vector3d& w_WT) const {
+  v_WT.setZero();
+  w_WT.setZero();
+  if (torso_frame_ < 0) return;
+  Eigen::Matrix<double, 6, 1> tw;
+  tw.noalias() = robot_->frame_jacobian(torso_frame_) * v_;
+  v_WT = tw.head<3>();
+  w_WT = tw.tail<3>();
 }
 
 Eigen::Quaterniond ControlArchitecture::level_heading() const {

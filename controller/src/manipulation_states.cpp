@@ -51,7 +51,9 @@ void HandHoldState::first_visit(double now) {
 void HandHoldState::one_step(double now) {
   const Eigen::Matrix3d R = arch_.torso_orientation().toRotationMatrix();
   const Eigen::Vector3d p = arch_.torso_position();
-  for (auto& h : arch_.hands()) h->update(now, R, p);
+  Eigen::Vector3d v, w;
+  arch_.torso_twist(v, w);
+  for (auto& h : arch_.hands()) h->update(now, R, p, v, w);
 }
 
 HandReachState::HandReachState(ControlArchitecture& arch) : State("Reach"), arch_(arch) {}
@@ -59,7 +61,9 @@ HandReachState::HandReachState(ControlArchitecture& arch) : State("Reach"), arch
 void HandReachState::one_step(double now) {
   const Eigen::Matrix3d R = arch_.torso_orientation().toRotationMatrix();
   const Eigen::Vector3d p = arch_.torso_position();
-  for (auto& h : arch_.hands()) h->update(now, R, p);
+  Eigen::Vector3d v, w;
+  arch_.torso_twist(v, w);
+  for (auto& h : arch_.hands()) h->update(now, R, p, v, w);
 }
 
 bool HandReachState::end_of_state(double now) const {

@@ -121,7 +121,7 @@ bool WalkingCoordinator::deliver(const LocomotionPlan& p, const char** reason) {
 
 void WalkingCoordinator::pre_step(double t) {
   if (!has_plan_ || walking_ || t < plan_.t_start - 1e-7) return;
-  const char* first = step_is_left(0) ? "LeftContactTransitionStart" : "RightContactTransitionStart";
+  const std::string& first = step_is_left(0) ? first_left_ : first_right_;
   const char* reason = "";
   step_ = 0;
   if (!arch_.locomotion().request(first, &reason)) {  // no longer in Balance: drop the plan

@@ -128,3 +128,7 @@ TEST(BalanceE2E, GainChangeIsEchoedAndStiffensTheCoM) {
   EXPECT_LT(stiff, 0.8 * soft) << "4x kp must visibly reduce the CoM excursion (soft " << soft << ", stiff " << stiff
                                << ")";
 }
+
+// Issue 6: the same balance criteria with the controller on the KF estimator
+// (sim_bridge -> estimator -> controller), not on ground truth.
+TEST(BalanceE2E, HumanoidMujocoIhwbcOnKfEstimator) { check_humanoid_balance("humanoid_mujoco_ihwbc_kf", 49); }

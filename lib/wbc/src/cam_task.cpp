@@ -4,7 +4,8 @@
 
 namespace rpc::wbc {
 
-CAMTask::CAMTask(const RobotSystem& robot, std::string name) : Task(std::move(name), 3, 0, robot.nv()) {}
+CAMTask::CAMTask(const RobotSystem& robot, std::string name)
+    : Task(std::move(name), 3, 0, robot.nv()) {}
 
 void CAMTask::compute(const RobotSystem& robot, const VecRef& /*q*/, const VecRef& v) {
   J_ = robot.centroidal_matrix().bottomRows<3>();

@@ -6,7 +6,11 @@ namespace rpc::wbc {
 
 Contact::Contact(const rpc::model::RobotSystem& robot, std::string name, const std::string& frame,
                  int dim, int num_rows, double mu, double max_fz)
-    : mu_(mu), name_(std::move(name)), frame_(robot.tracked_index(frame)), dim_(dim), max_fz_(max_fz) {
+    : mu_(mu),
+      name_(std::move(name)),
+      frame_(robot.tracked_index(frame)),
+      dim_(dim),
+      max_fz_(max_fz) {
   if (!(mu > 0.0) || !(max_fz >= 0.0)) {
     throw std::invalid_argument("rpc::wbc::Contact '" + name_ + "': need mu > 0 and max_fz >= 0");
   }

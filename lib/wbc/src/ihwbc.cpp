@@ -35,9 +35,8 @@ Ihwbc::Ihwbc(const RobotSystem& robot, const TCIContainer& tci, const IhwbcConfi
       m_eq_(nfb_ + ni_ + nf_),
       m_in_(cs_.num_cone_rows() + (config.torque_limits ? 2 * act_.num_actuated() : 0)),
       qp_(n_, m_eq_, m_in_),
-      integ_(act_.num_actuated(), config.integrator,
-             actuated_limits(act_, robot.model(), 0), actuated_limits(act_, robot.model(), 1),
-             actuated_limits(act_, robot.model(), 2)) {
+      integ_(act_.num_actuated(), config.integrator, actuated_limits(act_, robot.model(), 0),
+             actuated_limits(act_, robot.model(), 1), actuated_limits(act_, robot.model(), 2)) {
   G_ = Eigen::MatrixXd::Zero(n_, n_);
   CE_ = Eigen::MatrixXd::Zero(m_eq_, n_);
   CI_ = Eigen::MatrixXd::Zero(m_in_, n_);
@@ -122,7 +121,8 @@ void Ihwbc::build_inequalities(const RobotSystem& robot) {
   ci0_.segment(nr + na_, na_) = tau_lim_ + Tb_;
 }
 
-bool Ihwbc::solve(const RobotSystem& robot, const TCIContainer& tci, const VecRef& q, const VecRef& v) {
+bool Ihwbc::solve(const RobotSystem& robot, const TCIContainer& tci, const VecRef& q,
+                  const VecRef& v) {
   cs_.assemble(tci);
   build_cost(tci);
   build_equalities(robot);

@@ -3,6 +3,8 @@
 namespace rpc::wbc {
 
 InternalConstraint::InternalConstraint(std::string name, int dim, int nv)
-    : J_(Eigen::MatrixXd::Zero(dim, nv)), Jdot_v_(Eigen::VectorXd::Zero(dim)), name_(std::move(name)) {}
+    : J_(Eigen::MatrixXd::Zero(dim, nv)),
+      Jdot_v_(Eigen::VectorXd::Zero(dim)),
+      name_(std::move(name)) {}
 
 }  // namespace rpc::wbc

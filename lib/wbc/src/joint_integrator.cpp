@@ -6,17 +6,20 @@
 
 namespace rpc::wbc {
 
-JointIntegrator::JointIntegrator(int n, const JointIntegratorConfig& config, const Eigen::VectorXd& lower,
-                                 const Eigen::VectorXd& upper, const Eigen::VectorXd& vel_limit)
+JointIntegrator::JointIntegrator(int n, const JointIntegratorConfig& config,
+                                 const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                                 const Eigen::VectorXd& vel_limit)
     : config_(config) {
   const double inf = std::numeric_limits<double>::infinity();
   if (n < 0 || !(config.dt > 0.0) || config.vel_cutoff_hz < 0.0 || config.pos_cutoff_hz < 0.0 ||
       !(config.max_pos_err > 0.0)) {
-    throw std::invalid_argument("rpc::wbc::JointIntegrator: need n >= 0, dt > 0, cutoffs >= 0, max_pos_err > 0");
+    throw std::invalid_argument(
+        "rpc::wbc::JointIntegrator: need n >= 0, dt > 0, cutoffs >= 0, max_pos_err > 0");
   }
   if ((lower.size() != 0 && lower.size() != n) || (upper.size() != 0 && upper.size() != n) ||
       (vel_limit.size() != 0 && vel_limit.size() != n)) {
-    throw std::invalid_argument("rpc::wbc::JointIntegrator: limit vectors must be empty or of size n");
+    throw std::invalid_argument(
+        "rpc::wbc::JointIntegrator: limit vectors must be empty or of size n");
   }
   constexpr double kTwoPi = 6.283185307179586;
   alpha_v_ = 1.0 - std::exp(-kTwoPi * config.vel_cutoff_hz * config.dt);

@@ -2,8 +2,8 @@
 
 namespace rpc::wbc {
 
-RollingJointConstraint::RollingJointConstraint(const rpc::model::RobotSystem& robot, std::string name,
-                                               const std::string& proximal_joint,
+RollingJointConstraint::RollingJointConstraint(const rpc::model::RobotSystem& robot,
+                                               std::string name, const std::string& proximal_joint,
                                                const std::string& distal_joint)
     : InternalConstraint(std::move(name), 1, robot.nv()),
       prox_v_(robot.model().joints()[robot.model().joint_index(proximal_joint)].idx_v),

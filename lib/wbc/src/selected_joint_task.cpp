@@ -11,7 +11,8 @@ std::vector<int> joint_indices(const RobotSystem& robot, const std::vector<std::
   return out;
 }
 int checked_size(const std::vector<int>& joints, const std::string& name) {
-  if (joints.empty()) throw std::runtime_error("rpc::wbc::SelectedJointTask '" + name + "': no joints");
+  if (joints.empty())
+    throw std::runtime_error("rpc::wbc::SelectedJointTask '" + name + "': no joints");
   return static_cast<int>(joints.size());
 }
 }  // namespace

@@ -7,7 +7,9 @@ namespace rpc::wbc {
 SurfaceContact::SurfaceContact(const rpc::model::RobotSystem& robot, std::string name,
                                const std::string& frame, double mu, double half_length,
                                double half_width, double max_fz)
-    : Contact(robot, std::move(name), frame, 6, kRows, mu, max_fz), X_(half_length), Y_(half_width) {
+    : Contact(robot, std::move(name), frame, 6, kRows, mu, max_fz),
+      X_(half_length),
+      Y_(half_width) {
   if (!(half_length > 0.0) || !(half_width > 0.0)) {
     throw std::invalid_argument("rpc::wbc::SurfaceContact '" + this->name() +
                                 "': half_length and half_width must be > 0");

@@ -5,7 +5,8 @@
 
 namespace rpc::wbc {
 
-Task::Task(std::string name, int dim, int pos_dim, int nv) : name_(std::move(name)), dim_(dim), pos_dim_(pos_dim) {
+Task::Task(std::string name, int dim, int pos_dim, int nv)
+    : name_(std::move(name)), dim_(dim), pos_dim_(pos_dim) {
   if (dim < 1 || pos_dim < 0 || nv < 1) {
     throw std::invalid_argument("rpc::wbc::Task '" + name_ + "': bad sizes");
   }

@@ -24,7 +24,9 @@ T& add_unique(std::vector<std::unique_ptr<T>>& list, std::unique_ptr<T> p, const
 }
 }  // namespace
 
-Task& TCIContainer::add_task(std::unique_ptr<Task> task) { return add_unique(tasks_, std::move(task), "task"); }
+Task& TCIContainer::add_task(std::unique_ptr<Task> task) {
+  return add_unique(tasks_, std::move(task), "task");
+}
 
 Contact& TCIContainer::add_contact(std::unique_ptr<Contact> contact) {
   return add_unique(contacts_, std::move(contact), "contact");
@@ -35,7 +37,9 @@ InternalConstraint& TCIContainer::add_internal_constraint(std::unique_ptr<Intern
 }
 
 Task* TCIContainer::find_task(const std::string& name) const { return find_by_name(tasks_, name); }
-Contact* TCIContainer::find_contact(const std::string& name) const { return find_by_name(contacts_, name); }
+Contact* TCIContainer::find_contact(const std::string& name) const {
+  return find_by_name(contacts_, name);
+}
 
 Task& TCIContainer::task(const std::string& name) const {
   Task* t = find_task(name);

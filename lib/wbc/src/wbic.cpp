@@ -49,7 +49,8 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   ce0_ = Eigen::VectorXd::Zero(nfb_ + nf_);
   ci0_ = Eigen::VectorXd::Zero(cs_.num_cone_rows());
   warm_ = Eigen::VectorXi::Zero(cs_.num_cone_rows());
-  for (Eigen::VectorXd* x : {&dq_, &qdot_cmd_, &qddot_cmd_, &qddot_, &tau_full_}) *x = Eigen::VectorXd::Zero(nv_);
+  for (Eigen::VectorXd* x : {&dq_, &qdot_cmd_, &qddot_cmd_, &qddot_, &tau_full_})
+    *x = Eigen::VectorXd::Zero(nv_);
   F_ = Eigen::VectorXd::Zero(nf_);
   delta_f_ = Eigen::VectorXd::Zero(nfb_);
   lambda_ = Eigen::VectorXd::Zero(ni_);
@@ -85,7 +86,7 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   qddot_cmd_.noalias() -= Jc_bar_ * Jc_dot_v_;  // qddot_cmd_ is zero here
 }
 
-void Wbic::task_step(const Task& t, TaskWorkspace& w) {
+void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   const Eigen::MatrixXd& J = t.jacobian();
   // Kinematic level: position and velocity commands.
   w.Jpre.noalias() = J * N_kin_;
@@ -98,7 +99,7 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w) {
   w.r = t.desired_vel();
   w.r.noalias() -= J * qdot_cmd_;
   qdot_cmd_.noalias() += w.Jpre_pinv * w.r;
-  N_kin_.noalias() -= w.Jpre_pinv * w.Jpre;
+  if (update_null_space) N_kin_.noalias() -= w.Jpre_pinv * w.Jpre;
   // Acceleration level: dynamically consistent pseudo-inverse.
   w.Jpre.noalias() = J * N_dyn_;
   w.MinvJT.noalias() = Minv_ * w.Jpre.transpose();
@@ -108,13 +109,17 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w) {
   w.r = t.xddot_cmd() - t.jdot_v();
   w.r.noalias() -= J * qddot_cmd_;
   qddot_cmd_.noalias() += w.Jbar * w.r;
-  N_dyn_.noalias() -= w.Jbar * w.Jpre;
+  if (update_null_space) N_dyn_.noalias() -= w.Jbar * w.Jpre;
 }
 
 void Wbic::prioritize(const TCIContainer& tci) {
   const auto& tasks = tci.tasks();
-  for (size_t i = 0; i < tasks.size(); ++i) {
-    if (tasks[i]->enabled()) task_step(*tasks[i], ws_[i]);
+  int last = -1;  // the last enabled task needs no null-space update
+  for (int i = 0; i < static_cast<int>(tasks.size()); ++i) {
+    if (tasks[i]->enabled()) last = i;
+  }
+  for (int i = 0; i <= last; ++i) {
+    if (tasks[i]->enabled()) task_step(*tasks[i], ws_[i], i < last);
   }
 }
 
@@ -153,7 +158,8 @@ bool Wbic::solve_qp(const RobotSystem& robot) {
   return true;
 }
 
-bool Wbic::solve(const RobotSystem& robot, const TCIContainer& tci, const VecRef& q, const VecRef& v) {
+bool Wbic::solve(const RobotSystem& robot, const TCIContainer& tci, const VecRef& q,
+                 const VecRef& v) {
   (void)v;
   cs_.assemble(tci);
   constraint_projection(robot);

@@ -90,6 +90,8 @@ class ControlArchitecture {
   /// Pose of the torso frame (identity for robots without one).
   Eigen::Quaterniond torso_orientation() const;
   Eigen::Vector3d torso_position() const;
+  /// World-frame twist of the torso frame (zero for robots without one).
+  void torso_twist(Eigen::Vector3d& v_WT, Eigen::Vector3d& w_WT) const;
   /// Heading-only torso orientation (yaw of the torso, level).
   Eigen::Quaterniond level_heading() const;
 

@@ -29,19 +29,29 @@ class HandTrajectoryManager {
     t1_ = t0 + duration;
   }
   /// Sets the tasks' desired values; X_WT: current torso pose (ignored for a
-  /// world reference).
+  /// world reference), torso at rest.
   void update(double t, const Eigen::Matrix3d& R_WT, const Eigen::Vector3d& p_WT) {
+    update(t, R_WT, p_WT, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  }
+  /// Same with the torso's world-frame twist (v_WT, w_WT): a torso-frame target
+  /// p_T moves in the world as p = p_WT + r, r = R_WT p_T, with
+  ///   v = v_WT + w x r + R_WT v_T,  a = R_WT a_T + 2 w x (R_WT v_T) + w x (w x r)
+  /// (torso acceleration neglected), so the hand keeps up with a walking torso.
+  void update(double t, const Eigen::Matrix3d& R_WT, const Eigen::Vector3d& p_WT, const Eigen::Vector3d& v_WT,
+              const Eigen::Vector3d& w_WT) {
     Eigen::Vector3d p, v, a, w, dw;
     Eigen::Quaterniond q;
     pos_curve_.evaluate(t, p, v, a);
     ori_curve_.evaluate(t, q, w, dw);
     if (torso_ref_) {
-      p = R_WT * p + p_WT;
-      v = R_WT * v;
-      a = R_WT * a;
+      const Eigen::Vector3d r = R_WT * p, vr = R_WT * v;
+      p = r + p_WT;
+      v = v_WT + w_WT.cross(r) + vr;
+      a = R_WT * a + 2.0 * w_WT.cross(vr) + w_WT.cross(w_WT.cross(r));
       q = Eigen::Quaterniond(R_WT) * q;
-      w = R_WT * w;
-      dw = R_WT * dw;
+      const Eigen::Vector3d wr = R_WT * w;
+      w = w_WT + wr;
+      dw = R_WT * dw + w_WT.cross(wr);
     }
     pos_.set_desired_pos(p);
     pos_.set_desired_vel(v);

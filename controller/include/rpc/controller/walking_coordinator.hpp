@@ -103,6 +103,7 @@ class WalkingCoordinator {
   std::array<bool, 2> contact_meas_{};
   bool has_contact_meas_ = false;
   const char* last_reason_ = "";
+  const std::string first_left_ = "LeftContactTransitionStart", first_right_ = "RightContactTransitionStart";
 };
 
 }  // namespace rpc::controller

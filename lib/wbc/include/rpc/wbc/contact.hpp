@@ -18,9 +18,8 @@
 // cost. Real-time safety: update() and setters never allocate.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "rpc/model/robot_system.hpp"
 

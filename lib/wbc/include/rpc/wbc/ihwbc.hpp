@@ -49,7 +49,8 @@ class Ihwbc {
   /// Sizes everything from robot.model() and tci (which must be complete).
   /// Throws std::invalid_argument when passive joints and internal constraints do
   /// not match (see InternalForceProjection).
-  Ihwbc(const RobotSystem& robot, const TCIContainer& tci, const IhwbcConfig& config = IhwbcConfig());
+  Ihwbc(const RobotSystem& robot, const TCIContainer& tci,
+        const IhwbcConfig& config = IhwbcConfig());
 
   /// One tick. Preconditions: robot.update(q, v) and tci.update_all(robot, q, v)
   /// on this q (nq), v (nv). Returns true on an optimal QP.

@@ -7,9 +7,8 @@
 // Real-time safety: update() never allocates.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "rpc/model/robot_system.hpp"
 

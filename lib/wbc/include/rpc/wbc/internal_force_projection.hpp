@@ -31,8 +31,8 @@ class InternalForceProjection {
 
   /// J_int: ni x nv, tau_full: nv. Writes lambda (ni) and tau_a (na).
   /// Returns false when P is singular (then lambda = 0).
-  bool compute(const Eigen::MatrixXd& J_int, const Eigen::VectorXd& tau_full, Eigen::VectorXd& lambda,
-               Eigen::VectorXd& tau_a);
+  bool compute(const Eigen::MatrixXd& J_int, const Eigen::VectorXd& tau_full,
+               Eigen::VectorXd& lambda, Eigen::VectorXd& tau_a);
 
   /// T (na x nv) with tau_a = T tau_full. Returns false when P is singular.
   bool torque_map(const Eigen::MatrixXd& J_int, Eigen::MatrixXd& T);
@@ -42,7 +42,7 @@ class InternalForceProjection {
 
   const Actuation& act_;
   int ni_;
-  Eigen::MatrixXd P_;          // ni x np
+  Eigen::MatrixXd P_;  // ni x np
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   Eigen::VectorXd rhs_, tmp_;  // np, nv
   Eigen::MatrixXd W_;          // np x nv: P^{-T} S_p

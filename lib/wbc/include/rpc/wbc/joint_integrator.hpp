@@ -20,10 +20,10 @@
 namespace rpc::wbc {
 
 struct JointIntegratorConfig {
-  double dt = 0.001;            ///< control period [s]
-  double vel_cutoff_hz = 2.0;   ///< f_v: velocity leak towards the measurement [Hz]
-  double pos_cutoff_hz = 1.0;   ///< f_p: position leak towards the measurement [Hz]
-  double max_pos_err = 0.2;     ///< |q_cmd - q_meas| bound [rad or m]
+  double dt = 0.001;           ///< control period [s]
+  double vel_cutoff_hz = 2.0;  ///< f_v: velocity leak towards the measurement [Hz]
+  double pos_cutoff_hz = 1.0;  ///< f_p: position leak towards the measurement [Hz]
+  double max_pos_err = 0.2;    ///< |q_cmd - q_meas| bound [rad or m]
 };
 
 class JointIntegrator {

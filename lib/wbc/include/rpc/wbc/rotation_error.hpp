@@ -9,10 +9,9 @@
 // rotation): e = 2 atan2(|v|, w) v / |v|. For small errors e ~ 2 v.
 #pragma once
 
-#include <cmath>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace rpc::wbc {
 

@@ -24,9 +24,8 @@
 // changed at any time from the control thread (TaskGainHandler).
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "rpc/model/robot_system.hpp"
 

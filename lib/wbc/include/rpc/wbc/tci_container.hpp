@@ -39,7 +39,8 @@ class TCIContainer {
   }
   template <class T, class... Args>
   T& emplace_internal_constraint(Args&&... args) {
-    return static_cast<T&>(add_internal_constraint(std::make_unique<T>(std::forward<Args>(args)...)));
+    return static_cast<T&>(
+        add_internal_constraint(std::make_unique<T>(std::forward<Args>(args)...)));
   }
 
   /// Lookup by name: find_* returns nullptr when missing, task()/contact() throw
@@ -58,9 +59,9 @@ class TCIContainer {
   const std::vector<std::unique_ptr<InternalConstraint>>& internal_constraints() const {
     return internal_;
   }
-  int total_contact_dim() const;       ///< sum of contact dims (size of F_r)
-  int total_cone_rows() const;         ///< sum of contact cone rows
-  int total_internal_dim() const;      ///< sum of internal-constraint dims
+  int total_contact_dim() const;   ///< sum of contact dims (size of F_r)
+  int total_cone_rows() const;     ///< sum of contact cone rows
+  int total_internal_dim() const;  ///< sum of internal-constraint dims
 
  private:
   std::vector<std::unique_ptr<Task>> tasks_;

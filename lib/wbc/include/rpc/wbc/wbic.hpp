@@ -24,7 +24,8 @@
 // Command (actuated joints, model order): q_des = q + dq, qd_des = qdot_cmd,
 // tau_ff = tau_a.
 // Sizes fixed at construction; solve() never allocates. On failure (QP not
-// optimal) returns false and keeps the previous outputs.
+// optimal) returns false and keeps the previous command, forces and torques
+// (delta_q, qdot_cmd and qddot_cmd then belong to the failed tick).
 #pragma once
 
 #include <vector>
@@ -77,7 +78,7 @@ class Wbic {
 
   void constraint_projection(const RobotSystem& robot);
   void prioritize(const TCIContainer& tci);
-  void task_step(const Task& t, TaskWorkspace& w);
+  void task_step(const Task& t, TaskWorkspace& w, bool update_null_space);
   bool solve_qp(const RobotSystem& robot);
   void finish(const RobotSystem& robot, const VecRef& q);
 
