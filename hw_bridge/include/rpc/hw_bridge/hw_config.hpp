@@ -1,0 +1,95 @@
+// hw_bridge configuration (config/hw/<robot>.yaml), validated at start-up.
+//
+// One file holds the process settings below AND the CAN layer's schema (safety, buses,
+// motor_defaults, motors: see lib/can/include/rpc/can/bridge_config_loader.hpp), so the joint <->
+// motor map has exactly one source. Unknown top-level keys are rejected (typos fail before any
+// motor moves); every error reads "<file>: <key.path>: <what>".
+//
+//   robot: arm
+//   urdf: config/robots/arm/arm.urdf     # joint names, order, limits (rpc::model), as sim_bridge
+//   floating_base: false
+//   mode: lockstep                       # lockstep | realtime (see hw_bridge_main.cpp)
+//   lockstep_timeout: 2.0                # [s wall] wait for JOINT_COMMAND(k), then tick anyway
+//   reply_wait: 0.0005                   # [s wall] realtime: per tick, wait for this tick's
+//   replies lockstep_reply_wait: 0.005           # [s wall] lockstep: the same (a silent motor
+//   costs this) startup_timeout: 5.0                 # [s wall] every motor must answer
+//   enter-motor-mode num_feet: 0                          # SENSORS foot_wrench rows (zeros: no
+//   force source yet) coupled_joints: []                   # [[passive, driver], ...] passive q/qd
+//   := driver's imu: {source: lcm, channel: IMU, timeout: 0.1, stale_action: flag}
+//        # source: lcm (imu_t on `channel`) | none (identity, zero rates, +g on z: a fixed base)
+//        # stale_action: fault (latched, every motor damping) | flag (PROCESS_STATUS degraded)
+//   foot_force: {source: none, channel: FOOT_WRENCH, timeout: 0.1}
+//        # source: none (SENSORS foot_wrench = zeros) | lcm: a foot force/torque sensor driver
+//        # publishes a sensors_t on `channel` of which only num_feet and foot_wrench (sole frame,
+//        # fx fy fz tx ty tz) are used (the emulator does); older than timeout -> zeros + flagged
+//   transport: udp                       # udp | socketcan
+//   socketcan: {can0: can0}              # bus name -> interface (default: the bus name)
+//   udp: {host: 127.0.0.1, port_base: 47100}
+//        # bus i: the bridge binds port_base + 2 i, the motors (emulator) port_base + 2 i + 1
+//   safety: ... buses: ... motor_defaults: ... motors: ...   (rpc::can::BridgeConfig)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rpc/can/bridge_config.hpp"
+
+namespace rpc::hw_bridge {
+
+enum class ImuSource { kLcm, kNone };
+enum class StaleAction { kFault, kFlag };
+
+struct ImuConfig {
+  ImuSource source = ImuSource::kLcm;
+  std::string channel = "IMU";
+  double timeout_s = 0.1;  ///< wall (monotonic) age beyond which the IMU is stale
+  StaleAction stale_action = StaleAction::kFlag;
+};
+
+struct FootForceConfig {
+  bool lcm = false;  ///< false: no force source, SENSORS foot_wrench stays zero
+  std::string channel = "FOOT_WRENCH";
+  double timeout_s = 0.1;
+};
+
+enum class TransportKind { kUdp, kSocketCan };
+
+struct TransportConfig {
+  TransportKind kind = TransportKind::kUdp;
+  std::vector<std::string> interfaces;  ///< per bus (socketcan)
+  std::string udp_host = "127.0.0.1";
+  int udp_port_base = 47100;
+  /// UDP port the bridge end of bus i binds (the motors' end is this + 1).
+  std::uint16_t bridgePort(std::size_t bus) const {
+    return static_cast<std::uint16_t>(udp_port_base + 2 * static_cast<int>(bus));
+  }
+  std::uint16_t motorPort(std::size_t bus) const {
+    return static_cast<std::uint16_t>(bridgePort(bus) + 1);
+  }
+};
+
+struct HwBridgeConfig {
+  std::string file;
+  std::string robot;
+  std::string urdf;
+  bool floating_base = true;
+  bool lockstep = true;
+  double lockstep_timeout_s = 2.0;
+  double reply_wait_s = 0.0005;
+  double lockstep_reply_wait_s = 0.005;
+  double startup_timeout_s = 5.0;
+  int num_feet = 0;
+  std::vector<std::string> foot_frames;
+  std::vector<std::pair<std::string, std::string>> coupled;  ///< (passive, driver)
+  ImuConfig imu;
+  FootForceConfig foot_force;
+  TransportConfig transport;
+  rpc::can::BridgeConfig can;  ///< buses, motors, safety (servo_dt lives in can.safety)
+};
+
+/// Loads and validates the file. Throws rpc::runtime::ConfigError naming file and key.
+HwBridgeConfig load_hw_config(const std::string& path);
+
+}  // namespace rpc::hw_bridge

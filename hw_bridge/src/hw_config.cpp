@@ -1,0 +1,149 @@
+#include "rpc/hw_bridge/hw_config.hpp"
+
+#include "rpc/can/bridge_config_loader.hpp"
+#include "rpc/runtime/config.hpp"
+
+namespace rpc::hw_bridge {
+namespace {
+
+using rpc::runtime::Config;
+using rpc::runtime::ConfigError;
+
+ImuConfig parse_imu(const Config& c) {
+  ImuConfig imu;
+  c.check_keys({"source", "channel", "timeout", "stale_action"});
+  const std::string source = c.get_or<std::string>("source", "lcm");
+  if (source == "none") {
+    imu.source = ImuSource::kNone;
+  } else if (source != "lcm") {
+    throw ConfigError(c.where("source", "expected lcm or none, got '" + source + "'"));
+  }
+  imu.channel = c.get_or<std::string>("channel", imu.channel);
+  imu.timeout_s = c.get_or<double>("timeout", imu.timeout_s);
+  if (!(imu.timeout_s > 0.0)) throw ConfigError(c.where("timeout", "must be > 0"));
+  const std::string action = c.get_or<std::string>("stale_action", "flag");
+  if (action == "fault") {
+    imu.stale_action = StaleAction::kFault;
+  } else if (action != "flag") {
+    throw ConfigError(c.where("stale_action", "expected fault or flag, got '" + action + "'"));
+  }
+  return imu;
+}
+
+FootForceConfig parse_foot_force(const Config& c) {
+  FootForceConfig f;
+  c.check_keys({"source", "channel", "timeout"});
+  const std::string source = c.get_or<std::string>("source", "none");
+  if (source != "none" && source != "lcm") {
+    throw ConfigError(c.where("source", "expected lcm or none, got '" + source + "'"));
+  }
+  f.lcm = source == "lcm";
+  f.channel = c.get_or<std::string>("channel", f.channel);
+  f.timeout_s = c.get_or<double>("timeout", f.timeout_s);
+  if (!(f.timeout_s > 0.0)) throw ConfigError(c.where("timeout", "must be > 0"));
+  return f;
+}
+
+TransportConfig parse_transport(const Config& c, const rpc::can::BridgeConfig& can) {
+  TransportConfig t;
+  const std::string kind = c.get<std::string>("transport");
+  if (kind == "socketcan") {
+    t.kind = TransportKind::kSocketCan;
+  } else if (kind != "udp") {
+    throw ConfigError(c.where("transport", "expected udp or socketcan, got '" + kind + "'"));
+  }
+  for (const auto& bus : can.buses) {
+    const std::string key = "socketcan." + bus.name;
+    t.interfaces.push_back(c.has(key) ? c.get<std::string>(key) : bus.name);
+  }
+  if (c.has("udp")) {
+    const Config u = c.child("udp");
+    u.check_keys({"host", "port_base"});
+    t.udp_host = u.get_or<std::string>("host", t.udp_host);
+    t.udp_port_base = u.get_or<int>("port_base", t.udp_port_base);
+    if (t.udp_port_base < 1024 || t.udp_port_base > 65000) {
+      throw ConfigError(u.where("port_base", "must be in 1024..65000"));
+    }
+  }
+  return t;
+}
+
+std::vector<std::pair<std::string, std::string>> parse_coupled(const Config& c) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!c.has("coupled_joints")) return out;
+  const YAML::Node n = c.node()["coupled_joints"];
+  if (!n.IsSequence())
+    throw ConfigError(c.where("coupled_joints", "expected a list of [passive, driver]"));
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsSequence() || n[i].size() != 2) {
+      throw ConfigError(
+          c.where("coupled_joints[" + std::to_string(i) + "]", "expected [passive, driver]"));
+    }
+    out.emplace_back(n[i][0].as<std::string>(), n[i][1].as<std::string>());
+  }
+  return out;
+}
+
+}  // namespace
+
+HwBridgeConfig load_hw_config(const std::string& path) {
+  const Config c = Config::load(path);
+  c.check_keys({"robot",
+                "urdf",
+                "floating_base",
+                "mode",
+                "lockstep_timeout",
+                "reply_wait",
+                "lockstep_reply_wait",
+                "startup_timeout",
+                "num_feet",
+                "foot_frames",
+                "coupled_joints",
+                "imu",
+                "foot_force",
+                "transport",
+                "socketcan",
+                "udp",
+                "safety",
+                "buses",
+                "motor_defaults",
+                "motors"});
+  HwBridgeConfig h;
+  h.file = path;
+  try {
+    h.can = rpc::can::parseBridgeConfig(c.node(), path);
+  } catch (const rpc::can::ConfigError& e) {
+    throw ConfigError(e.what());
+  }
+  h.robot = c.get<std::string>("robot");
+  h.urdf = c.get<std::string>("urdf");
+  h.floating_base = c.get<bool>("floating_base");
+  const std::string mode = c.get_or<std::string>("mode", "lockstep");
+  if (mode != "lockstep" && mode != "realtime") {
+    throw ConfigError(c.where("mode", "expected lockstep or realtime, got '" + mode + "'"));
+  }
+  h.lockstep = mode == "lockstep";
+  h.lockstep_timeout_s = c.get_or<double>("lockstep_timeout", h.lockstep_timeout_s);
+  h.reply_wait_s = c.get_or<double>("reply_wait", h.reply_wait_s);
+  h.startup_timeout_s = c.get_or<double>("startup_timeout", h.startup_timeout_s);
+  h.lockstep_reply_wait_s = c.get_or<double>("lockstep_reply_wait", h.lockstep_reply_wait_s);
+  if (!(h.lockstep_reply_wait_s > 0.0))
+    throw ConfigError(c.where("lockstep_reply_wait", "must be > 0"));
+  if (h.reply_wait_s < 0.0 || h.reply_wait_s > h.can.safety.servo_dt) {
+    throw ConfigError(c.where("reply_wait", "must be in [0, safety.servo_dt]"));
+  }
+  h.num_feet = c.get_or<int>("num_feet", 0);
+  if (h.num_feet < 0 || h.num_feet > 8) throw ConfigError(c.where("num_feet", "must be in 0..8"));
+  if (c.has("foot_frames")) h.foot_frames = c.get_vector<std::string>("foot_frames");
+  if (!h.foot_frames.empty() && static_cast<int>(h.foot_frames.size()) != h.num_feet) {
+    throw ConfigError(
+        c.where("foot_frames", "expected num_feet = " + std::to_string(h.num_feet) + " entries"));
+  }
+  h.coupled = parse_coupled(c);
+  if (c.has("imu")) h.imu = parse_imu(c.child("imu"));
+  if (c.has("foot_force")) h.foot_force = parse_foot_force(c.child("foot_force"));
+  h.transport = parse_transport(c, h.can);
+  return h;
+}
+
+}  // namespace rpc::hw_bridge
