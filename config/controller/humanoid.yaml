@@ -25,8 +25,12 @@ contacts:
 tasks:
   - {name: com, type: com, kp: [100, 100, 100], kd: [20, 20, 20], weight: [100, 100, 100]}
   - {name: torso_ori, type: link_ori, frame: torso, kp: 100, kd: 20, weight: 50}
-  - {name: r_hand_pos, type: link_pos, frame: r_hand_contact, kp: 100, kd: 20, weight: 5}
-  - {name: r_hand_ori, type: link_ori, frame: r_hand_contact, kp: 50, kd: 10, weight: 1}
+  - {name: r_hand_pos, type: link_pos, frame: r_hand_contact, kp: 400, kd: 40, weight: 50}
+  - {name: r_hand_ori, type: link_ori, frame: r_hand_contact, kp: 50, kd: 10, weight: 10}
+  - {name: l_foot_pos, type: link_pos, frame: l_foot_contact, kp: 300, kd: 30, weight: 100}
+  - {name: l_foot_ori, type: link_ori, frame: l_foot_contact, kp: 300, kd: 30, weight: 100}
+  - {name: r_foot_pos, type: link_pos, frame: r_foot_contact, kp: 300, kd: 30, weight: 100}
+  - {name: r_foot_ori, type: link_ori, frame: r_foot_contact, kp: 300, kd: 30, weight: 100}
   - {name: joint, type: joint, kp: 50, kd: 10, weight: 0.5}
 locomotion:
   initialize_duration: 0.3
@@ -43,3 +47,14 @@ ihwbc:
   w_contact: 1000
   integrator: {vel_cutoff_hz: 2, pos_cutoff_hz: 1, max_pos_err: 0.2}
 wbic: {w_floating: 1.0, w_rf: 1.0e-6}
+walking:                   # DCM walking (controller/include/rpc/controller/walking_config.hpp)
+  feet:
+    - {side: left, contact: l_foot, pos_task: l_foot_pos, ori_task: l_foot_ori}
+    - {side: right, contact: r_foot, pos_task: r_foot_pos, ori_task: r_foot_ori}
+  swing_height: 0.05
+  plan_margin: 0.05
+  plan_timeout: 1.0
+  touchdown_height: 0.005
+  touchdown_min_phase: 0.5
+  max_steps: 32
+  dcm_feedback: 0.0

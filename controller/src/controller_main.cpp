@@ -278,11 +278,16 @@ class ControllerProcess {
     const Eigen::Vector3d c = arch_.robot().com();
     Eigen::Vector3d cd = c;
     if (auto* fb = arch_.floating_base()) cd.head(fb->com_task().dim()) = fb->com_task().desired_pos();
+    // DCM: measured xi = c + cdot / omega; desired = the plan's DCM while walking.
+    const double hz = arch_.config().com_height;
+    const Eigen::Vector3d xi = hz > 0.0 ? Eigen::Vector3d(c + arch_.robot().com_velocity() / std::sqrt(9.81 / hz)) : c;
+    const rpc::controller::WalkingCoordinator* walk = arch_.walking();
+    const Eigen::Vector3d xi_des = walk != nullptr && walk->walking() ? walk->dcm_des(now_) : cd;
     for (int k = 0; k < 3; ++k) {
       st.com_act[k] = c[k];
       st.com_des[k] = cd[k];
-      st.dcm_act[k] = c[k];
-      st.dcm_des[k] = cd[k];
+      st.dcm_act[k] = xi[k];
+      st.dcm_des[k] = xi_des[k];
     }
     st.qp_status = static_cast<int8_t>(arch_.wbc().status());
     st.qp_solve_us = arch_.last_solve_us();

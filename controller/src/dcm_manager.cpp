@@ -12,11 +12,13 @@ void DcmManager::start(const LocomotionPlan& plan, const Eigen::Quaterniond& tor
   plan_ = &plan;
   com_cursor_ = 0;
   dcm_cursor_ = 0;
-  torso_ = rpc::interp::HermiteQuaternionCurve(plan.t_start, plan.t_start + 1e-3, torso_now, Eigen::Vector3d::Zero(),
-                                               torso_now, Eigen::Vector3d::Zero());
+  torso_ = rpc::interp::HermiteQuaternionCurve(plan.t_start, plan.t_start + 1e-3, torso_now,
+                                               Eigen::Vector3d::Zero(), torso_now,
+                                               Eigen::Vector3d::Zero());
 }
 
-std::size_t DcmManager::find(const std::vector<HermiteSegment>& segs, double tau, std::size_t& cursor) const {
+std::size_t DcmManager::find(const std::vector<HermiteSegment>& segs, double tau,
+                             std::size_t& cursor) const {
   const std::size_t n = segs.size();
   if (cursor >= n) cursor = 0;
   if (tau < segs[cursor].t0) {  // went back in time: binary search
@@ -28,8 +30,8 @@ std::size_t DcmManager::find(const std::vector<HermiteSegment>& segs, double tau
   return cursor;
 }
 
-void DcmManager::eval(const std::vector<HermiteSegment>& segs, double t, std::size_t& cursor, Eigen::Vector3d& p,
-                      Eigen::Vector3d& v) const {
+void DcmManager::eval(const std::vector<HermiteSegment>& segs, double t, std::size_t& cursor,
+                      Eigen::Vector3d& p, Eigen::Vector3d& v) const {
   const double tau = std::clamp(t - plan_->t_start, 0.0, plan_->duration);
   const HermiteSegment& s = segs[find(segs, tau, cursor)];
   const rpc::interp::HermiteCurveVec<3> c(s.t0, s.t1, s.p0, s.v0, s.p1, s.v1);
@@ -82,8 +84,8 @@ void DcmManager::update(double t, const Eigen::Vector3d& com, const Eigen::Vecto
 
 void DcmManager::plan_torso(double t0, double t1, const Eigen::Quaterniond& to) {
   const Eigen::Quaterniond from = torso_.orientation(t0);
-  torso_ = rpc::interp::HermiteQuaternionCurve(t0, std::max(t1, t0 + 1e-3), from, Eigen::Vector3d::Zero(), to,
-                                               Eigen::Vector3d::Zero());
+  torso_ = rpc::interp::HermiteQuaternionCurve(
+      t0, std::max(t1, t0 + 1e-3), from, Eigen::Vector3d::Zero(), to, Eigen::Vector3d::Zero());
 }
 
 }  // namespace rpc::controller

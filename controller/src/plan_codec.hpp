@@ -67,10 +67,12 @@ inline void from_message(const rpc::locomotion_plan_t& m, LocomotionPlan& p) {
   p.footsteps.clear();
   for (int i = 0; i < m.num_footsteps; ++i) {
     const auto& f = m.footsteps[static_cast<std::size_t>(i)];
-    p.footsteps.emplace_back(Eigen::Vector3d(f.sole.pos[0], f.sole.pos[1], f.sole.pos[2]),
-                             Eigen::Quaterniond(f.sole.quat[0], f.sole.quat[1], f.sole.quat[2], f.sole.quat[3]).normalized(),
-                             f.side == rpc::footstep_t::SIDE_LEFT ? rpc::planning::FootSide::Left
-                                                                  : rpc::planning::FootSide::Right);
+    p.footsteps.emplace_back(
+        Eigen::Vector3d(f.sole.pos[0], f.sole.pos[1], f.sole.pos[2]),
+        Eigen::Quaterniond(f.sole.quat[0], f.sole.quat[1], f.sole.quat[2], f.sole.quat[3])
+            .normalized(),
+        f.side == rpc::footstep_t::SIDE_LEFT ? rpc::planning::FootSide::Left
+                                             : rpc::planning::FootSide::Right);
   }
   p.phases.clear();
   for (int i = 0; i < m.num_phases; ++i) {
@@ -84,9 +86,10 @@ inline void from_message(const rpc::locomotion_plan_t& m, LocomotionPlan& p) {
   }
   from_segments(m.dcm, m.num_dcm_segments, p.dcm);
   from_segments(m.com, m.num_com_segments, p.com);
-  p.final_pelvis_pos = Eigen::Vector3d(m.final_pelvis.pos[0], m.final_pelvis.pos[1], m.final_pelvis.pos[2]);
-  p.final_pelvis_quat =
-      Eigen::Quaterniond(m.final_pelvis.quat[0], m.final_pelvis.quat[1], m.final_pelvis.quat[2], m.final_pelvis.quat[3]);
+  p.final_pelvis_pos =
+      Eigen::Vector3d(m.final_pelvis.pos[0], m.final_pelvis.pos[1], m.final_pelvis.pos[2]);
+  p.final_pelvis_quat = Eigen::Quaterniond(m.final_pelvis.quat[0], m.final_pelvis.quat[1],
+                                           m.final_pelvis.quat[2], m.final_pelvis.quat[3]);
 }
 
 }  // namespace rpc::controller

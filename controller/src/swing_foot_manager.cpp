@@ -4,14 +4,16 @@
 
 namespace rpc::controller {
 
-SwingFootManager::SwingFootManager(const rpc::model::RobotSystem& robot, int frame, rpc::wbc::Task& pos,
-                                   rpc::wbc::Task& ori, rpc::wbc::Contact& contact)
+SwingFootManager::SwingFootManager(const rpc::model::RobotSystem& robot, int frame,
+                                   rpc::wbc::Task& pos, rpc::wbc::Task& ori,
+                                   rpc::wbc::Contact& contact)
     : robot_(robot), frame_(frame), pos_(pos), ori_(ori), contact_(contact) {
   pos_.set_enabled(false);
   ori_.set_enabled(false);
 }
 
-void SwingFootManager::lift_off(double t0, double t1, const rpc::planning::Footstep& target, double h) {
+void SwingFootManager::lift_off(double t0, double t1, const rpc::planning::Footstep& target,
+                                double h) {
   t0_ = t0;
   t1_ = std::max(t1, t0 + 1e-3);
   h_ = h;
@@ -21,7 +23,8 @@ void SwingFootManager::lift_off(double t0, double t1, const rpc::planning::Foots
   line_ = rpc::interp::MinJerkCurveVec<3>(t0_, t1_, p0, target.position);
   Eigen::Quaterniond q1 = target.orientation;
   if (q0.dot(q1) < 0.0) q1.coeffs() = -q1.coeffs();
-  ori_curve_ = rpc::interp::HermiteQuaternionCurve(t0_, t1_, q0, Eigen::Vector3d::Zero(), q1, Eigen::Vector3d::Zero());
+  ori_curve_ = rpc::interp::HermiteQuaternionCurve(t0_, t1_, q0, Eigen::Vector3d::Zero(), q1,
+                                                   Eigen::Vector3d::Zero());
   contact_.set_active(false);
   pos_.set_enabled(true);
   ori_.set_enabled(true);
@@ -59,6 +62,8 @@ void SwingFootManager::touch_down() {
   swinging_ = false;
 }
 
-double SwingFootManager::height_above_target() const { return sole_position().z() - target_.position.z(); }
+double SwingFootManager::height_above_target() const {
+  return sole_position().z() - target_.position.z();
+}
 
 }  // namespace rpc::controller

@@ -11,7 +11,8 @@ using rpc::planning::ContactPhase;
 using rpc::planning::PhaseType;
 using rpc::runtime::ConfigError;
 
-WalkingCoordinator::WalkingCoordinator(ControlArchitecture& arch, const WalkingConfig& cfg) : arch_(arch), cfg_(cfg) {
+WalkingCoordinator::WalkingCoordinator(ControlArchitecture& arch, const WalkingConfig& cfg)
+    : arch_(arch), cfg_(cfg) {
   const std::string& file = arch.config().file;
   if (arch.floating_base() == nullptr) throw ConfigError(file + ": walking: needs a com task");
   dcm_ = std::make_unique<DcmManager>(*arch.floating_base(), cfg_.dcm_feedback);
@@ -19,8 +20,11 @@ WalkingCoordinator::WalkingCoordinator(ControlArchitecture& arch, const WalkingC
     rpc::wbc::Task* p = arch.tci().find_task(f.pos_task);
     rpc::wbc::Task* o = arch.tci().find_task(f.ori_task);
     rpc::wbc::Contact* c = arch.tci().find_contact(f.contact);
-    if (p == nullptr || o == nullptr) throw ConfigError(file + ": walking.feet: pos_task/ori_task not among the tasks");
-    if (c == nullptr) throw ConfigError(file + ": walking.feet: contact '" + f.contact + "' not among the contacts");
+    if (p == nullptr || o == nullptr)
+      throw ConfigError(file + ": walking.feet: pos_task/ori_task not among the tasks");
+    if (c == nullptr)
+      throw ConfigError(file + ": walking.feet: contact '" + f.contact +
+                        "' not among the contacts");
     const std::size_t k = f.left ? 0 : 1;
     feet_[k] = std::make_unique<SwingFootManager>(arch.robot(), c->tracked_frame(), *p, *o, *c);
     for (auto& m : arch.force_managers()) {
@@ -51,7 +55,8 @@ bool WalkingCoordinator::request(const char* command, double now, const char** r
   r.right_quat = foot(false).sole_orientation();
   r.com = arch_.robot().com();
   r.com_vel = arch_.robot().com_velocity();
-  const double z = arch_.config().com_height > 0.0 ? arch_.config().com_height : r.com.z() - r.left_pos.z();
+  const double z =
+      arch_.config().com_height > 0.0 ? arch_.config().com_height : r.com.z() - r.left_pos.z();
   r.dcm = r.com + r.com_vel / std::sqrt(9.81 / z);
   r.base_pos = arch_.q().head<3>();
   r.base_quat = Eigen::Quaterniond(arch_.q()[3], arch_.q()[4], arch_.q()[5], arch_.q()[6]);
@@ -76,17 +81,21 @@ void WalkingCoordinator::reject(const char* reason) {
 }
 
 bool WalkingCoordinator::check_plan(const LocomotionPlan& p, const char** reason) const {
-  if (!awaiting_ || p.request_id != pending_.request_id) return (*reason = "not the pending request", false);
-  if (std::abs(p.t_start - pending_.t_start) > 1e-4) return (*reason = "plan does not start at the requested time", false);
+  if (!awaiting_ || p.request_id != pending_.request_id)
+    return (*reason = "not the pending request", false);
+  if (std::abs(p.t_start - pending_.t_start) > 1e-4)
+    return (*reason = "plan does not start at the requested time", false);
   if (p.footsteps.empty() || static_cast<int>(p.footsteps.size()) > cfg_.max_steps) {
     return (*reason = "plan has no footsteps or more than walking.max_steps", false);
   }
-  if (p.dcm.empty() || p.com.empty() || p.dcm.size() > plan_.dcm.capacity() || p.com.size() > plan_.com.capacity()) {
+  if (p.dcm.empty() || p.com.empty() || p.dcm.size() > plan_.dcm.capacity() ||
+      p.com.size() > plan_.com.capacity()) {
     return (*reason = "plan has no or too many DCM/CoM segments", false);
   }
   for (const auto* segs : {&p.dcm, &p.com}) {
     for (const auto& s : *segs) {
-      if (!(s.t1 > s.t0) || !s.p0.allFinite() || !s.p1.allFinite() || !s.v0.allFinite() || !s.v1.allFinite()) {
+      if (!(s.t1 > s.t0) || !s.p0.allFinite() || !s.p1.allFinite() || !s.v0.allFinite() ||
+          !s.v1.allFinite()) {
         return (*reason = "plan has a degenerate or non-finite segment", false);
       }
     }
@@ -97,12 +106,14 @@ bool WalkingCoordinator::check_plan(const LocomotionPlan& p, const char** reason
     const bool left = ph.type == PhaseType::LeftSwing;
     const auto& f = p.footsteps;
     if (ph.step_index != swings || ph.step_index >= static_cast<int>(f.size()) ||
-        (f[static_cast<std::size_t>(ph.step_index)].side == rpc::planning::FootSide::Left) != left) {
+        (f[static_cast<std::size_t>(ph.step_index)].side == rpc::planning::FootSide::Left) !=
+            left) {
       return (*reason = "swing phases do not match the footsteps", false);
     }
     ++swings;
   }
-  if (swings != static_cast<int>(p.footsteps.size())) return (*reason = "every footstep needs one swing phase", false);
+  if (swings != static_cast<int>(p.footsteps.size()))
+    return (*reason = "every footstep needs one swing phase", false);
   return true;
 }
 
@@ -111,7 +122,8 @@ bool WalkingCoordinator::deliver(const LocomotionPlan& p, const char** reason) {
   plan_ = p;
   int k = 0;
   for (std::size_t i = 0; i < plan_.phases.size(); ++i) {
-    if (plan_.phases[i].is_swing()) swing_phase_[static_cast<std::size_t>(k++)] = static_cast<int>(i);
+    if (plan_.phases[i].is_swing())
+      swing_phase_[static_cast<std::size_t>(k++)] = static_cast<int>(i);
   }
   awaiting_ = false;
   has_plan_ = true;
@@ -137,7 +149,9 @@ void WalkingCoordinator::update_dcm(double t) {
   dcm_->update(t, arch_.robot().com(), arch_.robot().com_velocity());
 }
 
-int WalkingCoordinator::phase_of_swing(int i) const { return swing_phase_[static_cast<std::size_t>(i)]; }
+int WalkingCoordinator::phase_of_swing(int i) const {
+  return swing_phase_[static_cast<std::size_t>(i)];
+}
 
 double WalkingCoordinator::swing_start(int i) const {
   return plan_.t_start + plan_.phases[static_cast<std::size_t>(phase_of_swing(i))].t_start;

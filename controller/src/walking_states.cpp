@@ -7,10 +7,13 @@
 namespace rpc::controller {
 
 namespace {
-std::string side_name(bool left, const char* kind) { return std::string(left ? "Left" : "Right") + kind; }
+std::string side_name(bool left, const char* kind) {
+  return std::string(left ? "Left" : "Right") + kind;
+}
 }  // namespace
 
-ContactTransitionStartState::ContactTransitionStartState(ControlArchitecture&, WalkingCoordinator& walk, bool left)
+ContactTransitionStartState::ContactTransitionStartState(ControlArchitecture&,
+                                                         WalkingCoordinator& walk, bool left)
     : State(side_name(left, "ContactTransitionStart")),
       walk_(walk),
       left_(left),
@@ -24,7 +27,8 @@ void ContactTransitionStartState::first_visit(double now) {
 
 void ContactTransitionStartState::one_step(double now) { walk_.update_dcm(now); }
 
-SingleSupportSwingState::SingleSupportSwingState(ControlArchitecture&, WalkingCoordinator& walk, bool left)
+SingleSupportSwingState::SingleSupportSwingState(ControlArchitecture&, WalkingCoordinator& walk,
+                                                 bool left)
     : State(side_name(left, "SingleSupportSwing")),
       walk_(walk),
       left_(left),
@@ -56,7 +60,8 @@ void SingleSupportSwingState::last_visit(double now) {
   walk_.foot(left_).touch_down();
 }
 
-ContactTransitionEndState::ContactTransitionEndState(ControlArchitecture&, WalkingCoordinator& walk, bool left)
+ContactTransitionEndState::ContactTransitionEndState(ControlArchitecture&, WalkingCoordinator& walk,
+                                                     bool left)
     : State(side_name(left, "ContactTransitionEnd")), walk_(walk), left_(left) {}
 
 void ContactTransitionEndState::first_visit(double now) {

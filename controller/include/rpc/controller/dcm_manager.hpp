@@ -46,7 +46,8 @@ class DcmManager {
 
  private:
   /// Index of the piece of `segs` holding plan time tau (cursor updated).
-  std::size_t find(const std::vector<rpc::planning::HermiteSegment>& segs, double tau, std::size_t& cursor) const;
+  std::size_t find(const std::vector<rpc::planning::HermiteSegment>& segs, double tau,
+                   std::size_t& cursor) const;
   void eval(const std::vector<rpc::planning::HermiteSegment>& segs, double t, std::size_t& cursor,
             Eigen::Vector3d& p, Eigen::Vector3d& v) const;
 

@@ -11,12 +11,14 @@ namespace rpc::controller {
 struct PlanRequest {
   int request_id = 0;
   const char* command = "";
-  int num_steps = 0;               ///< 0: planner default
-  double t_request = 0.0;          ///< robot time of the request, s
-  double t_start = 0.0;            ///< robot time the plan must start at, s
+  int num_steps = 0;       ///< 0: planner default
+  double t_request = 0.0;  ///< robot time of the request, s
+  double t_start = 0.0;    ///< robot time the plan must start at, s
   Eigen::Vector3d left_pos = Eigen::Vector3d::Zero(), right_pos = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond left_quat = Eigen::Quaterniond::Identity(), right_quat = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_vel = Eigen::Vector3d::Zero(), dcm = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond left_quat = Eigen::Quaterniond::Identity(),
+                     right_quat = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_vel = Eigen::Vector3d::Zero(),
+                  dcm = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_pos = Eigen::Vector3d::Zero();
   Eigen::Quaterniond base_quat = Eigen::Quaterniond::Identity();
 };

@@ -26,8 +26,8 @@ namespace rpc::controller {
 class SwingFootManager {
  public:
   /// `frame`: tracked index of the sole (contact) frame in `robot`.
-  SwingFootManager(const rpc::model::RobotSystem& robot, int frame, rpc::wbc::Task& pos, rpc::wbc::Task& ori,
-                   rpc::wbc::Contact& contact);
+  SwingFootManager(const rpc::model::RobotSystem& robot, int frame, rpc::wbc::Task& pos,
+                   rpc::wbc::Task& ori, rpc::wbc::Contact& contact);
 
   /// Starts a swing over [t0, t1] to `target` with apex height h [m].
   void lift_off(double t0, double t1, const rpc::planning::Footstep& target, double h);
@@ -38,7 +38,9 @@ class SwingFootManager {
   double height_above_target() const;
   /// Current sole pose (world).
   Eigen::Vector3d sole_position() const { return robot_.frame_pose(frame_).p; }
-  Eigen::Quaterniond sole_orientation() const { return Eigen::Quaterniond(robot_.frame_pose(frame_).R); }
+  Eigen::Quaterniond sole_orientation() const {
+    return Eigen::Quaterniond(robot_.frame_pose(frame_).R);
+  }
   const rpc::planning::Footstep& target() const { return target_; }
   bool swinging() const { return swinging_; }
   double swing_start() const { return t0_; }

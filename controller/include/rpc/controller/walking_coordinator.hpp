@@ -69,7 +69,9 @@ class WalkingCoordinator {
   bool walking() const { return walking_; }
   int step() const { return step_; }
   int num_steps() const { return static_cast<int>(plan_.footsteps.size()); }
-  const rpc::planning::Footstep& footstep(int i) const { return plan_.footsteps[static_cast<std::size_t>(i)]; }
+  const rpc::planning::Footstep& footstep(int i) const {
+    return plan_.footsteps[static_cast<std::size_t>(i)];
+  }
   bool step_is_left(int i) const { return footstep(i).side == rpc::planning::FootSide::Left; }
   double swing_start(int i) const;
   double swing_end(int i) const;
@@ -80,6 +82,8 @@ class WalkingCoordinator {
   SwingFootManager& foot(bool left) { return *feet_[left ? 0 : 1]; }
   MaxNormalForceManager& force(bool left) { return *force_[left ? 0 : 1]; }
   DcmManager& dcm() { return *dcm_; }
+  /// The plan's DCM at robot time t (valid while walking()).
+  Eigen::Vector3d dcm_des(double t) const { return dcm_->dcm(t); }
   bool touchdown_detected(bool left, double now) const;
   /// Ends the walk: holds the final CoM / torso in the floating-base manager.
   void finish(double now);
@@ -103,7 +107,8 @@ class WalkingCoordinator {
   std::array<bool, 2> contact_meas_{};
   bool has_contact_meas_ = false;
   const char* last_reason_ = "";
-  const std::string first_left_ = "LeftContactTransitionStart", first_right_ = "RightContactTransitionStart";
+  const std::string first_left_ = "LeftContactTransitionStart",
+                    first_right_ = "RightContactTransitionStart";
 };
 
 }  // namespace rpc::controller

@@ -1,0 +1,185 @@
+// Walking end to end (lockstep, real processes through the supervisor:
+// sim_bridge, planner, controller --input ground_truth, rpc_scenario; the log
+// is read back with lcm::LogFile). Bounds are the issue's:
+//   MuJoCo forward: repeated walk-forward carries the pelvis >= 1.5 m; after
+//     every plan the pelvis is within 5 cm of the plan's final pelvis position;
+//     no fall (no non-foot contact, pelvis above 0.55 m); the right hand holds
+//     its torso-frame target within 1 cm while walking.
+//   MuJoCo strafe: >= 0.3 m to the left, then >= 0.3 m to the right.
+//   MuJoCo turn: 2 x turn-left turn the pelvis by 90 deg +- 10 deg.
+//   MuJoCo in place: 20 steps with the pelvis within 5 cm of its start.
+//   ODE: 10 forward steps without falling.
+//   MuJoCo + KF estimator (controller on STATE): the forward walk again, same
+//     bounds (skipped when the estimator binary is not built).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include "rpc/model/robot_system.hpp"
+#include "walk_log.hpp"
+
+using namespace rpc::test;
+
+namespace {
+
+constexpr double kFinalPelvisTol = 0.05;  // m
+constexpr double kMinPelvisZ = 0.55;      // m
+
+int swings(const rpc::locomotion_plan_t& p) {
+  int n = 0;
+  for (const auto& ph : p.phases)
+    n +=
+        ph.type == rpc::contact_phase_t::LEFT_SWING || ph.type == rpc::contact_phase_t::RIGHT_SWING;
+  return n;
+}
+
+void expect_walked_without_falling(const WalkLog& r, int expected_plans) {
+  ASSERT_TRUE(r.exited_ok()) << "scenario exit status " << r.exit_status;
+  ASSERT_FALSE(r.truth.empty());
+  int accepted = 0;
+  for (const auto& p : r.plans) accepted += p.accepted;
+  EXPECT_EQ(accepted, expected_plans) << "plans accepted (requests: " << r.requests.size() << ")";
+  const FallCheck f = fall_check(r);
+  EXPECT_EQ(f.max_other_contacts, 0) << "a non-foot body touched the ground";
+  EXPECT_GT(f.min_base_z, kMinPelvisZ);
+  int checked = 0;
+  const double e = worst_final_pelvis_error(r, checked);
+  EXPECT_EQ(checked, expected_plans);
+  EXPECT_LT(e, kFinalPelvisTol) << "pelvis vs plan final pelvis";
+  std::printf("[walk] plans %d, worst final pelvis error %.4f m, min pelvis z %.3f m\n", accepted,
+              e, f.min_base_z);
+}
+
+/// Worst position error of the right hand in the torso frame against the last
+/// TELEOP target, over [t0, t1].
+double hand_error_in_torso(const WalkLog& r, double t0, double t1) {
+  const auto& target = r.teleop.back().target;
+  const Eigen::Vector3d p_target(target.pos[0], target.pos[1], target.pos[2]);
+  rpc::model::RobotSystem robot(
+      rpc::model::Model::from_urdf(
+          std::string(RPC_SOURCE_DIR) + "/config/robots/humanoid/humanoid.urdf",
+          rpc::model::BaseType::kFloating),
+      {"torso", "r_hand_contact"});
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.nq()), v = Eigen::VectorXd::Zero(robot.nv());
+  const int torso = robot.tracked_index("torso"), hand = robot.tracked_index("r_hand_contact");
+  double worst = 0.0;
+  std::size_t k = 0;
+  for (const auto& g : r.truth) {
+    if (seconds(g.utime) < t0 || seconds(g.utime) > t1) continue;
+    while (k < r.sensors.size() && r.sensors[k].seq < g.seq) ++k;
+    if (k >= r.sensors.size() || r.sensors[k].seq != g.seq) continue;
+    const auto& s = r.sensors[k];
+    q.head<3>() << g.base_pos[0], g.base_pos[1], g.base_pos[2];
+    q.segment<4>(3) << g.base_quat[0], g.base_quat[1], g.base_quat[2], g.base_quat[3];
+    for (int j = 0; j < s.num_joints; ++j) q[7 + j] = s.q[static_cast<std::size_t>(j)];
+    robot.update(q, v);
+    const auto& X_WT = robot.frame_pose(torso);
+    const auto& X_WH = robot.frame_pose(hand);
+    const Eigen::Vector3d p_TH = X_WT.R.transpose() * (X_WH.p - X_WT.p);
+    worst = std::max(worst, (p_TH - p_target).norm());
+    if (std::getenv("WALK_DEBUG") != nullptr && g.seq % 500 == 0) {
+      const Eigen::Quaterniond q_TH(X_WT.R.transpose() * X_WH.R);
+      std::printf("t %.2f hand in torso %.4f %.4f %.4f q %.4f %.4f %.4f %.4f\n", seconds(g.utime),
+                  p_TH.x(), p_TH.y(), p_TH.z(), q_TH.w(), q_TH.x(), q_TH.y(), q_TH.z());
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(WalkingMujoco, ForwardWalkCarriesTheRobotAndTheHandHolds) {
+  const WalkLog r = run_walk_launch("walk_forward_mujoco_gt", 71, 240.0);
+  expect_walked_without_falling(r, 4);
+  ASSERT_FALSE(r.plans.empty());
+  const double dx = r.truth.back().base_pos[0] - r.truth.front().base_pos[0];
+  std::printf("[walk] forward distance %.3f m\n", dx);
+  EXPECT_GE(dx, 1.5);
+  ASSERT_FALSE(r.teleop.empty());
+  const double t0 = seconds(r.plans.front().t_plan_start_utime);
+  const double t1 = plan_end(r.plans.back());
+  if (std::getenv("WALK_DEBUG") != nullptr) hand_error_in_torso(r, 0.0, t0);
+  const double e = hand_error_in_torso(r, t0, t1);
+  std::printf("[walk] hand error in the torso frame while walking %.4f m\n", e);
+  // Controller tick time while walking (PROCESS_STATUS windows inside the walk).
+  double p50 = 0.0, p99 = 0.0, mx = 0.0;
+  for (const auto& ps : r.process) {
+    if (ps.name != "controller" || seconds(ps.utime) < t0 + 4.0 || seconds(ps.utime) > t1) continue;
+    p50 = std::max(p50, ps.compute_p50_us);
+    p99 = std::max(p99, ps.compute_p99_us);
+    mx = std::max(mx, ps.compute_max_us);
+  }
+  std::printf(
+      "[walk] controller tick while walking: p50 %.0f us, p99 %.0f us, max %.0f us (worst 4 s "
+      "window)\n",
+      p50, p99, mx);
+  EXPECT_LT(e, 0.01);
+}
+
+TEST(WalkingMujocoKf, ForwardWalkOnTheEstimatedState) {
+  if (::access(bin("estimator").c_str(), X_OK) != 0) GTEST_SKIP() << "estimator not built";
+  const WalkLog r = run_walk_launch("walk_forward_mujoco_kf", 76, 240.0);
+  expect_walked_without_falling(r, 4);
+  ASSERT_FALSE(r.plans.empty());
+  const double dx = r.truth.back().base_pos[0] - r.truth.front().base_pos[0];
+  std::printf("[walk] KF forward distance %.3f m\n", dx);
+  EXPECT_GE(dx, 1.5);
+  ASSERT_FALSE(r.teleop.empty());
+  const double e =
+      hand_error_in_torso(r, seconds(r.plans.front().t_plan_start_utime), plan_end(r.plans.back()));
+  std::printf("[walk] KF hand error in the torso frame while walking %.4f m\n", e);
+  EXPECT_LT(e, 0.01);
+}
+
+TEST(WalkingMujoco, StrafeLeftThenRight) {
+  const WalkLog r = run_walk_launch("strafe_mujoco_gt", 72, 240.0);
+  expect_walked_without_falling(r, 4);
+  ASSERT_GE(r.plans.size(), 4u);
+  const double y0 = r.truth.front().base_pos[1];
+  const double y_mid = truth_at(r, plan_end(r.plans[1])).base_pos[1];
+  const double y_end = r.truth.back().base_pos[1];
+  std::printf("[walk] strafe left %.3f m, right %.3f m\n", y_mid - y0, y_mid - y_end);
+  EXPECT_GE(y_mid - y0, 0.3);
+  EXPECT_GE(y_mid - y_end, 0.3);
+}
+
+TEST(WalkingMujoco, TurnNinetyDegrees) {
+  const WalkLog r = run_walk_launch("turn_mujoco_gt", 73, 240.0);
+  expect_walked_without_falling(r, 2);
+  const double dyaw =
+      std::remainder(yaw_of(r.truth.back().base_quat) - yaw_of(r.truth.front().base_quat),
+                     2.0 * M_PI) *
+      180.0 / M_PI;
+  std::printf("[walk] turned %.2f deg\n", dyaw);
+  EXPECT_NEAR(dyaw, 90.0, 10.0);
+}
+
+TEST(WalkingMujoco, TwentyStepsInPlace) {
+  const WalkLog r = run_walk_launch("in_place_mujoco_gt", 74, 240.0);
+  expect_walked_without_falling(r, 1);
+  ASSERT_EQ(r.plans.size(), 1u);
+  EXPECT_EQ(swings(r.plans[0]), 20);
+  const double t0 = seconds(r.plans[0].t_plan_start_utime);
+  const Eigen::Vector2d p0 = xy(truth_at(r, t0));
+  double drift = 0.0;
+  for (const auto& g : r.truth) {
+    if (seconds(g.utime) >= t0) drift = std::max(drift, (xy(g) - p0).norm());
+    if (std::getenv("WALK_DEBUG") != nullptr && g.seq % 100 == 0) {
+      std::printf("t %.2f pelvis - start %.4f %.4f\n", seconds(g.utime), xy(g).x() - p0.x(),
+                  xy(g).y() - p0.y());
+    }
+  }
+  std::printf("[walk] in-place drift %.4f m\n", drift);
+  EXPECT_LT(drift, 0.05);
+}
+
+TEST(WalkingOde, TenStepsForward) {
+  const WalkLog r = run_walk_launch("walk_forward_ode_gt", 75, 300.0);
+  expect_walked_without_falling(r, 2);
+  int steps = 0;
+  for (const auto& p : r.plans) steps += swings(p);
+  EXPECT_EQ(steps, 10);
+  std::printf("[walk] ODE forward distance %.3f m\n",
+              r.truth.back().base_pos[0] - r.truth.front().base_pos[0]);
+}
