@@ -77,7 +77,9 @@ int main(int argc, char** argv) {
   std::vector<double> rtt_us;
   rtt_us.reserve(static_cast<std::size_t>(total));
   node.subscribe<rpc::joint_command_t>("PONG", [&](const rpc::joint_command_t& m, const RxInfo& rx) {
-    if (m.seq >= 1 && m.seq <= total) rtt_us.push_back(static_cast<double>(rx.recv_mono_us - sent[m.seq]));
+    // LCM's receive timestamp (kernel SO_TIMESTAMP, wall clock) against the wall time at send:
+    // independent of when this loop gets around to decoding.
+    if (m.seq >= 1 && m.seq <= total) rtt_us.push_back(static_cast<double>(rx.recv_lcm_utime - sent[m.seq]));
   });
   usleep(500000);  // let the echo process join the group
   rpc::joint_command_t cmd = make_command();
@@ -85,7 +87,7 @@ int main(int argc, char** argv) {
   loop.start();
   for (int k = 1; k <= total; ++k) {
     cmd.seq = k;
-    sent[static_cast<std::size_t>(k)] = mono_us();
+    sent[static_cast<std::size_t>(k)] = wall_us();
     cmd.utime = sent[static_cast<std::size_t>(k)];
     node.publish("PING", cmd);
     node.handle_pending(0);
