@@ -5,10 +5,12 @@
 namespace rpc::controller {
 namespace {
 
-class IhwbcSolver : public WbcSolver {
+// One adapter for both controllers: they share the solve/command/forces API.
+template <class Wbc, class Config>
+class WbcAdapter : public WbcSolver {
  public:
-  IhwbcSolver(const rpc::model::RobotSystem& r, const rpc::wbc::TCIContainer& t, const rpc::wbc::IhwbcConfig& c)
-      : w_(r, t, c) {}
+  WbcAdapter(const rpc::model::RobotSystem& r, const rpc::wbc::TCIContainer& t, const Config& c, const char* name)
+      : w_(r, t, c), name_(name) {}
   bool solve(const rpc::model::RobotSystem& r, const rpc::wbc::TCIContainer& t, const rpc::wbc::VecRef& q,
              const rpc::wbc::VecRef& v) override {
     return w_.solve(r, t, q, v);
@@ -17,28 +19,11 @@ class IhwbcSolver : public WbcSolver {
   const Eigen::VectorXd& reaction_forces() const override { return w_.reaction_forces(); }
   rpc::qp::QpStatus status() const override { return w_.status(); }
   const rpc::wbc::Actuation& actuation() const override { return w_.actuation(); }
-  const char* name() const override { return "ihwbc"; }
+  const char* name() const override { return name_; }
 
  private:
-  rpc::wbc::Ihwbc w_;
-};
-
-class WbicSolver : public WbcSolver {
- public:
-  WbicSolver(const rpc::model::RobotSystem& r, const rpc::wbc::TCIContainer& t, const rpc::wbc::WbicConfig& c)
-      : w_(r, t, c) {}
-  bool solve(const rpc::model::RobotSystem& r, const rpc::wbc::TCIContainer& t, const rpc::wbc::VecRef& q,
-             const rpc::wbc::VecRef& v) override {
-    return w_.solve(r, t, q, v);
-  }
-  const rpc::wbc::JointCommand& command() const override { return w_.command(); }
-  const Eigen::VectorXd& reaction_forces() const override { return w_.reaction_forces(); }
-  rpc::qp::QpStatus status() const override { return w_.status(); }
-  const rpc::wbc::Actuation& actuation() const override { return w_.actuation(); }
-  const char* name() const override { return "wbic"; }
-
- private:
-  rpc::wbc::Wbic w_;
+  Wbc w_;
+  const char* name_;
 };
 
 }  // namespace
@@ -46,8 +31,8 @@ class WbicSolver : public WbcSolver {
 std::unique_ptr<WbcSolver> make_wbc(const std::string& kind, const rpc::model::RobotSystem& robot,
                                     const rpc::wbc::TCIContainer& tci, const rpc::wbc::IhwbcConfig& ihwbc,
                                     const rpc::wbc::WbicConfig& wbic) {
-  if (kind == "ihwbc") return std::make_unique<IhwbcSolver>(robot, tci, ihwbc);
-  if (kind == "wbic") return std::make_unique<WbicSolver>(robot, tci, wbic);
+  if (kind == "ihwbc") return std::make_unique<WbcAdapter<rpc::wbc::Ihwbc, rpc::wbc::IhwbcConfig>>(robot, tci, ihwbc, "ihwbc");
+  if (kind == "wbic") return std::make_unique<WbcAdapter<rpc::wbc::Wbic, rpc::wbc::WbicConfig>>(robot, tci, wbic, "wbic");
   throw std::invalid_argument("unknown wbc '" + kind + "' (ihwbc or wbic)");
 }
 

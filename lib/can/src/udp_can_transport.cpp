@@ -10,7 +10,7 @@
 #include <cstring>
 #include <ctime>
 
-#include "monotonic_ns.hpp"
+#include "poll_receive.hpp"
 #include "rpc/can/can_error.hpp"
 
 namespace rpc::can {
@@ -115,22 +115,7 @@ bool UdpCanTransport::readOne(can_frame& frame) noexcept {
 }
 
 bool UdpCanTransport::receive(can_frame& frame, int timeout_us) noexcept {
-  if (readOne(frame)) return true;
-  if (timeout_us <= 0) return false;
-  const std::int64_t deadline =
-      detail::monotonicNs() + static_cast<std::int64_t>(timeout_us) * 1000;
-  for (;;) {
-    const std::int64_t left = deadline - detail::monotonicNs();
-    if (left <= 0) return false;
-    timespec ts{static_cast<time_t>(left / 1000000000LL), static_cast<long>(left % 1000000000LL)};
-    pollfd p{fd_, POLLIN, 0};
-    const int r = ::ppoll(&p, 1, &ts, nullptr);
-    if (r < 0 && errno != EINTR) {
-      ++stats_.rx_errors;
-      return false;
-    }
-    if (r > 0 && readOne(frame)) return true;
-  }
+  return detail::poll_receive(fd_, timeout_us, stats_.rx_errors, [&] { return readOne(frame); });
 }
 
 }  // namespace rpc::can
