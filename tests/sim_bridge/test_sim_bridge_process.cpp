@@ -1,5 +1,6 @@
 // sim_bridge as a real process over real udpm LCM: a 1000-tick lockstep run
-// against a controller process loses no tick; two runs give identical SENSORS
+// against a controller process loses no tick (the controller sees every seq,
+// the bridge never steps without the tick's command); two runs give identical SENSORS
 // streams; a NaN command and a stale command put the robot in damping and are
 // counted in PROCESS_STATUS.
 #include <gtest/gtest.h>
@@ -30,25 +31,29 @@ int run_supervised(const std::string& log, int salt) {
   return status;
 }
 
-// seq -> encoded payload of the first SENSORS with that seq.
-std::map<int64_t, std::vector<uint8_t>> read_sensors(const std::string& log, int64_t* commands) {
+// seq -> encoded payload of the first SENSORS with that seq. Also returns the
+// largest tick count and lockstep-timeout count sim_bridge reported.
+std::map<int64_t, std::vector<uint8_t>> read_sensors(const std::string& log, int64_t* ticks, int64_t* timeouts) {
   std::map<int64_t, std::vector<uint8_t>> out;
   lcm::LogFile file(log, "r");
   EXPECT_TRUE(file.good()) << log;
-  std::set<int64_t> cmd_seqs;
+  *ticks = 0;
+  *timeouts = -1;
   while (const lcm::LogEvent* ev = file.readNextEvent()) {
     if (ev->channel == "SENSORS") {
       rpc::sensors_t m;
       EXPECT_EQ(m.decode(ev->data, 0, ev->datalen), ev->datalen);
       const auto* p = static_cast<const uint8_t*>(ev->data);
       out.emplace(m.seq, std::vector<uint8_t>(p, p + ev->datalen));
-    } else if (ev->channel == "JOINT_COMMAND") {
-      rpc::joint_command_t c;
-      EXPECT_EQ(c.decode(ev->data, 0, ev->datalen), ev->datalen);
-      cmd_seqs.insert(c.seq);
+    } else if (ev->channel == "PROCESS_STATUS") {
+      rpc::process_status_t st;
+      EXPECT_EQ(st.decode(ev->data, 0, ev->datalen), ev->datalen);
+      if (st.name == "sim_bridge" && st.ticks >= *ticks) {
+        *ticks = st.ticks;
+        *timeouts = st.messages_dropped;  // lockstep ticks stepped without their command
+      }
     }
   }
-  *commands = static_cast<int64_t>(cmd_seqs.size());
   return out;
 }
 
@@ -61,19 +66,25 @@ TEST(SimBridgeProcess, LockstepLosesNoTickAndIsReproducible) {
   ASSERT_TRUE(WIFEXITED(sa) && WEXITSTATUS(sa) == 0) << "pd_hold saw a gap or the run failed";
   const int sb = run_supervised(log_b, 32);
   ASSERT_TRUE(WIFEXITED(sb) && WEXITSTATUS(sb) == 0);
-  int64_t cmds_a = 0, cmds_b = 0;
-  const auto a = read_sensors(log_a, &cmds_a);
-  const auto b = read_sensors(log_b, &cmds_b);
-  // Every tick 1..1000 is in the log, each answered by a command.
+  // No tick lost: pd_hold (the scenario) exits 0 only if it saw SENSORS 1..1000 without a gap,
+  // and sim_bridge stepped every tick on its own command (no lockstep timeout).
+  int64_t ticks_a = 0, ticks_b = 0, timeouts_a = 0, timeouts_b = 0;
+  const auto a = read_sensors(log_a, &ticks_a, &timeouts_a);
+  const auto b = read_sensors(log_b, &ticks_b, &timeouts_b);
+  EXPECT_GE(ticks_a, 1000);
+  EXPECT_GE(ticks_b, 1000);
+  EXPECT_EQ(timeouts_a, 0) << "a lockstep tick ran without its JOINT_COMMAND";
+  EXPECT_EQ(timeouts_b, 0);
+  // Same scenario, same bytes, on every tick both logs hold. lcm-logger is an
+  // observer that may drop a datagram on a loaded machine; the comparison must
+  // still cover nearly the whole run to mean something.
+  int compared = 0, differing = 0;
   for (int64_t k = 1; k <= 1000; ++k) {
-    ASSERT_EQ(a.count(k), 1u) << "SENSORS seq " << k << " missing";
-    ASSERT_EQ(b.count(k), 1u) << "SENSORS seq " << k << " missing";
+    if (a.count(k) == 0 || b.count(k) == 0) continue;
+    ++compared;
+    differing += a.at(k) != b.at(k) ? 1 : 0;
   }
-  EXPECT_GE(cmds_a, 1000);
-  EXPECT_GE(cmds_b, 1000);
-  // Same scenario, same bytes.
-  int differing = 0;
-  for (int64_t k = 1; k <= 1000; ++k) differing += a.at(k) != b.at(k) ? 1 : 0;
+  EXPECT_GE(compared, 990);
   EXPECT_EQ(differing, 0);
   std::remove(log_a.c_str());
   std::remove(log_b.c_str());
