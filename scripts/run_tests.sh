@@ -4,7 +4,10 @@
 # its LCM traffic can never meet another run's or a live robot's.
 set -euo pipefail
 build="$1"; shift
-jobs="${RPC_TEST_JOBS:-2}"
+# One test at a time by default: the end-to-end tests run lockstep simulations as fast as the
+# machine allows and read lcm-logger logs; two of them at once on 2 cores make the loggers drop
+# datagrams (observer loss, not loss in the loop under test). RPC_TEST_JOBS=2 for speed.
+jobs="${RPC_TEST_JOBS:-1}"
 run="ctest --test-dir $build --output-on-failure -j $jobs $*"
 if [ "$(id -u)" -eq 0 ] && command -v unshare >/dev/null && unshare -n true 2>/dev/null; then
   exec unshare -n bash -c "ip link set lo up && ip route add 224.0.0.0/4 dev lo && $run"
