@@ -8,6 +8,8 @@ build="$1"; shift
 # machine allows and read lcm-logger logs; two of them at once on 2 cores make the loggers drop
 # datagrams (observer loss, not loss in the loop under test). RPC_TEST_JOBS=2 for speed.
 jobs="${RPC_TEST_JOBS:-1}"
+# SCHED_FIFO processes (hw_bridge, motor_emulator) would starve lcm-logger on 2 cores.
+export RPC_NO_REALTIME="${RPC_NO_REALTIME:-1}"
 run="ctest --test-dir $build --output-on-failure -j $jobs $*"
 if [ "$(id -u)" -eq 0 ] && command -v unshare >/dev/null && unshare -n true 2>/dev/null; then
   exec unshare -n bash -c "ip link set lo up && ip route add 224.0.0.0/4 dev lo && $run"

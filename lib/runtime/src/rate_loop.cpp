@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <cstring>
 #include <ctime>
@@ -45,6 +46,10 @@ bool RateLoop::wait() {
 }
 
 bool try_enable_realtime(const char* process_name, int priority) {
+  if (const char* off = std::getenv("RPC_NO_REALTIME"); off != nullptr && off[0] == '1') {
+    log_info("%s: real-time: disabled by RPC_NO_REALTIME=1 (normal scheduling)", process_name);
+    return false;
+  }
   sched_param sp{};
   sp.sched_priority = priority;
   const bool fifo = sched_setscheduler(0, SCHED_FIFO, &sp) == 0;

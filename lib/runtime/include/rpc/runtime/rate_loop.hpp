@@ -41,7 +41,8 @@ class RateLoop {
 /// Tries SCHED_FIFO at `priority` and mlockall(MCL_CURRENT | MCL_FUTURE).
 /// Logs exactly one line saying what was obtained (or why not). Returns true
 /// when both succeeded. Never fails the process: without privileges the loop
-/// still runs, only with weaker timing guarantees.
+/// still runs, only with weaker timing guarantees. RPC_NO_REALTIME=1 skips it
+/// (the test suite sets it so SCHED_FIFO processes cannot starve the observers).
 bool try_enable_realtime(const char* process_name, int priority = 80);
 
 }  // namespace rpc::runtime
