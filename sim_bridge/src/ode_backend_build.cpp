@@ -2,6 +2,7 @@
 // See ode_backend.hpp for the modelling choices.
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,9 +15,6 @@ using ode_detail::to_ode_rotation;
 using rpc::model::SE3;
 
 namespace {
-
-/// Bound of the damping motor row [N m or N]: never reached in practice.
-constexpr double kDampingMaxEffort = 1.0e4;
 
 std::runtime_error build_error(const SimRobotSpec& spec, const std::string& what) {
   return std::runtime_error("OdeBackend(" + spec.urdf_path + "): " + what);
@@ -59,6 +57,7 @@ OdeBackend::OdeBackend(const SimRobotSpec& spec)
   if (!(spec_.timestep > 0.0)) throw build_error(spec_, "timestep must be > 0");
   if (spec_.ground_friction < 0.0) throw build_error(spec_, "ground_friction must be >= 0");
   if (spec_.joint_damping < 0.0) throw build_error(spec_, "joint_damping must be >= 0");
+  if (spec_.joint_armature < 0.0) throw build_error(spec_, "joint_armature must be >= 0");
   // ODE 0.16 counts nested dInitODE2/dCloseODE pairs (checked), so every
   // backend owns one pair and no process-wide helper is needed.
   if (dInitODE2(0) == 0 || dAllocateODEDataForThread(dAllocateMaskAll) == 0) {
@@ -178,17 +177,54 @@ void OdeBackend::build_joints() {
         dJointSetHingeParam(slot.id, param, value);
       }
     };
-    const double lim = slot.prismatic ? INFINITY : M_PI;  // ODE hinge stops live in [-pi, pi]
-    if (!passive[j] && std::isfinite(mj.lower) && std::isfinite(mj.upper) && mj.lower < mj.upper) {
-      set_param(lo, std::max(mj.lower, -lim));
-      set_param(hi, std::min(mj.upper, lim));
+    const bool limited =
+        !passive[j] && std::isfinite(mj.lower) && std::isfinite(mj.upper) && mj.lower < mj.upper;
+    if (limited && !slot.prismatic && (mj.lower < -M_PI || mj.upper > M_PI)) {
+      // ODE's hinge angle and stops live in (-pi, pi]. A range reaching beyond
+      // (e.g. the arm's joint6, [-0.0175, 3.7525]) is centred on ODE's zero:
+      // ODE measures q - offset, and its stops fit whenever the range is
+      // below 2 pi (wider ranges are clamped, see below).
+      slot.angle_offset = 0.5 * (mj.lower + mj.upper);
+      // ODE records its zero from the bodies' orientations when the axis is
+      // set, so the axis is set again with the child turned to q = offset
+      // (dJointSetHingeAxisOffset composes the offset about a world axis with
+      // a body-frame rotation, which is wrong for rotated bodies).
+      dBodyID body = b_child;
+      const Eigen::Vector3d p0 = ode_detail::to_eigen(dBodyGetPosition(body));
+      dMatrix3 R0;
+      std::copy(dBodyGetRotation(body), dBodyGetRotation(body) + 12, R0);
+      const Eigen::Matrix3d turn = Eigen::AngleAxisd(slot.angle_offset, axis_W).toRotationMatrix();
+      const Eigen::Vector3d p1 = X_WJ.p + turn * (p0 - X_WJ.p);
+      dMatrix3 R1;
+      to_ode_rotation(turn * ode_detail::to_eigen_rotation(R0), R1);
+      dBodySetPosition(body, p1.x(), p1.y(), p1.z());
+      dBodySetRotation(body, R1);
+      dJointSetHingeAxis(slot.id, axis_W.x(), axis_W.y(), axis_W.z());
+      dBodySetPosition(body, p0.x(), p0.y(), p0.z());
+      dBodySetRotation(body, R0);
+      // (ODE now reports -angle_offset at the current posture, q = 0.)
+      const double angle = dJointGetHingeAngle(slot.id);
+      if (std::abs(std::remainder(angle + slot.angle_offset, 2.0 * M_PI)) > 1e-9) {
+        throw build_error(spec_, "joint '" + mj.name + "': ODE hinge offset not applied (angle " +
+                                     std::to_string(angle) + ")");
+      }
     }
-    if (spec_.joint_damping > 0.0) {
-      // Implicit viscous damping: motor row driving qd -> 0 with CFM = 1/d
-      // (ERP/CFM spring-damper mapping with kp = 0: CFM = 1 / kd).
+    const double lim = slot.prismatic ? INFINITY : M_PI;
+    if (limited) {
+      slot.has_stops = true;
+      slot.lo_stop = std::max(mj.lower - slot.angle_offset, -lim);
+      slot.hi_stop = std::min(mj.upper - slot.angle_offset, lim);
+      set_param(lo, slot.lo_stop);
+      set_param(hi, slot.hi_stop);
+    }
+    if (spec_.joint_damping > 0.0 || spec_.joint_armature > 0.0) {
+      // The passive motor row (see update_passive_rows): implicit viscous
+      // damping and armature. With armature 0 the target and CFM are static:
+      // target 0, CFM = 1/d.
       set_param(dParamVel, 0.0);
-      set_param(dParamFMax, kDampingMaxEffort);
-      set_param(dParamCFM, 1.0 / spec_.joint_damping);
+      set_param(dParamFMax, kPassiveRowMaxEffort);
+      set_param(dParamCFM, spec_.joint_armature > 0.0 ? spec_.timestep / spec_.joint_armature
+                                                      : 1.0 / spec_.joint_damping);
     }
   }
 }

@@ -24,7 +24,15 @@ struct OdeBackend::BodySlot {
 struct OdeBackend::JointSlot {
   dJointID id = nullptr;
   bool prismatic = false;
+  bool has_stops = false;  ///< ODE stop rows at [lo_stop, hi_stop] (ODE angle)
+  double lo_stop = 0.0;
+  double hi_stop = 0.0;
+  double angle_offset = 0.0;  ///< hinge: q = ODE angle + angle_offset (mod 2 pi)
 };
+
+/// Bound of the passive (damping + armature) motor row [N m or N]: never
+/// reached in practice.
+constexpr double kPassiveRowMaxEffort = 1.0e4;
 
 struct OdeBackend::GeomSlot {
   dGeomID id = nullptr;

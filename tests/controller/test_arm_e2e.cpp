@@ -1,4 +1,4 @@
-// Issue 5 end to end: the arm's end effector reaches five poses commanded over
+// Issue 5 end to end, in MuJoCo and ODE: the arm's end effector reaches five poses commanded over
 // TELEOP within 5 mm / 2 degrees (pose from our kinematics on the logged joint
 // positions of SENSORS: a fixed base makes FK exact).
 #include <gtest/gtest.h>
@@ -10,10 +10,12 @@
 #include "rpc/model/model.hpp"
 #include "rpc/runtime/config.hpp"
 
-TEST(ArmE2E, ReachesFiveCommandedPoses) {
+namespace {
+
+void check_five_poses(const std::string& launch, int salt) {
   const std::string dir = std::string(RPC_SOURCE_DIR) + "/tests/controller/launch";
-  const auto r = rpc::test::run_launch(dir, "arm_mujoco_ihwbc", 48, 300.0);
-  ASSERT_TRUE(r.exited_ok());
+  const auto r = rpc::test::run_launch(dir, launch, salt, 300.0);
+  ASSERT_TRUE(r.exited_ok()) << launch;
   // Targets from the scenario script (the log may miss a one-off message).
   const auto script = rpc::runtime::Config::load(std::string(RPC_SOURCE_DIR) + "/tests/controller/scripts/arm_5_poses.yaml");
   const auto events = script.list("events");
@@ -43,9 +45,14 @@ TEST(ArmE2E, ReachesFiveCommandedPoses) {
     const Eigen::Quaterniond q_t(qv[0], qv[1], qv[2], qv[3]);
     const double pos_err = (X.p - p_t).norm();
     const double ang_err = Eigen::AngleAxisd(Eigen::Quaterniond(X.R) * q_t.normalized().conjugate()).angle();
-    EXPECT_LT(pos_err, 0.005) << "pose " << i;
-    EXPECT_LT(ang_err, 2.0 * M_PI / 180.0) << "pose " << i;
-    std::printf("pose %d: position error %.2f mm, orientation error %.3f deg\n", i, pos_err * 1e3,
+    EXPECT_LT(pos_err, 0.005) << launch << " pose " << i;
+    EXPECT_LT(ang_err, 2.0 * M_PI / 180.0) << launch << " pose " << i;
+    std::printf("%s pose %d: position error %.2f mm, orientation error %.3f deg\n", launch.c_str(), i, pos_err * 1e3,
                 ang_err * 180.0 / M_PI);
   }
 }
+
+}  // namespace
+
+TEST(ArmE2E, ReachesFiveCommandedPosesMujoco) { check_five_poses("arm_mujoco_ihwbc", 48); }
+TEST(ArmE2E, ReachesFiveCommandedPosesOde) { check_five_poses("arm_ode_ihwbc", 49); }

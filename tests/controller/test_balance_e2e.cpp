@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdio>
 
 #include "e2e_log.hpp"
 
@@ -51,10 +52,12 @@ void check_humanoid_balance(const std::string& launch, int salt) {
   EXPECT_EQ(state_at(r, 25.0), "Swaying");
   // Steady state before the pushes, and again after them.
   int n = 0;
-  EXPECT_LT(max_com_error(r, 3.0, 10.0, &n), 0.01) << launch;
+  const double steady = max_com_error(r, 3.0, 10.0, &n);
+  EXPECT_LT(steady, 0.01) << launch;
   EXPECT_GT(n, 200);
-  EXPECT_LT(max_com_error(r, 13.0, 15.0, &n), 0.01) << launch << ": no recovery after the first push";
-  EXPECT_LT(max_com_error(r, 18.0, 20.0, &n), 0.01) << launch << ": no recovery after the second push";
+  const double after1 = max_com_error(r, 13.0, 15.0, &n), after2 = max_com_error(r, 18.0, 20.0, &n);
+  EXPECT_LT(after1, 0.01) << launch << ": no recovery after the first push";
+  EXPECT_LT(after2, 0.01) << launch << ": no recovery after the second push";
   // The push moved the robot (so the test means something), within bounds.
   double dev = 0.0;
   for (const auto& g : r.truth) {
@@ -78,6 +81,10 @@ void check_humanoid_balance(const std::string& launch, int salt) {
     ++m;
   }
   ASSERT_GT(m, 100);
+  std::printf("[balance] %s: max CoM error %.1f mm (3-10 s), %.1f / %.1f mm after the pushes; push excursion %.1f mm;"
+              " sway RMS error %.1f mm, amplitude %.1f mm\n",
+              launch.c_str(), 1e3 * steady, 1e3 * after1, 1e3 * after2, 1e3 * dev, 1e3 * std::sqrt(err2 / m),
+              1e3 * (ymax - ymin) / 2.0);
   EXPECT_LT(std::sqrt(err2 / m), 0.005) << launch << ": sway tracking RMS error";
   EXPECT_NEAR((ymax - ymin) / 2.0, 0.03, 0.006) << launch << ": sway amplitude";
 }
@@ -86,13 +93,10 @@ void check_humanoid_balance(const std::string& launch, int salt) {
 
 TEST(BalanceE2E, HumanoidMujocoIhwbc) { check_humanoid_balance("humanoid_mujoco_ihwbc_gt", 41); }
 TEST(BalanceE2E, HumanoidMujocoWbic) { check_humanoid_balance("humanoid_mujoco_wbic_gt", 42); }
-// KNOWN FAILURE (issue 5 stays open): with IHWBC the humanoid sags in ODE (CoM z -2.5 cm and
-// y +1.7 cm over 30 s; with the sim's joint damping at 0 it sinks 8 cm and oscillates), while
-// WBIC (joint-position feedback) passes in ODE and both pass in MuJoCo. IHWBC is mostly
-// feed-forward torque, so this points at a torque-model mismatch between the ODE backend and
-// the URDF model (joint damping rows, the transmission joint of the rolling knee). Run with
-// --gtest_also_run_disabled_tests to reproduce.
-TEST(BalanceE2E, DISABLED_HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43); }
+// ODE needs the sim's joint armature (0.01 kg m^2, as MuJoCo's dof_armature): without it the
+// wrist joints' explicit 1 kHz PD (kd 1 on ~1e-4 kg m^2) chattered at the effort limit and the
+// humanoid sagged 2.5 cm over 30 s with IHWBC. See OdeBackend.ArmatureAndDampingMatchMujocosEulerStep.
+TEST(BalanceE2E, HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43); }
 TEST(BalanceE2E, HumanoidOdeWbic) { check_humanoid_balance("humanoid_ode_wbic_gt", 44); }
 
 TEST(BalanceE2E, QuadrupedWbicBothEngines) {

@@ -230,5 +230,112 @@ TEST(OdeBackend, ArmHoldsPoseWithGravityOverKpError) {
   }
 }
 
+
+// Armature a and damping d (the passive motor row): one step from rest with
+// torques tau must give the semi-implicit Euler acceleration of MuJoCo's
+// integrator,  (M + diag(a) + h diag(d)) qdd = tau - g(q)  (qd = 0, so no
+// Coriolis term and the damping acts only through qd+ = h qdd). Checked on the
+// fixed-base arm (hinges and the prismatic finger) and on the quadruped in the
+// air (floating base: armature on the joint dofs only).
+void check_one_step_armature(SimRobotSpec spec, const BaseState& base, const Eigen::VectorXd& q) {
+  spec.joint_armature = 0.01;
+  spec.joint_damping = 0.5;
+  OdeBackend b(spec);
+  const rpc::model::Model& m = b.model();
+  rpc::model::Data d(m);
+  const int n = b.num_joints();
+  const Eigen::VectorXd tau = Eigen::VectorXd::LinSpaced(n, -1.5, 2.0);
+  b.set_state(base, q, Eigen::VectorXd::Zero(n));
+  b.step(tau);
+  Eigen::VectorXd q1, qd1;
+  b.joint_state(q1, qd1);
+  const double h = b.timestep();
+
+  const Eigen::VectorXd qm = model_q(b, base, q);
+  Eigen::MatrixXd M = rpc::model::crba(m, d, qm);
+  const Eigen::MatrixXd M_rigid = M;
+  Eigen::VectorXd rhs = -rpc::model::generalized_gravity(m, d, qm);
+  for (int j = 0; j < n; ++j) {
+    const int v = m.joints()[j].idx_v;
+    M(v, v) += spec.joint_armature + h * spec.joint_damping;
+    rhs[v] += tau[j];
+  }
+  const Eigen::VectorXd a = M.ldlt().solve(rhs);
+  const Eigen::VectorXd a_rigid = M_rigid.ldlt().solve(rhs);
+  double worst = 0.0, effect = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const int v = m.joints()[j].idx_v;
+    worst = std::max(worst, std::abs(qd1[j] / h - a[v]));
+    effect = std::max(effect, std::abs(a_rigid[v] - a[v]));
+  }
+  const double scale = a.cwiseAbs().maxCoeff();
+  EXPECT_LT(worst, 1e-6 * scale) << "joint accelerations vs (M + a + h d) qdd = tau - g";
+  EXPECT_GT(effect, 1e3 * worst) << "armature and damping must change the step measurably";
+}
+
+TEST(OdeBackend, ArmatureAndDampingMatchMujocosEulerStep) {
+  const Eigen::VectorXd q_arm =
+      (Eigen::VectorXd(8) << 0.3, 0.6, -0.4, -1.2, 0.2, 0.8, -0.5, 0.02).finished();
+  check_one_step_armature(arm_spec(), BaseState{}, q_arm);
+  OdeBackend probe(quadruped_spec());
+  BaseState air;
+  air.pos_W = Eigen::Vector3d(0.0, 0.0, 2.0);
+  air.quat_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, -2, 0.5).normalized()));
+  // A posture strictly inside the joint limits (away from the stop rows).
+  Eigen::VectorXd q_quad(probe.num_joints());
+  for (int j = 0; j < probe.num_joints(); ++j) {
+    const auto& joint = probe.model().joints()[j];
+    q_quad[j] = joint.lower + (0.3 + 0.4 * j / probe.num_joints()) * (joint.upper - joint.lower);
+  }
+  check_one_step_armature(quadruped_spec(), air, q_quad);
+}
+
+
+// Stops: the arm's joint6 range [-0.0175, 3.7525] reaches beyond ODE's
+// (-pi, pi] hinge angle, and the finger rests on its lower stop. With armature
+// and damping (the passive motor row) a joint must sit still on a stop, and
+// joint6 must be stopped at its URDF limit, not at pi.
+TEST(OdeBackend, StopsAtUrdfLimitsBeyondPiAndQuietOnAStop) {
+  SimRobotSpec spec = arm_spec();
+  spec.joint_armature = 0.01;
+  spec.joint_damping = 0.1;
+  OdeBackend b(spec);
+  const int j6 = b.model().joint_index("joint6"), finger = b.model().joint_index("finger_joint");
+  Eigen::VectorXd q = (Eigen::VectorXd(8) << 0.0, 0.3, 0.0, -1.5, 0.0, 3.5, 0.0, 0.0).finished();
+  b.set_state(BaseState{}, q, Eigen::VectorXd::Zero(8));
+  Eigen::VectorXd q1, qd1;
+  b.joint_state(q1, qd1);
+  EXPECT_NEAR(q1[j6], 3.5, 1e-9) << "a posture beyond pi round-trips";
+  // Hold every joint with a PD, push joint6 up into its stop (3.7525) and the
+  // finger down into its stop (0).
+  Eigen::VectorXd kp, kd;
+  bounded_pd_gains(b, BaseState{}, q, 400.0, 4.0, kp, kd);
+  Eigen::VectorXd q_des = q;
+  q_des[j6] = 4.5;  // beyond the stop
+  q_des[finger] = -0.02;
+  double finger_peak = 0.0, j6_peak = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    b.joint_state(q1, qd1);
+    b.step(kp.cwiseProduct(q_des - q1) - kd.cwiseProduct(qd1));
+    if (i > 1000) {
+      finger_peak = std::max(finger_peak, std::abs(q1[finger]));
+      j6_peak = std::max(j6_peak, std::abs(qd1[j6]));
+    }
+  }
+  b.joint_state(q1, qd1);
+  EXPECT_NEAR(q1[j6], 3.7525, 0.01) << "joint6 stops at its URDF limit";
+  EXPECT_LT(j6_peak, 0.01) << "and stays there";
+  EXPECT_LT(finger_peak, 1e-3) << "the finger sits on its stop (q = 0) without chattering";
+  EXPECT_LT(std::abs(qd1[finger]), 1e-3);
+  // Off the stop again: the finger opens to 0.02 under its PD.
+  q_des[finger] = 0.02;
+  for (int i = 0; i < 2000; ++i) {
+    b.joint_state(q1, qd1);
+    b.step(kp.cwiseProduct(q_des - q1) - kd.cwiseProduct(qd1));
+  }
+  b.joint_state(q1, qd1);
+  EXPECT_NEAR(q1[finger], 0.02, 2e-3);
+}
+
 }  // namespace
 }  // namespace rpc::sim_bridge::test

@@ -12,12 +12,22 @@
 //  - Revolute/continuous joints -> dHinge, prismatic -> dSlider, created at
 //    q = 0 (so ODE's angle/position zero IS the URDF zero; no offset is kept).
 //    Joint stops at the URDF limits (finite limits only, not on passive
-//    coupled joints). Fixed base: the root is welded to the world by
+//    coupled joints). ODE's hinge angle and stops live in (-pi, pi]: a hinge
+//    whose range reaches beyond is created with its ODE zero at the middle of
+//    the range (dJointSetHingeAxisOffset), so ranges up to 2 pi are exact. Fixed base: the root is welded to the world by
 //    construction: it is NOT an ODE body and its children's joints attach to
 //    the static world (exact, no fixed-joint drift); its geoms do not collide.
-//  - Viscous joint damping (spec.joint_damping = d): the joint's motor row with
-//    target velocity 0 and CFM = 1/d, i.e. implicit (unconditionally stable)
-//    damping torque -d qd. Armature (spec.joint_armature) is IGNORED by ODE.
+//  - Viscous joint damping d (spec.joint_damping) and armature a
+//    (spec.joint_armature, reflected rotor inertia) share the joint's motor
+//    row: before each step its target velocity is a qd / (a + h d) and its CFM
+//    h / (a + h d), so the row force is -a (qd+ - qd) / h - d qd+ (qd+ the
+//    rate after the step). The step then solves (M + diag(a) + h diag(d))
+//    (v+ - v) / h = ..., as MuJoCo's Euler step with dof_armature and
+//    dof_damping does: both engines simulate the same rotor inertia, and the
+//    damping is implicit (unconditionally stable). Without armature the row is
+//    static (target 0, CFM 1/d). Every joint, passive ones included. The row
+//    is off while the joint is at a stop (ODE would apply its full FMax
+//    explicitly there); the stop row holds the joint.
 //  - Rolling knee (spec.coupled = (passive, driver)): an ODE transmission
 //    joint (parallel axes, ratio 1) between the passive joint's parent body
 //    and the driver's child body, i.e. the exact no-slip rolling contact of
@@ -41,7 +51,7 @@
 //  - joint_state: hinge angle (ODE's (-pi, pi] angle unwrapped step by step,
 //    so continuous joints and limits beyond pi work) / rate; slider position /
 //    rate (rate computed from the bodies: dJointGetSliderPositionRate ignores
-//    the pair's rotation). Hinge STOPS are clamped to [-pi, pi] (ODE limit).
+//    the pair's rotation). Hinge stops of ranges wider than 2 pi are clamped.
 //  - base_state: root link origin pose and twist (world frame).
 //  - imu: accelerometer = R_WI^T (a_W - g_W) with a_W the finite difference of
 //    the IMU point's world velocity over the last step (first order in dt);
@@ -142,6 +152,7 @@ class OdeBackend final : public PhysicsBackend {
   void setup_feet_and_imu();
   void collide_with_ground();
   void apply_joint_torques(const Eigen::VectorXd& tau);
+  void update_passive_rows();
   void apply_external_wrenches();
   void update_contact_readings();
   void unwrap_hinge_angles();
