@@ -18,7 +18,8 @@ std::string urdf(const std::string& robot) {
   return std::string(RPC_SOURCE_DIR) + "/config/robots/" + robot + "/" + robot + ".urdf";
 }
 
-SimRobotSpec spec_for(int robot, bool damping) {
+// rows: 0 none, 1 joint damping, 2 joint damping + armature (the passive motor row).
+SimRobotSpec spec_for(int robot, int rows) {
   SimRobotSpec s;
   if (robot == 0) {
     s.urdf_path = urdf("humanoid");
@@ -32,8 +33,10 @@ SimRobotSpec spec_for(int robot, bool damping) {
     s.floating_base = false;
     s.imu_frame = "";
   }
-  // Joint damping adds one (implicit) motor row per joint to ODE's LCP.
-  s.joint_damping = damping ? 0.5 : 0.0;
+  // Joint damping adds one (implicit) motor row per joint to ODE's LCP;
+  // armature shares that row but sets its target and CFM before every step.
+  s.joint_damping = rows >= 1 ? 0.5 : 0.0;
+  s.joint_armature = rows >= 2 ? 0.01 : 0.0;
   return s;
 }
 
@@ -51,8 +54,8 @@ double base_height(const OdeBackend& b, const Eigen::VectorXd& q, const SimRobot
 
 void BM_OdeStep(benchmark::State& state) {
   const int robot = static_cast<int>(state.range(0));
-  const bool damping = state.range(1) != 0;
-  const SimRobotSpec spec = spec_for(robot, damping);
+  const int rows = static_cast<int>(state.range(1));
+  const SimRobotSpec spec = spec_for(robot, rows);
   OdeBackend b(spec);
   Eigen::VectorXd q_des = Eigen::VectorXd::Zero(b.num_joints());
   for (int j = 0; j < b.num_joints(); ++j) {
@@ -92,10 +95,10 @@ void BM_OdeStep(benchmark::State& state) {
   state.SetLabel(std::string(robot == 0   ? "humanoid"
                              : robot == 1 ? "quadruped"
                                           : "arm") +
-                 (damping ? " damping" : " no-damping"));
+                 (rows == 0 ? " no-damping" : rows == 1 ? " damping" : " damping+armature"));
 }
-// Args: robot (0 humanoid, 1 quadruped, 2 arm), joint damping (0 off, 1 on).
-BENCHMARK(BM_OdeStep)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMicrosecond);
+// Args: robot (0 humanoid, 1 quadruped, 2 arm), passive rows (0 none, 1 damping, 2 damping + armature).
+BENCHMARK(BM_OdeStep)->ArgsProduct({{0, 1, 2}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
