@@ -14,27 +14,6 @@ using ode_detail::to_eigen_rotation;
 using ode_detail::to_ode_rotation;
 using rpc::model::SE3;
 
-namespace {
-
-/// Rate of a slider joint: the child CoM velocity relative to the parent's
-/// motion field, along the axis. (dJointGetSliderPositionRate differences
-/// the two CoM velocities, which is wrong once the pair rotates.)
-double slider_rate(dJointID joint) {
-  dVector3 axis;
-  dJointGetSliderAxis(joint, axis);
-  dBodyID child = dJointGetBody(joint, 0);
-  dBodyID parent = dJointGetBody(joint, 1);
-  Eigen::Vector3d v = to_eigen(dBodyGetLinearVel(child));
-  if (parent != nullptr) {
-    const Eigen::Vector3d r =
-        to_eigen(dBodyGetPosition(child)) - to_eigen(dBodyGetPosition(parent));
-    v -= to_eigen(dBodyGetLinearVel(parent)) + to_eigen(dBodyGetAngularVel(parent)).cross(r);
-  }
-  return to_eigen(axis).dot(v);
-}
-
-}  // namespace
-
 SE3 OdeBackend::link_pose(int body) const {
   const BodySlot& slot = bodies_[body];
   if (slot.id == nullptr) return SE3();  // welded root: at the world identity
@@ -110,12 +89,11 @@ void OdeBackend::unwrap_hinge_angles() {
   // ODE's hinge angle lives in (-pi, pi]; a joint moves far less than pi per
   // step, so adding the wrapped increment keeps q continuous beyond +-pi.
   for (int j = 0; j < num_joints(); ++j) {
-    if (joints_[j].prismatic) {
-      q_joint_[j] = dJointGetSliderPosition(joints_[j].id);
-    } else {
-      const double q_mod = dJointGetHingeAngle(joints_[j].id) + joints_[j].angle_offset;
-      q_joint_[j] += std::remainder(q_mod - q_joint_[j], 2.0 * M_PI);
-    }
+    const JointSlot& slot = joints_[j];
+    const double pos = slot.ode_position();
+    q_joint_[j] = slot.prismatic
+                      ? pos
+                      : q_joint_[j] + std::remainder(pos + slot.angle_offset - q_joint_[j], 2.0 * M_PI);
   }
 }
 
@@ -159,9 +137,10 @@ void OdeBackend::update_passive_rows() {
   // ODE solves a motor row as  J v+ = vel - CFM f  (f its force, v+ the
   // velocity after the step). Armature a and damping d on the joint rate qd:
   //   f = -a (qd+ - qd) / h - d qd+  =  (a qd / h) - (a / h + d) qd+,
-  // i.e. vel = a qd / (a + h d) and CFM = h / (a + h d). The semi-implicit
-  // Euler step then solves (M + diag(a) + h diag(d)) (v+ - v) / h = ..., which
-  // is MuJoCo's Euler step with dof_armature and dof_damping.
+  // i.e. vel = a qd / (a + h d) and CFM = h / (a + h d) (constant, set in
+  // build_joints). The semi-implicit Euler step then solves
+  // (M + diag(a) + h diag(d)) (v+ - v) / h = ..., which is MuJoCo's Euler step
+  // with dof_armature and dof_damping.
   //
   // At a stop ODE merges the motor into the stop row and applies the motor's
   // FULL FMax explicitly (into the stop, or away from it times the fudge
@@ -171,27 +150,10 @@ void OdeBackend::update_passive_rows() {
   // of the step.
   const double a = spec_.joint_armature, d = spec_.joint_damping;
   if (!(a > 0.0) && !(d > 0.0)) return;
-  const double h = spec_.timestep;
-  const double k = a + h * d;
-  for (int j = 0; j < num_joints(); ++j) {
-    const JointSlot& slot = joints_[j];
-    const double pos =
-        slot.prismatic ? dJointGetSliderPosition(slot.id) : dJointGetHingeAngle(slot.id);
-    const bool at_stop = slot.has_stops && (pos <= slot.lo_stop || pos >= slot.hi_stop);
-    const double fmax = at_stop ? 0.0 : kPassiveRowMaxEffort;
-    if (slot.prismatic) {
-      dJointSetSliderParam(slot.id, dParamFMax, fmax);
-      if (a > 0.0) {
-        dJointSetSliderParam(slot.id, dParamVel, a * slider_rate(slot.id) / k);
-        dJointSetSliderParam(slot.id, dParamCFM, h / k);
-      }
-    } else {
-      dJointSetHingeParam(slot.id, dParamFMax, fmax);
-      if (a > 0.0) {
-        dJointSetHingeParam(slot.id, dParamVel, a * dJointGetHingeAngleRate(slot.id) / k);
-        dJointSetHingeParam(slot.id, dParamCFM, h / k);
-      }
-    }
+  const double k = a + spec_.timestep * d;
+  for (const JointSlot& slot : joints_) {
+    slot.set_param(dParamFMax, slot.at_stop() ? 0.0 : kPassiveRowMaxEffort);
+    if (a > 0.0) slot.set_param(dParamVel, a * slot.rate() / k);
   }
 }
 
@@ -256,8 +218,7 @@ void OdeBackend::joint_state(Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
   if (qd.size() != num_joints()) qd.resize(num_joints());
   for (int j = 0; j < num_joints(); ++j) {
     q[j] = q_joint_[j];  // tracked in step(): continuous beyond +-pi
-    qd[j] =
-        joints_[j].prismatic ? slider_rate(joints_[j].id) : dJointGetHingeAngleRate(joints_[j].id);
+    qd[j] = joints_[j].rate();
   }
 }
 

@@ -46,6 +46,27 @@ dGeomID create_primitive(const SimRobotSpec& spec, const std::string& link,
   }
 }
 
+/// Re-sets a hinge's axis with its child body turned by `offset` about it, so
+/// ODE's zero angle sits at q = offset and ODE reports q - offset. ODE records
+/// its zero from the bodies' orientations when the axis is set.
+/// (dJointSetHingeAxisOffset composes a world-axis rotation with the
+/// body-frame relative quaternion, which is wrong for rotated bodies.)
+void set_hinge_zero_at(dJointID hinge, dBodyID child, const Eigen::Vector3d& anchor_W,
+                       const Eigen::Vector3d& axis_W, double offset) {
+  const Eigen::Vector3d p0 = ode_detail::to_eigen(dBodyGetPosition(child));
+  dMatrix3 R0;
+  std::copy(dBodyGetRotation(child), dBodyGetRotation(child) + 12, R0);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(offset, axis_W).toRotationMatrix();
+  const Eigen::Vector3d p1 = anchor_W + turn * (p0 - anchor_W);
+  dMatrix3 R1;
+  to_ode_rotation(turn * ode_detail::to_eigen_rotation(R0), R1);
+  dBodySetPosition(child, p1.x(), p1.y(), p1.z());
+  dBodySetRotation(child, R1);
+  dJointSetHingeAxis(hinge, axis_W.x(), axis_W.y(), axis_W.z());
+  dBodySetPosition(child, p0.x(), p0.y(), p0.z());
+  dBodySetRotation(child, R0);
+}
+
 }  // namespace
 
 OdeBackend::OdeBackend(const SimRobotSpec& spec)
@@ -159,7 +180,6 @@ void OdeBackend::build_joints() {
     slot.prismatic = mj.type == rpc::model::JointType::kPrismatic;
     // body1 = child, body2 = parent: ODE's angle, rate, torque and force are
     // then those of the child relative to the parent (URDF convention).
-    const int lo = dParamLoStop, hi = dParamHiStop;
     if (slot.prismatic) {
       slot.id = dJointCreateSlider(world_, nullptr);
       dJointAttach(slot.id, b_child, b_parent);
@@ -170,61 +190,38 @@ void OdeBackend::build_joints() {
       dJointSetHingeAnchor(slot.id, X_WJ.p.x(), X_WJ.p.y(), X_WJ.p.z());
       dJointSetHingeAxis(slot.id, axis_W.x(), axis_W.y(), axis_W.z());
     }
-    auto set_param = [&](int param, double value) {
-      if (slot.prismatic) {
-        dJointSetSliderParam(slot.id, param, value);
-      } else {
-        dJointSetHingeParam(slot.id, param, value);
-      }
-    };
     const bool limited =
         !passive[j] && std::isfinite(mj.lower) && std::isfinite(mj.upper) && mj.lower < mj.upper;
     if (limited && !slot.prismatic && (mj.lower < -M_PI || mj.upper > M_PI)) {
       // ODE's hinge angle and stops live in (-pi, pi]. A range reaching beyond
-      // (e.g. the arm's joint6, [-0.0175, 3.7525]) is centred on ODE's zero:
-      // ODE measures q - offset, and its stops fit whenever the range is
-      // below 2 pi (wider ranges are clamped, see below).
+      // (e.g. the arm's joint6, [-0.0175, 3.7525]) is centred on ODE's zero,
+      // so its stops fit whenever the range is below 2 pi (wider ranges are
+      // clamped, see below).
       slot.angle_offset = 0.5 * (mj.lower + mj.upper);
-      // ODE records its zero from the bodies' orientations when the axis is
-      // set, so the axis is set again with the child turned to q = offset
-      // (dJointSetHingeAxisOffset composes the offset about a world axis with
-      // a body-frame rotation, which is wrong for rotated bodies).
-      dBodyID body = b_child;
-      const Eigen::Vector3d p0 = ode_detail::to_eigen(dBodyGetPosition(body));
-      dMatrix3 R0;
-      std::copy(dBodyGetRotation(body), dBodyGetRotation(body) + 12, R0);
-      const Eigen::Matrix3d turn = Eigen::AngleAxisd(slot.angle_offset, axis_W).toRotationMatrix();
-      const Eigen::Vector3d p1 = X_WJ.p + turn * (p0 - X_WJ.p);
-      dMatrix3 R1;
-      to_ode_rotation(turn * ode_detail::to_eigen_rotation(R0), R1);
-      dBodySetPosition(body, p1.x(), p1.y(), p1.z());
-      dBodySetRotation(body, R1);
-      dJointSetHingeAxis(slot.id, axis_W.x(), axis_W.y(), axis_W.z());
-      dBodySetPosition(body, p0.x(), p0.y(), p0.z());
-      dBodySetRotation(body, R0);
-      // (ODE now reports -angle_offset at the current posture, q = 0.)
+      set_hinge_zero_at(slot.id, b_child, X_WJ.p, axis_W, slot.angle_offset);
+      // The bodies are at q = 0, so ODE must now report -angle_offset.
       const double angle = dJointGetHingeAngle(slot.id);
       if (std::abs(std::remainder(angle + slot.angle_offset, 2.0 * M_PI)) > 1e-9) {
         throw build_error(spec_, "joint '" + mj.name + "': ODE hinge offset not applied (angle " +
                                      std::to_string(angle) + ")");
       }
     }
-    const double lim = slot.prismatic ? INFINITY : M_PI;
     if (limited) {
+      const double lim = slot.prismatic ? INFINITY : M_PI;
       slot.has_stops = true;
       slot.lo_stop = std::max(mj.lower - slot.angle_offset, -lim);
       slot.hi_stop = std::min(mj.upper - slot.angle_offset, lim);
-      set_param(lo, slot.lo_stop);
-      set_param(hi, slot.hi_stop);
+      slot.set_param(dParamLoStop, slot.lo_stop);
+      slot.set_param(dParamHiStop, slot.hi_stop);
     }
     if (spec_.joint_damping > 0.0 || spec_.joint_armature > 0.0) {
-      // The passive motor row (see update_passive_rows): implicit viscous
-      // damping and armature. With armature 0 the target and CFM are static:
-      // target 0, CFM = 1/d.
-      set_param(dParamVel, 0.0);
-      set_param(dParamFMax, kPassiveRowMaxEffort);
-      set_param(dParamCFM, spec_.joint_armature > 0.0 ? spec_.timestep / spec_.joint_armature
-                                                      : 1.0 / spec_.joint_damping);
+      // The passive motor row (damping and armature, see update_passive_rows):
+      // CFM = h / (a + h d) is constant; the target velocity is 0 without
+      // armature and follows qd with it.
+      slot.set_param(dParamVel, 0.0);
+      slot.set_param(dParamFMax, kPassiveRowMaxEffort);
+      slot.set_param(dParamCFM,
+                     spec_.timestep / (spec_.joint_armature + spec_.timestep * spec_.joint_damping));
     }
   }
 }

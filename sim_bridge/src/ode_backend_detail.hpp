@@ -14,6 +14,43 @@ static_assert(std::is_same<dReal, double>::value,
 
 namespace rpc::sim_bridge {
 
+namespace ode_detail {
+
+inline Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+/// ODE 3x4 row-major rotation (dMatrix3) -> Eigen.
+inline Eigen::Matrix3d to_eigen_rotation(const dReal* R) {
+  Eigen::Matrix3d out;
+  out << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
+  return out;
+}
+
+inline void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 out) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[4 * r + c] = R(r, c);
+    out[4 * r + 3] = 0.0;
+  }
+}
+
+/// Rate of a slider joint: the child CoM velocity relative to the parent's
+/// motion field, along the axis. (dJointGetSliderPositionRate differences
+/// the two CoM velocities, which is wrong once the pair rotates.)
+inline double slider_rate(dJointID joint) {
+  dVector3 axis;
+  dJointGetSliderAxis(joint, axis);
+  dBodyID child = dJointGetBody(joint, 0);
+  dBodyID parent = dJointGetBody(joint, 1);
+  Eigen::Vector3d v = to_eigen(dBodyGetLinearVel(child));
+  if (parent != nullptr) {
+    const Eigen::Vector3d r =
+        to_eigen(dBodyGetPosition(child)) - to_eigen(dBodyGetPosition(parent));
+    v -= to_eigen(dBodyGetLinearVel(parent)) + to_eigen(dBodyGetAngularVel(parent)).cross(r);
+  }
+  return to_eigen(axis).dot(v);
+}
+
+}  // namespace ode_detail
+
 struct OdeBackend::BodySlot {
   dBodyID id = nullptr;  ///< nullptr for a fixed-base robot's welded root
   Eigen::Vector3d com_B = Eigen::Vector3d::Zero();  ///< CoM in the link frame
@@ -24,10 +61,28 @@ struct OdeBackend::BodySlot {
 struct OdeBackend::JointSlot {
   dJointID id = nullptr;
   bool prismatic = false;
-  bool has_stops = false;  ///< ODE stop rows at [lo_stop, hi_stop] (ODE angle)
+  bool has_stops = false;  ///< ODE stop rows at [lo_stop, hi_stop] (ODE's coordinate)
   double lo_stop = 0.0;
   double hi_stop = 0.0;
   double angle_offset = 0.0;  ///< hinge: q = ODE angle + angle_offset (mod 2 pi)
+
+  void set_param(int param, double value) const {
+    if (prismatic) {
+      dJointSetSliderParam(id, param, value);
+    } else {
+      dJointSetHingeParam(id, param, value);
+    }
+  }
+  /// ODE's own coordinate: slider position, or hinge angle in (-pi, pi].
+  double ode_position() const {
+    return prismatic ? dJointGetSliderPosition(id) : dJointGetHingeAngle(id);
+  }
+  double rate() const { return prismatic ? ode_detail::slider_rate(id) : dJointGetHingeAngleRate(id); }
+  bool at_stop() const {
+    if (!has_stops) return false;
+    const double pos = ode_position();
+    return pos <= lo_stop || pos >= hi_stop;
+  }
 };
 
 /// Bound of the passive (damping + armature) motor row [N m or N]: never
@@ -54,23 +109,4 @@ struct OdeBackend::ContactPool {
   std::vector<dJointFeedback> feedback;
 };
 
-namespace ode_detail {
-
-inline Eigen::Vector3d to_eigen(const dReal* v) { return {v[0], v[1], v[2]}; }
-
-/// ODE 3x4 row-major rotation (dMatrix3) -> Eigen.
-inline Eigen::Matrix3d to_eigen_rotation(const dReal* R) {
-  Eigen::Matrix3d out;
-  out << R[0], R[1], R[2], R[4], R[5], R[6], R[8], R[9], R[10];
-  return out;
-}
-
-inline void to_ode_rotation(const Eigen::Matrix3d& R, dMatrix3 out) {
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out[4 * r + c] = R(r, c);
-    out[4 * r + 3] = 0.0;
-  }
-}
-
-}  // namespace ode_detail
 }  // namespace rpc::sim_bridge

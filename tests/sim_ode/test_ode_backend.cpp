@@ -230,7 +230,6 @@ TEST(OdeBackend, ArmHoldsPoseWithGravityOverKpError) {
   }
 }
 
-
 // Armature a and damping d (the passive motor row): one step from rest with
 // torques tau must give the semi-implicit Euler acceleration of MuJoCo's
 // integrator,  (M + diag(a) + h diag(d)) qdd = tau - g(q)  (qd = 0, so no
@@ -289,7 +288,6 @@ TEST(OdeBackend, ArmatureAndDampingMatchMujocosEulerStep) {
   }
   check_one_step_armature(quadruped_spec(), air, q_quad);
 }
-
 
 // Stops: the arm's joint6 range [-0.0175, 3.7525] reaches beyond ODE's
 // (-pi, pi] hinge angle, and the finger rests on its lower stop. With armature

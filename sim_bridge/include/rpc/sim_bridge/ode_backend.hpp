@@ -10,11 +10,11 @@
 //    CoM with the LINK's axes (so the URDF inertia about the CoM is used as-is);
 //    the link origin is p_link = p_com - R_WB com_B.
 //  - Revolute/continuous joints -> dHinge, prismatic -> dSlider, created at
-//    q = 0 (so ODE's angle/position zero IS the URDF zero; no offset is kept).
+//    q = 0, so ODE's angle/position zero is the URDF zero, except for a hinge
+//    whose range reaches beyond ODE's (-pi, pi] angle: its ODE zero is put at
+//    the middle of the range, so its stops are exact for ranges below 2 pi.
 //    Joint stops at the URDF limits (finite limits only, not on passive
-//    coupled joints). ODE's hinge angle and stops live in (-pi, pi]: a hinge
-//    whose range reaches beyond is created with its ODE zero at the middle of
-//    the range (dJointSetHingeAxisOffset), so ranges up to 2 pi are exact. Fixed base: the root is welded to the world by
+//    coupled joints). Fixed base: the root is welded to the world by
 //    construction: it is NOT an ODE body and its children's joints attach to
 //    the static world (exact, no fixed-joint drift); its geoms do not collide.
 //  - Viscous joint damping d (spec.joint_damping) and armature a
