@@ -3,7 +3,7 @@
 // step, SENSORS + GROUND_TRUTH fill).
 #include <benchmark/benchmark.h>
 
-#include "rpc/sim_bridge/mujoco_backend.hpp"
+#include "rpc/sim/mujoco_backend.hpp"
 #include "rpc/sim_bridge/sim_bridge_app.hpp"
 
 namespace {

@@ -6,13 +6,13 @@
 
 #include "rpc/model/dynamics.hpp"
 #include "rpc/model/kinematics.hpp"
-#include "rpc/sim_bridge/ode_backend.hpp"
+#include "rpc/sim/ode_backend.hpp"
 
 namespace {
 
-using rpc::sim_bridge::BaseState;
-using rpc::sim_bridge::OdeBackend;
-using rpc::sim_bridge::SimRobotSpec;
+using rpc::sim::BaseState;
+using rpc::sim::OdeBackend;
+using rpc::sim::SimRobotSpec;
 
 std::string urdf(const std::string& robot) {
   return std::string(RPC_SOURCE_DIR) + "/config/robots/" + robot + "/" + robot + ".urdf";

@@ -17,3 +17,12 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "$
 add_library(rpc_sim_mujoco_model STATIC src/mujoco_model.cpp src/mujoco_precision.cpp)
 target_include_directories(rpc_sim_mujoco_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rpc_sim_mujoco_model PUBLIC rpc_model mujoco::mujoco PRIVATE urdfdom::urdfdom_model)
+
+# rpc_sim_ode: the ODE 0.16 backend (its own target: ODE's headers stay private to it).
+include(${CMAKE_CURRENT_SOURCE_DIR}/ode.cmake)
+
+# rpc_sim: the PhysicsBackend interface, the MuJoCo backend and make_backend() (MuJoCo | ODE).
+# No LCM: bridge devices (sim_bridge, motor_emulator) are built on it.
+add_library(rpc_sim STATIC src/mujoco_backend.cpp src/make_backend.cpp)
+target_include_directories(rpc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rpc_sim PUBLIC rpc_sim_mujoco_model rpc_sim_ode rpc_model)

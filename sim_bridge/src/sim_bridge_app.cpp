@@ -5,19 +5,16 @@
 
 #include "rpc/model/kinematics.hpp"
 #include "rpc/model/model.hpp"
-#include "rpc/sim_bridge/mujoco_backend.hpp"
-#ifdef RPC_HAVE_ODE
-#include "rpc/sim_bridge/ode_backend.hpp"
-#endif
+#include "rpc/sim/make_backend.hpp"
 
 namespace rpc::sim_bridge {
 
 std::unique_ptr<PhysicsBackend> make_backend(const SimConfig& cfg) {
-  if (cfg.engine == "mujoco") return std::make_unique<MujocoBackend>(cfg.spec);
-#ifdef RPC_HAVE_ODE
-  if (cfg.engine == "ode") return std::make_unique<OdeBackend>(cfg.spec);
-#endif
-  throw rpc::runtime::ConfigError(cfg.file + ": engine: '" + cfg.engine + "' is not available in this build");
+  try {
+    return rpc::sim::make_backend(cfg.engine, cfg.spec);
+  } catch (const std::invalid_argument& e) {
+    throw rpc::runtime::ConfigError(cfg.file + ": engine: " + e.what());
+  }
 }
 
 SimBridgeApp::SimBridgeApp(const SimConfig& cfg) : cfg_(cfg), backend_(make_backend(cfg)), rng_(cfg.noise.seed) {

@@ -13,7 +13,7 @@
 #include "rpc/hw_bridge/transports.hpp"
 #include "rpc/model/model.hpp"
 #include "rpc/runtime/config.hpp"
-#include "rpc/sim_bridge/mujoco_backend.hpp"
+#include "rpc/sim/mujoco_backend.hpp"
 
 namespace {
 
@@ -74,12 +74,12 @@ TEST(HwBridgeConfig, ShippedConfigsMatchTheirUrdf) {
 TEST(HwBridgeConfig, JointOrderIsSimBridgeOrder) {
   const HwBridgeConfig c = load_hw_config("config/hw/humanoid.yaml");
   const JointLayout L = build_joint_layout(model_of(c), c.can, c.coupled, c.file);
-  rpc::sim_bridge::SimRobotSpec spec;
+  rpc::sim::SimRobotSpec spec;
   spec.urdf_path = c.urdf;
   spec.floating_base = true;
   spec.foot_frames = {"l_foot_contact", "r_foot_contact"};
   spec.coupled = c.coupled;
-  rpc::sim_bridge::MujocoBackend sim(spec);
+  rpc::sim::MujocoBackend sim(spec);
   EXPECT_EQ(sim.joint_names(), L.joint_names);
   // passive rolling-knee joints are no motors; they read their driver
   for (const auto& [passive, driver] : c.coupled) {

@@ -9,10 +9,11 @@
 #include "alloc_counter.hpp"
 #include "rpc/model/dynamics.hpp"
 #include "rpc/model/model.hpp"
-#include "rpc/sim_bridge/mujoco_backend.hpp"
+#include "rpc/sim/mujoco_backend.hpp"
 #include "rpc/sim_bridge/sim_bridge_app.hpp"
 
 using namespace rpc::sim_bridge;
+using namespace rpc::sim;
 
 namespace {
 const std::string kRoot = RPC_SOURCE_DIR;

@@ -8,9 +8,9 @@
 #include "rpc/model/dynamics.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/model/model.hpp"
-#include "rpc/sim_bridge/ode_backend.hpp"
+#include "rpc/sim/ode_backend.hpp"
 
-namespace rpc::sim_bridge::test {
+namespace rpc::sim::test {
 
 inline std::string robot_urdf(const std::string& robot) {
   return std::string(RPC_SOURCE_DIR) + "/config/robots/" + robot + "/" + robot + ".urdf";
@@ -120,4 +120,4 @@ inline void bounded_pd_gains(const OdeBackend& b, const BaseState& base, const E
   }
 }
 
-}  // namespace rpc::sim_bridge::test
+}  // namespace rpc::sim::test

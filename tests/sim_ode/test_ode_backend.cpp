@@ -8,7 +8,7 @@
 #include "rpc/model/centroidal.hpp"
 #include "rpc/model/dynamics.hpp"
 
-namespace rpc::sim_bridge::test {
+namespace rpc::sim::test {
 namespace {
 
 constexpr double kG = 9.81;
@@ -336,4 +336,4 @@ TEST(OdeBackend, StopsAtUrdfLimitsBeyondPiAndQuietOnAStop) {
 }
 
 }  // namespace
-}  // namespace rpc::sim_bridge::test
+}  // namespace rpc::sim::test

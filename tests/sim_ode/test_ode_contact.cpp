@@ -8,7 +8,7 @@
 #include "alloc_counter.hpp"
 #include "ode_test_util.hpp"
 
-namespace rpc::sim_bridge::test {
+namespace rpc::sim::test {
 namespace {
 
 constexpr double kG = 9.81;
@@ -188,4 +188,4 @@ TEST(OdeContact, QuadrupedStandsOnItsFeet) {
 }
 
 }  // namespace
-}  // namespace rpc::sim_bridge::test
+}  // namespace rpc::sim::test

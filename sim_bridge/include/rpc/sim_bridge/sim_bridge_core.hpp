@@ -20,9 +20,11 @@
 #include <cstdint>
 
 #include "rpc/joint_command_t.hpp"
-#include "rpc/sim_bridge/physics_backend.hpp"
+#include "rpc/sim/physics_backend.hpp"
 
 namespace rpc::sim_bridge {
+
+using rpc::sim::PhysicsBackend;
 
 struct BridgeSettings {
   Eigen::VectorXd effort_limit;     ///< per joint [N m]; 0 = passive joint

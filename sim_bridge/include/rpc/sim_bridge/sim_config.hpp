@@ -32,9 +32,15 @@
 #include <string>
 
 #include "rpc/runtime/config.hpp"
-#include "rpc/sim_bridge/physics_backend.hpp"
+#include "rpc/sim/physics_backend.hpp"
 
 namespace rpc::sim_bridge {
+
+using rpc::sim::BaseState;
+using rpc::sim::FootReading;
+using rpc::sim::ImuReading;
+using rpc::sim::PhysicsBackend;
+using rpc::sim::SimRobotSpec;
 
 struct NoiseConfig {
   unsigned seed = 1;

@@ -1,4 +1,4 @@
-// MuJoCo 2.2 backend of sim_bridge.
+// MuJoCo 2.2 physics backend.
 //
 // Model: the URDF is loaded with rpc::sim::load_mujoco_model (free joint for a
 // floating base, frame links kept as bodies, ground box with its top at z = 0),
@@ -23,9 +23,9 @@
 
 #include "rpc/model/model.hpp"
 #include "rpc/sim/mujoco_model.hpp"
-#include "rpc/sim_bridge/physics_backend.hpp"
+#include "rpc/sim/physics_backend.hpp"
 
-namespace rpc::sim_bridge {
+namespace rpc::sim {
 
 class MujocoBackend : public PhysicsBackend {
  public:
@@ -76,4 +76,4 @@ class MujocoBackend : public PhysicsBackend {
   int non_foot_contacts_ = 0;
 };
 
-}  // namespace rpc::sim_bridge
+}  // namespace rpc::sim

@@ -1,4 +1,4 @@
-// PhysicsBackend: what sim_bridge needs from a physics engine (MuJoCo or ODE).
+// PhysicsBackend: what a bridge device needs from a physics engine (MuJoCo or ODE).
 //
 // A backend is built from a robot's URDF (the single source of truth) and a
 // SimRobotSpec, and simulates it on a flat ground with friction. It knows
@@ -29,7 +29,7 @@
 #include <utility>
 #include <vector>
 
-namespace rpc::sim_bridge {
+namespace rpc::sim {
 
 struct SimRobotSpec {
   std::string urdf_path;
@@ -97,4 +97,4 @@ class PhysicsBackend {
   virtual void set_external_wrench(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& torque_W) = 0;
 };
 
-}  // namespace rpc::sim_bridge
+}  // namespace rpc::sim

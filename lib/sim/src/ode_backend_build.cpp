@@ -9,7 +9,7 @@
 #include "ode_backend_detail.hpp"
 #include "rpc/model/kinematics.hpp"
 
-namespace rpc::sim_bridge {
+namespace rpc::sim {
 
 using ode_detail::to_ode_rotation;
 using rpc::model::SE3;
@@ -327,4 +327,4 @@ void OdeBackend::destroy_couplings() {
   couplings_.clear();
 }
 
-}  // namespace rpc::sim_bridge
+}  // namespace rpc::sim

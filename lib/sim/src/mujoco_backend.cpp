@@ -1,4 +1,4 @@
-#include "rpc/sim_bridge/mujoco_backend.hpp"
+#include "rpc/sim/mujoco_backend.hpp"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace rpc::sim_bridge {
+namespace rpc::sim {
 namespace {
 
 std::string read_file(const std::string& path) {
@@ -21,7 +21,7 @@ std::string read_file(const std::string& path) {
 void add_imu_site(std::string& xml, const std::string& body) {
   const std::string open = "<body name=\"" + body + "\"";
   const std::size_t at = xml.find(open);
-  if (at == std::string::npos) throw std::runtime_error("sim_bridge: MuJoCo model has no body '" + body + "' for the IMU");
+  if (at == std::string::npos) throw std::runtime_error("sim: MuJoCo model has no body '" + body + "' for the IMU");
   const std::size_t close = xml.find('>', at);
   const std::string site = "<site name=\"rpc_imu\"/>";
   if (xml[close - 1] == '/') {  // <body .../>  ->  <body ...><site/></body>
@@ -59,7 +59,7 @@ std::string extension_xml(const rpc::model::Model& model, const SimRobotSpec& sp
 
 int sensor_adr(const mjModel* m, const char* name) {
   const int id = mj_name2id(m, mjOBJ_SENSOR, name);
-  if (id < 0) throw std::runtime_error(std::string("sim_bridge: generated sensor missing: ") + name);
+  if (id < 0) throw std::runtime_error(std::string("sim: generated sensor missing: ") + name);
   return m->sensor_adr[id];
 }
 
@@ -90,13 +90,13 @@ void MujocoBackend::build_model() {
 
   char tmpl[] = "/tmp/rpc_sim_XXXXXX.xml";
   const int fd = mkstemps(tmpl, 4);
-  if (fd < 0) throw std::runtime_error("sim_bridge: cannot create a temporary MJCF file");
+  if (fd < 0) throw std::runtime_error("sim: cannot create a temporary MJCF file");
   ::close(fd);
   const std::string path = tmpl;
   char err[1024] = "";
   if (!mj_saveLastXML(path.c_str(), base.get(), err, sizeof(err))) {
     std::remove(path.c_str());
-    throw std::runtime_error("sim_bridge: mj_saveLastXML failed: " + std::string(err));
+    throw std::runtime_error("sim: mj_saveLastXML failed: " + std::string(err));
   }
   std::string xml = read_file(path);
   add_imu_site(xml, spec_.imu_frame);
@@ -108,7 +108,7 @@ void MujocoBackend::build_model() {
   }
   m_.reset(mj_loadXML(path.c_str(), nullptr, err, sizeof(err)));
   std::remove(path.c_str());
-  if (!m_) throw std::runtime_error("sim_bridge: MuJoCo rejected the generated model of '" + spec_.urdf_path + "': " + err);
+  if (!m_) throw std::runtime_error("sim: MuJoCo rejected the generated model of '" + spec_.urdf_path + "': " + err);
   rpc::sim::restore_precision(base.get(), m_.get());  // MJCF keeps 6 digits; copy the exact values back
   m_->opt.timestep = spec_.timestep;
   for (int g = 0; g < m_->ngeom; ++g) {
@@ -133,7 +133,7 @@ void MujocoBackend::map_indices() {
   const mjModel* m = m_.get();
   for (const auto& j : model_.joints()) {
     const int id = mj_name2id(m, mjOBJ_JOINT, j.name.c_str());
-    if (id < 0) throw std::runtime_error("sim_bridge: MuJoCo model has no joint '" + j.name + "'");
+    if (id < 0) throw std::runtime_error("sim: MuJoCo model has no joint '" + j.name + "'");
     jnt_qposadr_.push_back(m->jnt_qposadr[id]);
     jnt_dofadr_.push_back(m->jnt_dofadr[id]);
     jnt_actuator_.push_back(mj_name2id(m, mjOBJ_ACTUATOR, ("rpc_m_" + j.name).c_str()));
@@ -159,7 +159,7 @@ void MujocoBackend::map_indices() {
       if (b >= 0) body_is_foot_[static_cast<std::size_t>(b)] = static_cast<char>(i + 1);
     }
     if (sole_body_.back() < 0 || foot_body_.back() < 0) {
-      throw std::runtime_error("sim_bridge: foot frame '" + spec_.foot_frames[i] + "' not found in MuJoCo model");
+      throw std::runtime_error("sim: foot frame '" + spec_.foot_frames[i] + "' not found in MuJoCo model");
     }
   }
 }
@@ -300,7 +300,7 @@ void MujocoBackend::com(Eigen::Vector3d& com_W, Eigen::Vector3d& vcom_W) const {
 
 int MujocoBackend::body_index(const std::string& link) const {
   const int id = mj_name2id(m_.get(), mjOBJ_BODY, link.c_str());
-  if (id < 0) throw std::runtime_error("sim_bridge: no body named '" + link + "' in " + spec_.urdf_path);
+  if (id < 0) throw std::runtime_error("sim: no body named '" + link + "' in " + spec_.urdf_path);
   return id;
 }
 
@@ -316,4 +316,4 @@ void MujocoBackend::set_external_wrench(int body, const Eigen::Vector3d& force_W
   }
 }
 
-}  // namespace rpc::sim_bridge
+}  // namespace rpc::sim

@@ -7,12 +7,12 @@
 #include <type_traits>
 #include <vector>
 
-#include "rpc/sim_bridge/ode_backend.hpp"
+#include "rpc/sim/ode_backend.hpp"
 
 static_assert(std::is_same<dReal, double>::value,
               "OdeBackend needs ODE built in double precision (dDOUBLE)");
 
-namespace rpc::sim_bridge {
+namespace rpc::sim {
 
 namespace ode_detail {
 
@@ -109,4 +109,4 @@ struct OdeBackend::ContactPool {
   std::vector<dJointFeedback> feedback;
 };
 
-}  // namespace rpc::sim_bridge
+}  // namespace rpc::sim

@@ -75,7 +75,7 @@
 
 #include "rpc/model/data.hpp"
 #include "rpc/model/model.hpp"
-#include "rpc/sim_bridge/physics_backend.hpp"
+#include "rpc/sim/physics_backend.hpp"
 
 // Opaque ODE handles (ODE's dWorldID etc. are pointers to these structs).
 struct dxWorld;
@@ -84,7 +84,7 @@ struct dxJoint;
 struct dxJointGroup;
 struct dxGeom;
 
-namespace rpc::sim_bridge {
+namespace rpc::sim {
 
 class OdeBackend final : public PhysicsBackend {
  public:
@@ -196,4 +196,4 @@ class OdeBackend final : public PhysicsBackend {
   double time_ = 0.0;
 };
 
-}  // namespace rpc::sim_bridge
+}  // namespace rpc::sim

@@ -1,6 +1,5 @@
 # rpc_sim_ode: the ODE 0.16 (double precision) PhysicsBackend (see
-# include/rpc/sim_bridge/ode_backend.hpp and docs/sim_ode.md).
-# Included from sim_bridge/CMakeLists.txt.
+# include/rpc/sim/ode_backend.hpp and docs/sim_ode.md). Included from lib/sim/CMakeLists.txt.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 # Debian's ode.pc carries no -DdDOUBLE; <ode/precision.h> defaults to dDOUBLE
@@ -10,7 +9,6 @@ pkg_get_variable(ODE_PRECISION ode precision)
 if(NOT ODE_PRECISION STREQUAL "dDOUBLE")
   message(FATAL_ERROR "rpc_sim_ode needs a double-precision ODE (ode.pc precision=${ODE_PRECISION})")
 endif()
-find_package(urdfdom REQUIRED)
 
 add_library(rpc_sim_ode STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ode_backend.cpp

@@ -7,7 +7,7 @@
 #include "ode_backend_detail.hpp"
 #include "rpc/model/kinematics.hpp"
 
-namespace rpc::sim_bridge {
+namespace rpc::sim {
 
 using ode_detail::to_eigen;
 using ode_detail::to_eigen_rotation;
@@ -287,4 +287,4 @@ void OdeBackend::set_external_wrench(int body, const Eigen::Vector3d& force_W,
   ext_active_[body] = (force_W.squaredNorm() + torque_W.squaredNorm()) > 0.0 ? 1 : 0;
 }
 
-}  // namespace rpc::sim_bridge
+}  // namespace rpc::sim
