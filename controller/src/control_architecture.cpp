@@ -7,7 +7,7 @@
 #include "rpc/controller/manipulation_states.hpp"
 #include "rpc/controller/walking_states.hpp"
 #include "rpc/runtime/clock.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 #include "rpc/wbc/actuation.hpp"
 #include "rpc/wbc/cam_task.hpp"
 #include "rpc/wbc/com_task.hpp"
@@ -22,7 +22,7 @@
 
 namespace rpc::controller {
 
-using rpc::runtime::ConfigError;
+using rpc::config::ConfigError;
 
 namespace {
 

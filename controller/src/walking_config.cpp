@@ -1,11 +1,11 @@
 #include "rpc/controller/walking_config.hpp"
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::controller {
 
-using rpc::runtime::Config;
-using rpc::runtime::ConfigError;
+using rpc::config::Config;
+using rpc::config::ConfigError;
 
 void load_walking_config(const Config& w, WalkingConfig& cfg) {
   w.check_keys({"feet", "swing_height", "plan_margin", "plan_timeout", "touchdown_height",

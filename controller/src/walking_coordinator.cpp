@@ -3,13 +3,13 @@
 #include <cmath>
 
 #include "rpc/controller/control_architecture.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::controller {
 
 using rpc::planning::ContactPhase;
 using rpc::planning::PhaseType;
-using rpc::runtime::ConfigError;
+using rpc::config::ConfigError;
 
 WalkingCoordinator::WalkingCoordinator(ControlArchitecture& arch, const WalkingConfig& cfg)
     : arch_(arch), cfg_(cfg) {

@@ -1,6 +1,6 @@
 #include "rpc/hw_bridge/emulated_robot.hpp"
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::hw_bridge {
 
@@ -13,7 +13,7 @@ EmulatedRobot::EmulatedRobot(const EmulatorConfig& cfg, JointLayout layout)
       temperature_(static_cast<std::uint8_t>(cfg.temperature)) {
   const auto& names = app_.backend().joint_names();
   if (names != layout_.joint_names) {
-    throw rpc::runtime::ConfigError(
+    throw rpc::config::ConfigError(
         cfg.file + ": sim_config: the simulated joints differ from the URDF order");
   }
   for (const auto& m : cfg.bridge.can.motors) {

@@ -2,13 +2,13 @@
 
 #include <cmath>
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::hw_bridge {
 
 EmulatorConfig load_emulator_config(const std::string& path) {
-  using rpc::runtime::ConfigError;
-  const auto c = rpc::runtime::Config::load(path);
+  using rpc::config::ConfigError;
+  const auto c = rpc::config::Config::load(path);
   c.check_keys({"bridge_config", "sim_config", "imu_channel", "imu_idle_period",
                 "foot_wrench_channel", "ground_truth", "silent_after", "temperature"});
   EmulatorConfig e;

@@ -1,13 +1,13 @@
 #include "rpc/hw_bridge/hw_config.hpp"
 
 #include "rpc/can/bridge_config_loader.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::hw_bridge {
 namespace {
 
-using rpc::runtime::Config;
-using rpc::runtime::ConfigError;
+using rpc::config::Config;
+using rpc::config::ConfigError;
 
 ImuConfig parse_imu(const Config& c) {
   ImuConfig imu;
@@ -110,11 +110,7 @@ HwBridgeConfig load_hw_config(const std::string& path) {
                 "motors"});
   HwBridgeConfig h;
   h.file = path;
-  try {
-    h.can = rpc::can::parseBridgeConfig(c.node(), path);
-  } catch (const rpc::can::ConfigError& e) {
-    throw ConfigError(e.what());
-  }
+  h.can = rpc::can::parseBridgeConfig(c);
   h.robot = c.get<std::string>("robot");
   h.urdf = c.get<std::string>("urdf");
   h.floating_base = c.get<bool>("floating_base");

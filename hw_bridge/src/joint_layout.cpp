@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <map>
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::hw_bridge {
 namespace {
 
-using rpc::runtime::ConfigError;
+using rpc::config::ConfigError;
 
 void check_motor_limits(const rpc::model::Joint& j, const rpc::can::MotorConfig& m,
                         const std::string& where) {

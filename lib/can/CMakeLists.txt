@@ -13,4 +13,4 @@ add_library(rpc_can
   src/multi_turn_tracker.cpp
   src/udp_can_transport.cpp)
 target_include_directories(rpc_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rpc_can PUBLIC yaml-cpp Threads::Threads)
+target_link_libraries(rpc_can PUBLIC rpc_config Threads::Threads)

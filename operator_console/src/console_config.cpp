@@ -3,8 +3,8 @@
 namespace rpc::operator_console {
 namespace {
 
-using rpc::runtime::Config;
-using rpc::runtime::ConfigError;
+using rpc::config::Config;
+using rpc::config::ConfigError;
 
 FieldBounds read_bounds(const Config& gains, const char* key, FieldBounds fallback) {
   if (!gains.has(key)) return fallback;

@@ -4,12 +4,12 @@
 
 #include "rpc/planning/dcm_planner.hpp"
 #include "rpc/planning/footstep_generator.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::planner {
 
-using rpc::runtime::Config;
-using rpc::runtime::ConfigError;
+using rpc::config::Config;
+using rpc::config::ConfigError;
 
 PlannerConfig load_planner_config(const std::string& path) {
   const Config c = Config::load(path);

@@ -13,7 +13,7 @@ std::unique_ptr<PhysicsBackend> make_backend(const SimConfig& cfg) {
   try {
     return rpc::sim::make_backend(cfg.engine, cfg.spec);
   } catch (const std::invalid_argument& e) {
-    throw rpc::runtime::ConfigError(cfg.file + ": engine: " + e.what());
+    throw rpc::config::ConfigError(cfg.file + ": engine: " + e.what());
   }
 }
 

@@ -2,8 +2,8 @@
 
 namespace rpc::sim_bridge {
 
-using rpc::runtime::Config;
-using rpc::runtime::ConfigError;
+using rpc::config::Config;
+using rpc::config::ConfigError;
 
 namespace {
 

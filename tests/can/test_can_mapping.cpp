@@ -81,7 +81,7 @@ motors:
 )";
 
 TEST(BridgeConfig, ParsesDefaultsOverridesAndRanges) {
-  const BridgeConfig c = parseBridgeConfig(YAML::Load(kGood), "arm.yaml");
+  const BridgeConfig c = parseBridgeConfig(rpc::config::Config::from_string(kGood, "arm.yaml"));
   ASSERT_EQ(c.motors.size(), 3u);
   EXPECT_EQ(c.buses[0].reply_length, 6);
   EXPECT_EQ(c.buses[1].reply_length, 8);
@@ -100,7 +100,7 @@ TEST(BridgeConfig, ParsesDefaultsOverridesAndRanges) {
 
 std::string errorOf(const std::string& yaml) {
   try {
-    parseBridgeConfig(YAML::Load(yaml), "config/hw/arm.yaml");
+    parseBridgeConfig(rpc::config::Config::from_string(yaml, "config/hw/arm.yaml"));
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -115,7 +115,7 @@ TEST(BridgeConfig, ErrorsNameFileAndKeyPath) {
   EXPECT_EQ(errorOf(buses + "motors:\n" + m + "  - {joint: d, bus: can0}\n"),
             "config/hw/arm.yaml: motors[3].can_id: missing");
   EXPECT_EQ(errorOf(buses + "motors:\n  - {joint: a, bus: can0, can_id: x}\n"),
-            "config/hw/arm.yaml: motors[0].can_id: expected integer, got 'x'");
+            "config/hw/arm.yaml: motors[0].can_id: expected an integer, got 'x'");
   EXPECT_EQ(errorOf(buses + "motors:\n  - {joint: a, bus: can0, can_id: 200}\n"),
             "config/hw/arm.yaml: motors[0].can_id: must be in 1..127, got 200");
   EXPECT_EQ(errorOf(buses + "motors:\n  - {joint: a, bus: can9, can_id: 1}\n"),

@@ -8,7 +8,7 @@
 #include "e2e_log.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/model/model.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace {
 
@@ -17,7 +17,7 @@ void check_five_poses(const std::string& launch, int salt) {
   const auto r = rpc::test::run_launch(dir, launch, salt, 300.0);
   ASSERT_TRUE(r.exited_ok()) << launch;
   // Targets from the scenario script (the log may miss a one-off message).
-  const auto script = rpc::runtime::Config::load(std::string(RPC_SOURCE_DIR) + "/tests/controller/scripts/arm_5_poses.yaml");
+  const auto script = rpc::config::Config::load(std::string(RPC_SOURCE_DIR) + "/tests/controller/scripts/arm_5_poses.yaml");
   const auto events = script.list("events");
   ASSERT_EQ(events.size(), 5u);
   const auto model = rpc::model::Model::from_urdf(std::string(RPC_SOURCE_DIR) + "/config/robots/arm/arm.urdf",

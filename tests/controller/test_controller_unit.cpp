@@ -10,7 +10,7 @@
 #include "rpc/controller/control_architecture.hpp"
 #include "rpc/controller/interrupt_handler.hpp"
 #include "rpc/model/kinematics.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 using namespace rpc::controller;
 
@@ -131,7 +131,7 @@ TEST(ControllerConfig, ErrorsNameFileAndKey) {
     try {
       load_controller_config(path);
       FAIL() << "expected an error containing " << needle;
-    } catch (const rpc::runtime::ConfigError& e) {
+    } catch (const rpc::config::ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };

@@ -6,7 +6,7 @@
 #include "rpc/estimation/contact_schedule.hpp"
 #include "rpc/estimation/estimator_config.hpp"
 #include "rpc/estimation/velocity_filter.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace re = rpc::estimation;
 
@@ -105,7 +105,7 @@ namespace {
 std::string error_of(const std::string& yaml) {
   try {
     re::parse_estimator_config(yaml, "est.yaml");
-  } catch (const rpc::runtime::ConfigError& e) {
+  } catch (const rpc::config::ConfigError& e) {
     return e.what();
   }
   return "";

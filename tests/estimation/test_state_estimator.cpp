@@ -15,7 +15,7 @@
 #include "rpc/estimation/state_estimator.hpp"
 #include "rpc/model/centroidal.hpp"
 #include "rpc/model/kinematics.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace re = rpc::estimation;
 namespace rm = rpc::model;
@@ -288,7 +288,7 @@ TEST(StateEstimator, UnknownFramesAreConfigErrorsNamingTheKey) {
   try {
     re::StateEstimator est(cfg);
     FAIL() << "unknown foot frame accepted";
-  } catch (const rpc::runtime::ConfigError& e) {
+  } catch (const rpc::config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("humanoid.yaml: foot_frames: "), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("r_foot_sole"), std::string::npos) << e.what();
@@ -296,5 +296,5 @@ TEST(StateEstimator, UnknownFramesAreConfigErrorsNamingTheKey) {
   cfg = config("humanoid", re::EstimatorMode::kKf);
   cfg.file = "humanoid.yaml";
   cfg.imu_frame = "imu_typo";
-  EXPECT_THROW(re::StateEstimator{cfg}, rpc::runtime::ConfigError);
+  EXPECT_THROW(re::StateEstimator{cfg}, rpc::config::ConfigError);
 }

@@ -12,7 +12,7 @@
 #include "rpc/hw_bridge/joint_layout.hpp"
 #include "rpc/hw_bridge/transports.hpp"
 #include "rpc/model/model.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 #include "rpc/sim/mujoco_backend.hpp"
 
 namespace {
@@ -36,7 +36,7 @@ std::string load_error(const std::string& text) {
   try {
     const HwBridgeConfig c = load_hw_config(path);
     build_joint_layout(model_of(c), c.can, c.coupled, c.file);
-  } catch (const rpc::runtime::ConfigError& e) {
+  } catch (const rpc::config::ConfigError& e) {
     std::remove(path.c_str());
     return e.what();
   }

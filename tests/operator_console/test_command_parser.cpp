@@ -70,11 +70,11 @@ TEST(ConsoleConfig, RepoFileLoadsAndErrorsNameTheKey) {
   EXPECT_EQ(c.gains.weight.max, 1e4);
   EXPECT_EQ(c.gains.max_values, 6);
   EXPECT_DOUBLE_EQ(c.stale_after_s, 1.0);
-  using rpc::runtime::Config;
+  using rpc::config::Config;
   auto error_of = [](const std::string& yaml) {
     try {
       console_config_from(Config::from_string(yaml, "c.yaml"));
-    } catch (const rpc::runtime::ConfigError& e) {
+    } catch (const rpc::config::ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

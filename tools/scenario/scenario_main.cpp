@@ -23,7 +23,7 @@
 
 #include "rpc/ground_truth_t.hpp"
 #include "rpc/operator_command_t.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 #include "rpc/runtime/lcm_node.hpp"
 #include "rpc/runtime/log.hpp"
 #include "rpc/runtime/loop_stats.hpp"
@@ -36,6 +36,8 @@
 
 namespace {
 using namespace rpc::runtime;
+using rpc::config::Config;
+using rpc::config::ConfigError;
 
 struct Event {
   double t = 0.0;

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::supervisor {
 namespace {
@@ -37,7 +37,7 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
     for (const auto& n : names) msg += "\n  " + n;
     throw std::runtime_error(msg);
   }
-  using rpc::runtime::Config;
+  using rpc::config::Config;
   LaunchFile lf;
   lf.name = name;
   lf.path = dir + "/" + name + ".yaml";
@@ -55,15 +55,15 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
     s.ready_timeout_s = p.get_or<double>("ready_timeout", 10.0);
     const std::string role = p.get_or<std::string>("role", "service");
     if (role != "service" && role != "scenario") {
-      throw rpc::runtime::ConfigError(p.where("role", "expected service or scenario, got '" + role + "'"));
+      throw rpc::config::ConfigError(p.where("role", "expected service or scenario, got '" + role + "'"));
     }
     s.scenario = role == "scenario";
     for (const auto& other : lf.processes) {
-      if (other.name == s.name) throw rpc::runtime::ConfigError(p.where("name", "duplicate name '" + s.name + "'"));
+      if (other.name == s.name) throw rpc::config::ConfigError(p.where("name", "duplicate name '" + s.name + "'"));
     }
     lf.processes.push_back(std::move(s));
   }
-  if (lf.processes.empty()) throw rpc::runtime::ConfigError(lf.path + ": processes: empty");
+  if (lf.processes.empty()) throw rpc::config::ConfigError(lf.path + ": processes: empty");
   return lf;
 }
 

@@ -39,7 +39,7 @@ struct LaunchFile {
 /// Names of the launch files (without .yaml) in `dir`, sorted.
 std::vector<std::string> list_launches(const std::string& dir);
 
-/// Loads `<dir>/<name>.yaml`. Throws rpc::runtime::ConfigError for a bad file
+/// Loads `<dir>/<name>.yaml`. Throws rpc::config::ConfigError for a bad file
 /// and std::runtime_error for an unknown name (listing the available ones).
 LaunchFile load_launch(const std::string& dir, const std::string& name);
 

@@ -20,7 +20,7 @@
 
 #include "process_group.hpp"
 #include "rpc/process_status_t.hpp"
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 #include "rpc/runtime/lcm_node.hpp"
 #include "rpc/runtime/log.hpp"
 #include "rpc/runtime/shutdown.hpp"

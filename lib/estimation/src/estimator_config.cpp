@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::estimation {
 
-using rpc::runtime::Config;
-using rpc::runtime::ConfigError;
+using rpc::config::Config;
+using rpc::config::ConfigError;
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::estimation {
 
@@ -15,7 +15,7 @@ namespace {
 // Loads the URDF and checks the configured frames, so that a wrong name fails at
 // start-up as "<file>: <key>: <what>".
 std::unique_ptr<const rm::Model> load_model(const EstimatorConfig& cfg) {
-  using rpc::runtime::ConfigError;
+  using rpc::config::ConfigError;
   std::unique_ptr<const rm::Model> model;
   try {
     model =

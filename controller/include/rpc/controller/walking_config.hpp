@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace rpc::runtime {
+namespace rpc::config {
 class Config;
 }
 
@@ -44,6 +44,6 @@ struct WalkingConfig {
 };
 
 /// Reads `walking:` (node `w`) into cfg; throws ConfigError naming the key.
-void load_walking_config(const rpc::runtime::Config& w, WalkingConfig& cfg);
+void load_walking_config(const rpc::config::Config& w, WalkingConfig& cfg);
 
 }  // namespace rpc::controller

@@ -33,7 +33,7 @@ namespace rpc::hw_bridge {
 
 class EmulatedRobot {
  public:
-  /// Throws rpc::runtime::ConfigError when the layout does not match the simulated joints.
+  /// Throws rpc::config::ConfigError when the layout does not match the simulated joints.
   EmulatedRobot(const EmulatorConfig& cfg, JointLayout layout);
 
   /// MotorPlant body for motor m (index in cfg.bridge.can.motors).

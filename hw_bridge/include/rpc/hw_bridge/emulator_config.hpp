@@ -33,7 +33,7 @@ struct EmulatorConfig {
   int temperature = 30;
 };
 
-/// Throws rpc::runtime::ConfigError naming file and key. Checks that the bridge and sim configs
+/// Throws rpc::config::ConfigError naming file and key. Checks that the bridge and sim configs
 /// describe the same robot (URDF path) and the same servo period.
 EmulatorConfig load_emulator_config(const std::string& path);
 

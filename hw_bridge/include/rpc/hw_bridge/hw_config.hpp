@@ -89,7 +89,7 @@ struct HwBridgeConfig {
   rpc::can::BridgeConfig can;  ///< buses, motors, safety (servo_dt lives in can.safety)
 };
 
-/// Loads and validates the file. Throws rpc::runtime::ConfigError naming file and key.
+/// Loads and validates the file. Throws rpc::config::ConfigError naming file and key.
 HwBridgeConfig load_hw_config(const std::string& path);
 
 }  // namespace rpc::hw_bridge

@@ -30,7 +30,7 @@ struct JointLayout {
   int num_joints() const { return static_cast<int>(joint_names.size()); }
 };
 
-/// Throws rpc::runtime::ConfigError naming `file` when a rule above is broken.
+/// Throws rpc::config::ConfigError naming `file` when a rule above is broken.
 JointLayout build_joint_layout(const rpc::model::Model& model, const rpc::can::BridgeConfig& can,
                                const std::vector<std::pair<std::string, std::string>>& coupled,
                                const std::string& file);

@@ -6,14 +6,14 @@
 //   stale_after: s     ack_timeout: s
 //
 // Every key is optional (defaults below); unknown keys and inconsistent values
-// (min > max, max_values < 1, negative times) throw rpc::runtime::ConfigError
+// (min > max, max_values < 1, negative times) throw rpc::config::ConfigError
 // naming "<file>: <key>". Loaded once at start-up.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
 namespace rpc::operator_console {
 
@@ -48,7 +48,7 @@ struct ConsoleConfig {
 };
 
 /// Reads and validates a console config map (see the file comment).
-ConsoleConfig console_config_from(const rpc::runtime::Config& cfg);
+ConsoleConfig console_config_from(const rpc::config::Config& cfg);
 /// Loads `path`; throws ConfigError naming file and key.
 ConsoleConfig load_console_config(const std::string& path);
 /// `RPC_SOURCE_DIR`/config/operator/console.yaml, the default of both tools.

@@ -31,7 +31,7 @@
 #include <map>
 #include <string>
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 #include "rpc/sim/physics_backend.hpp"
 
 namespace rpc::sim_bridge {
@@ -82,7 +82,7 @@ struct SimConfig {
   NoiseConfig noise;
 };
 
-/// Throws rpc::runtime::ConfigError ("<file>: <key>: ...") on any problem.
+/// Throws rpc::config::ConfigError ("<file>: <key>: ...") on any problem.
 SimConfig load_sim_config(const std::string& path);
 
 }  // namespace rpc::sim_bridge

@@ -1,5 +1,6 @@
-// YAML loader for BridgeConfig. Errors throw ConfigError whose message names the file and the key
-// path, e.g. "config/hw/arm.yaml: motors[3].can_id: missing". Never used in the control loop.
+// YAML loader for BridgeConfig, on the tree's one config loader (rpc::config::Config). Errors throw
+// rpc::config::ConfigError whose message names the file and the key path, e.g.
+// "config/hw/arm.yaml: motors[3].can_id: missing". Never used in the control loop.
 //
 // Schema (defaults in parentheses; times in s, angles in rad):
 //   safety:                      # optional block
@@ -24,25 +25,18 @@
 //       limits: {q: [-1.5, 1.5], qd: 30, tau: 50}   # joint side
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
 #include "rpc/can/bridge_config.hpp"
-
-namespace YAML {
-class Node;
-}
+#include "rpc/config/config.hpp"
 
 namespace rpc::can {
 
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using rpc::config::ConfigError;
 
 /// Loads and validates a bridge config file. Throws ConfigError.
 BridgeConfig loadBridgeConfig(const std::string& path);
-/// Parses an already loaded YAML document; `source` is used in messages. Throws ConfigError.
-BridgeConfig parseBridgeConfig(const YAML::Node& root, const std::string& source);
+/// Reads the schema above from a loaded map (other keys are the caller's). Throws ConfigError.
+BridgeConfig parseBridgeConfig(const rpc::config::Config& root);
 
 }  // namespace rpc::can

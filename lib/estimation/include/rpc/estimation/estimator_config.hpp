@@ -30,7 +30,7 @@
 //     init_vel_std: 0.1           # [m/s]
 //
 // load_estimator_config() validates everything at start-up and throws
-// rpc::runtime::ConfigError "<file>: <key>: <what>" (unknown keys included).
+// rpc::config::ConfigError "<file>: <key>: <what>" (unknown keys included).
 #pragma once
 
 #include <Eigen/Core>

@@ -41,7 +41,7 @@ enum class UpdateResult { kPublished, kRejected, kRepeat };
 
 class StateEstimator {
  public:
-  /// Loads cfg.urdf (floating base). Throws rpc::runtime::ConfigError "<file>: <key>: ..."
+  /// Loads cfg.urdf (floating base). Throws rpc::config::ConfigError "<file>: <key>: ..."
   /// for an unreadable URDF (urdf) or unknown frames (imu_frame, foot_frames), and
   /// std::runtime_error if the IMU frame is not on the base link.
   explicit StateEstimator(const EstimatorConfig& cfg);

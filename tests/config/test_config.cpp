@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <fstream>
 
-#include "rpc/runtime/config.hpp"
+#include "rpc/config/config.hpp"
 
-using rpc::runtime::Config;
-using rpc::runtime::ConfigError;
+using rpc::config::Config;
+using rpc::config::ConfigError;
 
 namespace {
 
@@ -107,4 +107,45 @@ TEST(Config, MissingFile) {
 TEST(Config, TopLevelMustBeAMap) {
   EXPECT_EQ(error_of([] { Config::from_string("- 1\n- 2\n", "list.yaml"); }),
             "list.yaml: top level must be a map of keys, got a list");
+}
+
+TEST(Config, PairsRangesMapsAndFallbacks) {
+  const char* yaml = R"(
+coupled: [[l_knee_proximal, l_knee_distal], [r_knee_proximal, r_knee_distal]]
+bad_pair: [[a, b, c]]
+limits: {q: [-1.5, 2.0], inverted: [1, -1]}
+posture: {l_hip_pitch: -0.35, l_knee: 0.7}
+defaults: {gear_ratio: 6.0, ranges: {p: [-12.5, 12.5]}}
+motors:
+  - {joint: a}
+  - {joint: b, gear_ratio: 9.33}
+  - {joint: c, gear_ratio: x}
+)";
+  const Config c = Config::from_string(yaml, "robot.yaml");
+  const auto pairs = c.get_pairs<std::string>("coupled");
+  ASSERT_EQ(pairs.size(), 2u);
+  EXPECT_EQ(pairs[1].first, "r_knee_proximal");
+  EXPECT_EQ(pairs[1].second, "r_knee_distal");
+  EXPECT_EQ(error_of([&] { c.get_pairs<std::string>("bad_pair"); }),
+            "robot.yaml: bad_pair[0]: expected a pair [a, b], got a list");
+  const auto q = c.get_range("limits.q");
+  EXPECT_DOUBLE_EQ(q.first, -1.5);
+  EXPECT_DOUBLE_EQ(q.second, 2.0);
+  EXPECT_EQ(error_of([&] { c.get_range("limits.inverted"); }),
+            "robot.yaml: limits.inverted: expected [min, max] with min < max, got [1, -1]");
+  const auto posture = c.get_map<double>("posture");
+  ASSERT_EQ(posture.size(), 2u);
+  EXPECT_EQ(posture[0].first, "l_hip_pitch");  // file order
+  EXPECT_DOUBLE_EQ(posture[1].second, 0.7);
+  const auto motors = c.list("motors");
+  const Config defaults = c.child("defaults");
+  EXPECT_DOUBLE_EQ(motors[0].with_fallback(defaults).get<double>("gear_ratio"), 6.0);
+  EXPECT_DOUBLE_EQ(motors[1].with_fallback(defaults).get<double>("gear_ratio"), 9.33);
+  EXPECT_EQ(motors[0].with_fallback(defaults).get_vector<double>("ranges.p", 2)[1], 12.5);
+  EXPECT_FALSE(motors[0].with_fallback(defaults).has("offset"));
+  // An error in the motor itself names the motor; an absent key is reported where it is missing.
+  EXPECT_EQ(error_of([&] { motors[2].with_fallback(defaults).get<double>("gear_ratio"); }),
+            "robot.yaml: motors[2].gear_ratio: expected a number, got 'x'");
+  EXPECT_EQ(error_of([&] { motors[0].with_fallback(defaults).get<double>("offset"); }),
+            "robot.yaml: motors[0].offset: missing");
 }

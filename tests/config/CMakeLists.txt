@@ -1,0 +1,1 @@
+rpc_add_test(test_config SOURCES test_config.cpp LIBS rpc_config)
