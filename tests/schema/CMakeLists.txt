@@ -1,0 +1,1 @@
+rpc_add_test(test_schema SOURCES test_schema.cpp LIBS rpc_schema rpc_lcmtypes rpc_test_alloc_counter)
