@@ -13,11 +13,11 @@ add_library(rpc_operator
   src/message_factory.cpp
   src/request.cpp)
 target_include_directories(rpc_operator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rpc_operator PUBLIC rpc_runtime)
+target_link_libraries(rpc_operator PUBLIC rpc_runtime rpc_config rpc_lcmtypes)
 
 add_executable(rpc_send src/rpc_send_main.cpp)
-target_link_libraries(rpc_send PRIVATE rpc_operator)
+target_link_libraries(rpc_send PRIVATE rpc_operator rpc_bus)
 
 add_executable(rpc_console src/rpc_console_main.cpp src/curses_screen.cpp)
 target_include_directories(rpc_console PRIVATE ${CURSES_INCLUDE_DIRS})
-target_link_libraries(rpc_console PRIVATE rpc_operator ${CURSES_LIBRARIES})
+target_link_libraries(rpc_console PRIVATE rpc_operator rpc_bus rpc_node ${CURSES_LIBRARIES})

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rpc/estimation/state_estimator.hpp"
+#include "../../tests/estimation/estimator_msgs.hpp"
 
 namespace re = rpc::estimation;
 
@@ -53,8 +54,8 @@ void fill_sample(const re::StateEstimator& est, int64_t k, rpc::sensors_t& s) {
 
 void run(benchmark::State& state, const std::string& robot, re::EstimatorMode mode) {
   re::StateEstimator est(config(robot, mode));
-  rpc::state_t out;
-  est.init_state(out);
+  rpc::state_t out{};
+  rpc::test::init_state(est, out);
   constexpr int kSamples = 4096;  // precomputed inputs, cycled
   std::vector<rpc::sensors_t> in(kSamples);
   for (int k = 0; k < kSamples; ++k) fill_sample(est, k + 1, in[static_cast<std::size_t>(k)]);
@@ -72,7 +73,7 @@ void run(benchmark::State& state, const std::string& robot, re::EstimatorMode mo
     gt.seq = s.seq;
     const auto t0 = std::chrono::steady_clock::now();
     const auto r =
-        mode == re::EstimatorMode::kCheater ? est.update_cheater(s, gt, out) : est.update(s, out);
+        mode == re::EstimatorMode::kCheater ? rpc::test::update_cheater(est, s, gt, out) : rpc::test::update(est, s, out);
     const auto t1 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(r);
     benchmark::DoNotOptimize(out.base_pos[0]);

@@ -14,14 +14,16 @@
 #include "../../tests/runtime/test_helpers.hpp"
 #include "rpc/joint_command_t.hpp"
 #include "rpc/runtime/clock.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "../../tests/common/lcm_test_node.hpp"
 #include "rpc/runtime/rate_loop.hpp"
 
 namespace {
 using namespace rpc::runtime;
+using rpc::test::LcmNode;
+using rpc::test::RxInfo;
 
 rpc::joint_command_t make_command() {
-  rpc::joint_command_t c;
+  rpc::joint_command_t c{};
   c.num_joints = 27;
   for (auto* f : {&c.q_des, &c.qd_des, &c.kp, &c.kd, &c.tau_ff}) f->assign(27, 0.123);
   c.mode = 0;
@@ -54,7 +56,7 @@ void codec_cost() {
   int64_t t0 = mono_ns();
   for (int i = 0; i < n; ++i) c.encode(buf.data(), 0, static_cast<int>(buf.size()));
   const double enc = static_cast<double>(mono_ns() - t0) / n;
-  rpc::joint_command_t d;
+  rpc::joint_command_t d{};
   t0 = mono_ns();
   for (int i = 0; i < n; ++i) d.decode(buf.data(), 0, static_cast<int>(buf.size()));
   const double dec = static_cast<double>(mono_ns() - t0) / n;
@@ -77,9 +79,8 @@ int main(int argc, char** argv) {
   std::vector<double> rtt_us;
   rtt_us.reserve(static_cast<std::size_t>(total));
   node.subscribe<rpc::joint_command_t>("PONG", [&](const rpc::joint_command_t& m, const RxInfo& rx) {
-    // LCM's receive timestamp (kernel SO_TIMESTAMP, wall clock) against the wall time at send:
-    // independent of when this loop gets around to decoding.
-    if (m.seq >= 1 && m.seq <= total) rtt_us.push_back(static_cast<double>(rx.recv_lcm_utime - sent[m.seq]));
+    // The bus's receive time (CLOCK_MONOTONIC as the datagram is read) against the send time.
+    if (m.seq >= 1 && m.seq <= total) rtt_us.push_back(static_cast<double>(rx.recv_mono_us - sent[m.seq]));
   });
   usleep(500000);  // let the echo process join the group
   rpc::joint_command_t cmd = make_command();
@@ -87,7 +88,7 @@ int main(int argc, char** argv) {
   loop.start();
   for (int k = 1; k <= total; ++k) {
     cmd.seq = k;
-    sent[static_cast<std::size_t>(k)] = wall_us();
+    sent[static_cast<std::size_t>(k)] = mono_us();
     cmd.utime = sent[static_cast<std::size_t>(k)];
     node.publish("PING", cmd);
     node.handle_pending(0);

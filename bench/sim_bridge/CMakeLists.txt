@@ -1,4 +1,4 @@
-rpc_add_bench(bench_mujoco_step SOURCES bench_mujoco_step.cpp LIBS rpc_sim_backend)
+rpc_add_bench(bench_mujoco_step SOURCES bench_mujoco_step.cpp LIBS rpc_sim)
 add_executable(bench_lockstep_rtf bench_lockstep_rtf.cpp)
 target_link_libraries(bench_lockstep_rtf PRIVATE rpc_runtime)
 target_compile_definitions(bench_lockstep_rtf PRIVATE RPC_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -1,53 +1,42 @@
-// MuJoCo backend step time per robot (one physics step incl. the bridge's
-// sensor bookkeeping), and one full servo tick of SimBridgeApp (impedance law,
-// step, SENSORS + GROUND_TRUTH fill).
+// MuJoCo backend step time per robot (one physics step), and one full servo tick of SimRobot
+// (impedance law at every substep, step, SENSORS + GROUND_TRUTH readings).
 #include <benchmark/benchmark.h>
 
 #include "rpc/sim/mujoco_backend.hpp"
-#include "rpc/sim_bridge/sim_bridge_app.hpp"
+#include "rpc/sim/sim_robot.hpp"
 
 namespace {
-using namespace rpc::sim_bridge;
+using namespace rpc::sim;
 
 SimConfig config(const std::string& name) {
-  SimConfig c = load_sim_config(std::string(RPC_SOURCE_DIR) + "/config/sim/" + name + ".yaml");
-  c.spec.urdf_path = std::string(RPC_SOURCE_DIR) + "/" + c.spec.urdf_path;
-  return c;
-}
-
-rpc::joint_command_t hold(const Eigen::VectorXd& q) {
-  rpc::joint_command_t c;
-  const auto n = static_cast<std::size_t>(q.size());
-  c.num_joints = static_cast<int16_t>(n);
-  c.q_des.assign(q.data(), q.data() + n);
-  c.qd_des.assign(n, 0.0);
-  c.kp.assign(n, 300.0);
-  c.kd.assign(n, 5.0);
-  c.tau_ff.assign(n, 0.0);
-  c.mode = 0;
-  return c;
+  const auto c = rpc::config::Config::load(std::string(RPC_SOURCE_DIR) + "/config/sim/" + name + ".yaml");
+  return load_sim_config(c, rpc::robot::load_robot_of(c));
 }
 
 void BM_MujocoStep(benchmark::State& st, const char* robot) {
-  SimConfig cfg = config(robot);
-  SimBridgeApp app(cfg);
-  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(app.backend().num_joints());
-  for (auto _ : st) app.backend().step(tau);
+  SimRobot r(config(robot));
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(r.num_joints());
+  for (auto _ : st) r.backend().step(tau);
 }
 
 void BM_SimBridgeTick(benchmark::State& st, const char* robot) {
-  SimConfig cfg = config(robot);
-  SimBridgeApp app(cfg);
-  auto cmd = hold(app.initial_q());
-  rpc::sensors_t s;
-  rpc::ground_truth_t g;
+  const SimConfig cfg = config(robot);
+  SimRobot r(cfg);
+  rpc::interface::JointTargets t;
+  t.resize(r.num_joints());
+  t.q_des = cfg.initial_q;
+  t.kp.setConstant(300.0);
+  t.kd.setConstant(5.0);
+  rpc::interface::SensorData s;
+  s.resize(r.num_joints(), r.num_feet());
+  rpc::interface::GroundTruth g;
+  g.resize(r.num_feet());
+  int64_t utime = 0;
   for (auto _ : st) {
-    cmd.seq = app.seq();
-    cmd.utime = app.utime();
-    app.core().accept_command(cmd);
-    app.tick();
-    app.fill_sensors(s);
-    app.fill_truth(g);
+    r.step(t, utime);
+    utime += 1000;
+    r.read(s);
+    r.read_truth(g);
   }
 }
 }  // namespace

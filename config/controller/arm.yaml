@@ -1,14 +1,7 @@
 # Controller: 7-DoF arm (fixed base), IHWBC without contacts
 robot: arm
-urdf: config/robots/arm/arm.urdf
-floating_base: false
 wbc: ihwbc
-servo_dt: 0.001
 joint_gains: {kp: 20, kd: 1}
-nominal_posture:
-  joint2: 0.3
-  joint4: -1.5
-  joint6: 1.8
 tasks:
   - {name: ee_pos, type: link_pos, frame: ee, kp: 200, kd: 30, weight: 100}
   - {name: ee_ori, type: link_ori, frame: ee, kp: 200, kd: 30, weight: 50}

@@ -1,27 +1,10 @@
 # Controller: humanoid, IHWBC (format: controller/include/rpc/controller/controller_config.hpp)
 robot: humanoid
-urdf: config/robots/humanoid/humanoid.urdf
-floating_base: true
 wbc: ihwbc
-servo_dt: 0.001
 joint_gains: {kp: 20, kd: 1}
-torso_frame: torso
-com_height: 0.69
-nominal_posture:
-  l_hip_pitch: -0.35
-  l_knee_distal: 0.35
-  l_ankle_pitch: -0.35
-  r_hip_pitch: -0.35
-  r_knee_distal: 0.35
-  r_ankle_pitch: -0.35
-  l_shoulder_roll: 0.15
-  r_shoulder_roll: -0.15
-  l_elbow: -0.6
-  r_elbow: -0.6
-rolling_joints: [[l_knee_proximal, l_knee_distal], [r_knee_proximal, r_knee_distal]]
 contacts:
-  - {name: l_foot, type: surface, frame: l_foot_contact, mu: 0.6, half_length: 0.08, half_width: 0.04, max_fz: 800}
-  - {name: r_foot, type: surface, frame: r_foot_contact, mu: 0.6, half_length: 0.08, half_width: 0.04, max_fz: 800}
+  - {foot: l_foot, mu: 0.6, max_fz: 800}
+  - {foot: r_foot, mu: 0.6, max_fz: 800}
 tasks:
   - {name: com, type: com, kp: [100, 100, 100], kd: [20, 20, 20], weight: [100, 100, 100]}
   - {name: torso_ori, type: link_ori, frame: torso, kp: 100, kd: 20, weight: 50}
@@ -49,8 +32,8 @@ ihwbc:
 wbic: {w_floating: 1.0, w_rf: 1.0e-6}
 walking:                   # DCM walking (controller/include/rpc/controller/walking_config.hpp)
   feet:
-    - {side: left, contact: l_foot, pos_task: l_foot_pos, ori_task: l_foot_ori}
-    - {side: right, contact: r_foot, pos_task: r_foot_pos, ori_task: r_foot_ori}
+    - {contact: l_foot, pos_task: l_foot_pos, ori_task: l_foot_ori}
+    - {contact: r_foot, pos_task: r_foot_pos, ori_task: r_foot_ori}
   swing_height: 0.05
   plan_margin: 0.05
   plan_timeout: 1.0

@@ -1,15 +1,8 @@
 # estimator: humanoid (format: lib/estimation/include/rpc/estimation/estimator_config.hpp,
 # equations and tuning: docs/estimator.md)
+robot: humanoid               # the robot file: URDF, IMU, feet, servo_dt, gravity, com_height
 mode: kf                      # kf | simple | cheater
-urdf: config/robots/humanoid/humanoid.urdf
-imu_frame: imu
-foot_frames: [l_foot_contact, r_foot_contact]   # same order as the sim config / SENSORS
-foot_type: surface
-foot_ground_height: 0.0       # sole frame on the ground
 initial_base_xy: [0, 0]
-servo_dt: 0.001
-gravity: 9.81
-com_height_nominal: 0.70      # [m] for omega = sqrt(g / z) in the DCM (standing CoM height 0.700)
 contact:
   force_on: 60.0              # [N] (robot weight ~ 400 N)
   force_off: 25.0

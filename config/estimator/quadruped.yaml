@@ -1,15 +1,8 @@
 # estimator: quadruped (format: lib/estimation/include/rpc/estimation/estimator_config.hpp,
 # equations and tuning: docs/estimator.md)
+robot: quadruped               # the robot file: URDF, IMU, feet, servo_dt, gravity, com_height
 mode: kf                      # kf | simple | cheater
-urdf: config/robots/quadruped/quadruped.urdf
-imu_frame: imu
-foot_frames: [fl_foot, fr_foot, hl_foot, hr_foot]   # same order as the sim config / SENSORS
-foot_type: point
-foot_ground_height: 0.02      # foot frame = sphere centre, radius 0.02 m
 initial_base_xy: [0, 0]
-servo_dt: 0.001
-gravity: 9.81
-com_height_nominal: 0.26      # [m] (measured standing CoM height 0.256)
 contact:
   force_on: 8.0               # [N] (robot weight ~ 90 N)
   force_off: 3.0

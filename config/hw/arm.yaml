@@ -5,25 +5,18 @@
 # Mapping exercised on purpose: gears 6 / 1 / 100 (linear gripper screw), joints 2, 4 and 6
 # reversed, joint 2 with an encoder offset.
 robot: arm
-urdf: config/robots/arm/arm.urdf
-floating_base: false
-mode: lockstep
-lockstep_timeout: 2.0
+bridge: {mode: lockstep, lockstep_timeout: 2.0}
 reply_wait: 0.0005
 lockstep_reply_wait: 0.1
 startup_timeout: 5.0
-num_feet: 0
-coupled_joints: []
 imu: {source: lcm, channel: IMU, timeout: 0.1, stale_action: flag}
 foot_force: {source: none}
 transport: udp
 socketcan: {can0: can0}
 udp: {host: 127.0.0.1, port_base: 47100}
 safety:
-  servo_dt: 0.001
   max_missed_replies: 3
   command_timeout: 0.05
-  gain_ramp_time: 0.2
   position_margin: 0.1
   fault_on_motor_error: true
 buses:

@@ -9,26 +9,18 @@
 # joints and elbows reversed; l_hip_yaw and r_shoulder_pitch with an encoder offset.
 # Buses can0..can3 (legs) reply in the 8-byte form (temperature, error code), can4..can7 in 6 bytes.
 robot: humanoid
-urdf: config/robots/humanoid/humanoid.urdf
-floating_base: true
-mode: lockstep
-lockstep_timeout: 2.0
+bridge: {mode: lockstep, lockstep_timeout: 2.0}
 reply_wait: 0.0005
 lockstep_reply_wait: 0.1
 startup_timeout: 5.0
-num_feet: 2
-foot_frames: [l_foot_contact, r_foot_contact]
-coupled_joints: [[l_knee_proximal, l_knee_distal], [r_knee_proximal, r_knee_distal]]
 imu: {source: lcm, channel: IMU, timeout: 0.1, stale_action: fault}
 foot_force: {source: lcm, channel: FOOT_WRENCH, timeout: 0.1}   # foot F/T sensors (the emulator plays them)
 transport: udp
 socketcan: {can0: can0, can1: can1, can2: can2, can3: can3, can4: can4, can5: can5, can6: can6, can7: can7}
 udp: {host: 127.0.0.1, port_base: 47200}
 safety:
-  servo_dt: 0.001
   max_missed_replies: 3
   command_timeout: 0.05
-  gain_ramp_time: 0.2
   position_margin: 0.1
   fault_on_motor_error: true
 buses:

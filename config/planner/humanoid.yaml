@@ -1,4 +1,5 @@
 # Planner: humanoid DCM walking (format: planner/include/rpc/planner/planner_config.hpp)
+robot: humanoid           # the robot file: DCM height (com_height) and gravity
 footsteps:
   step_length: 0.10       # m per footstep (forward/backward)
   step_width: 0.16        # m between the foot centres (hips 0.18 m apart; narrower = less sway)
@@ -12,8 +13,6 @@ dcm:
   t_ss: 0.4               # s, single support (swing)
   alpha_ds: 0.5
   t_settle: 0.6           # s, final settle
-  z_vrp: 0.69             # m, CoM height above the soles (= controller com_height)
-  gravity: 9.81
 segment_resolution: 0.05  # s per exported Hermite piece
 max_steps: 20
 in_place_steps: 20

@@ -58,8 +58,9 @@ rpc::model::BaseType base_type(const ControllerConfig& cfg) {
 }  // namespace
 
 ControlArchitecture::ControlArchitecture(const ControllerConfig& cfg) : cfg_(cfg) {
-  robot_ = std::make_unique<rpc::model::RobotSystem>(rpc::model::Model::from_urdf(cfg_.urdf, base_type(cfg_)),
-                                                     tracked_frames(cfg_));
+  robot_ = std::make_unique<rpc::model::RobotSystem>(
+      cfg_.model ? rpc::model::Model(*cfg_.model) : rpc::model::Model::from_urdf(cfg_.urdf, base_type(cfg_)),
+      tracked_frames(cfg_));
   const auto& model = robot_->model();
   q_ = rpc::model::neutral_configuration(model);
   v_ = Eigen::VectorXd::Zero(model.nv());

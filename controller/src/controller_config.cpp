@@ -1,6 +1,7 @@
 #include "rpc/controller/controller_config.hpp"
 
 #include "rpc/config/config.hpp"
+#include "rpc/robot/robot_description.hpp"
 
 namespace rpc::controller {
 
@@ -34,21 +35,20 @@ TaskSpec load_task(const Config& t) {
   return s;
 }
 
-ContactSpec load_contact(const Config& c) {
-  c.check_keys({"name", "type", "frame", "mu", "half_length", "half_width", "max_fz"});
+// A contact on one of the robot file's feet: its frame, type and sole size come from there.
+ContactSpec load_contact(const Config& c, const rpc::robot::RobotDescription& robot) {
+  c.check_keys({"foot", "mu", "max_fz"});
   ContactSpec s;
-  s.name = c.get<std::string>("name");
-  s.type = c.get<std::string>("type");
-  if (s.type != "surface" && s.type != "point") {
-    throw ConfigError(c.where("type", "expected surface or point, got '" + s.type + "'"));
-  }
-  s.frame = c.get<std::string>("frame");
+  s.name = c.get<std::string>("foot");
+  const int f = robot.foot_index(s.name);
+  if (f < 0) c.fail("foot", "'" + s.name + "' is not a foot of " + robot.file);
+  const auto& foot = robot.feet[static_cast<std::size_t>(f)];
+  s.type = foot.type == rpc::robot::FootType::kSurface ? "surface" : "point";
+  s.frame = foot.frame;
+  s.half_length = foot.half_length;
+  s.half_width = foot.half_width;
   s.mu = c.get<double>("mu");
   s.max_fz = c.get<double>("max_fz");
-  if (s.type == "surface") {
-    s.half_length = c.get<double>("half_length");
-    s.half_width = c.get<double>("half_width");
-  }
   if (!(s.mu > 0.0)) throw ConfigError(c.where("mu", "must be > 0"));
   return s;
 }
@@ -114,16 +114,27 @@ void load_wbc(const Config& c, ControllerConfig& cfg) {
 
 ControllerConfig load_controller_config(const std::string& path) {
   const Config c = Config::load(path);
-  c.check_keys({"robot", "urdf", "floating_base", "wbc", "servo_dt", "joint_gains", "nominal_posture", "torso_frame",
-                "com_height", "rolling_joints", "contacts", "tasks", "locomotion", "manipulation", "ihwbc", "wbic", "walking"});
+  c.check_keys({"robot", "wbc", "joint_gains", "contacts", "tasks", "locomotion", "manipulation", "ihwbc", "wbic",
+                "walking"});
   ControllerConfig cfg;
   cfg.file = path;
-  cfg.robot = c.get<std::string>("robot");
-  cfg.urdf = c.get<std::string>("urdf");
-  cfg.floating_base = c.get<bool>("floating_base");
+  const rpc::robot::RobotDescription robot = rpc::robot::load_robot_of(c);
+  cfg.robot = robot.name;
+  cfg.model = robot.model;
+  cfg.urdf = robot.urdf;
+  cfg.floating_base = robot.floating_base;
+  cfg.servo_dt = robot.servo_dt;
+  cfg.torso_frame = robot.torso_frame;
+  cfg.com_height = robot.com_height;
+  cfg.gravity = robot.gravity();
+  cfg.rolling_joints = robot.coupled_pairs();
+  for (int j = 0; j < robot.num_joints(); ++j) {  // the actuated joints' nominal posture
+    if (robot.effort_max[j] > 0.0 && robot.nominal_q[j] != 0.0) {
+      cfg.nominal_posture[robot.joint_names[static_cast<std::size_t>(j)]] = robot.nominal_q[j];
+    }
+  }
   cfg.wbc = c.get<std::string>("wbc");
   if (cfg.wbc != "ihwbc" && cfg.wbc != "wbic") throw ConfigError(c.where("wbc", "expected ihwbc or wbic, got '" + cfg.wbc + "'"));
-  cfg.servo_dt = c.get<double>("servo_dt");
   const Config g = c.child("joint_gains");
   g.check_keys({"kp", "kd", "overrides"});
   cfg.joint_kp = g.get<double>("kp");
@@ -136,29 +147,14 @@ ControllerConfig load_controller_config(const std::string& path) {
       cfg.joint_gain_overrides[j] = {jo.get<double>("kp"), jo.get<double>("kd")};
     }
   }
-  if (c.has("nominal_posture")) {
-    const Config n = c.child("nominal_posture");
-    for (const auto& j : n.keys()) cfg.nominal_posture[j] = n.get<double>(j);
-  }
-  cfg.torso_frame = c.get_or<std::string>("torso_frame", "");
-  cfg.com_height = c.get_or<double>("com_height", 0.0);
-  if (c.has("rolling_joints")) {
-    const YAML::Node pairs = c.node()["rolling_joints"];
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      if (!pairs[i].IsSequence() || pairs[i].size() != 2) {
-        throw ConfigError(c.where("rolling_joints[" + std::to_string(i) + "]", "expected [proximal, distal]"));
-      }
-      cfg.rolling_joints.emplace_back(pairs[i][0].as<std::string>(), pairs[i][1].as<std::string>());
-    }
-  }
   if (c.has("contacts")) {
-    for (const Config& k : c.list("contacts")) cfg.contacts.push_back(load_contact(k));
+    for (const Config& k : c.list("contacts")) cfg.contacts.push_back(load_contact(k, robot));
   }
   for (const Config& t : c.list("tasks")) cfg.tasks.push_back(load_task(t));
   if (c.has("locomotion")) load_locomotion(c.child("locomotion"), cfg);
   if (c.has("manipulation")) load_manipulation(c.child("manipulation"), cfg);
   load_wbc(c, cfg);
-  if (c.has("walking")) load_walking_config(c.child("walking"), cfg.walking);
+  if (c.has("walking")) load_walking_config(c.child("walking"), robot, cfg.walking);
   return cfg;
 }
 

@@ -1,14 +1,9 @@
 #include "rpc/controller/interrupt_handler.hpp"
 
 #include "rpc/controller/control_architecture.hpp"
+#include "rpc/planning/walk_command.hpp"
 
 namespace rpc::controller {
-
-namespace {
-// Walking commands: forwarded to the planner as PLAN_REQUEST.command (string literals).
-constexpr const char* kWalkCommands[] = {"walk-forward", "walk-backward", "strafe-left", "strafe-right",
-                                         "turn-left",    "turn-right",    "step-in-place"};
-}  // namespace
 
 bool InterruptHandler::handle(const std::string& c, double now, const char** reason) {
   *reason = "";
@@ -25,13 +20,13 @@ bool InterruptHandler::handle(const std::string& c, double now, const char** rea
     *reason = "handled by the bridge";
     return true;
   }
-  for (const char* w : kWalkCommands) {
-    if (c != w) continue;
+  rpc::planning::WalkCommand walk;
+  if (rpc::planning::parse_walk_command(c.c_str(), walk)) {
     if (arch_.walking() == nullptr) {
       *reason = "this robot's controller config has no walking section";
       return false;
     }
-    return arch_.walking()->request(w, now, reason);
+    return arch_.walking()->request(walk, now, reason);
   }
   if (c.rfind("mpc-", 0) == 0) {
     *reason = "MPC locomotion is not available yet";

@@ -1,27 +1,29 @@
 #include "rpc/controller/walking_config.hpp"
 
 #include "rpc/config/config.hpp"
+#include "rpc/robot/robot_description.hpp"
 
 namespace rpc::controller {
 
 using rpc::config::Config;
 using rpc::config::ConfigError;
 
-void load_walking_config(const Config& w, WalkingConfig& cfg) {
+void load_walking_config(const Config& w, const rpc::robot::RobotDescription& robot, WalkingConfig& cfg) {
   w.check_keys({"feet", "swing_height", "plan_margin", "plan_timeout", "touchdown_height",
                 "touchdown_min_phase", "max_steps", "dcm_feedback"});
   bool seen_left = false, seen_right = false;
   for (const Config& f : w.list("feet")) {
-    f.check_keys({"side", "contact", "pos_task", "ori_task"});
+    f.check_keys({"contact", "pos_task", "ori_task"});
     WalkingFootSpec s;
-    const std::string side = f.get<std::string>("side");
-    if (side != "left" && side != "right")
-      throw ConfigError(f.where("side", "expected left or right"));
-    s.left = side == "left";
-    bool& seen = s.left ? seen_left : seen_right;
-    if (seen) throw ConfigError(f.where("side", "duplicate foot side"));
-    seen = true;
     s.contact = f.get<std::string>("contact");
+    const int foot = robot.foot_index(s.contact);
+    if (foot < 0) f.fail("contact", "'" + s.contact + "' is not a foot of " + robot.file);
+    const rpc::robot::Side side = robot.feet[static_cast<std::size_t>(foot)].side;
+    if (side == rpc::robot::Side::kNone) f.fail("contact", "foot '" + s.contact + "' has no side in " + robot.file);
+    s.left = side == rpc::robot::Side::kLeft;
+    bool& seen = s.left ? seen_left : seen_right;
+    if (seen) f.fail("contact", "a second " + std::string(s.left ? "left" : "right") + " foot");
+    seen = true;
     s.pos_task = f.get<std::string>("pos_task");
     s.ori_task = f.get<std::string>("ori_task");
     cfg.feet.push_back(s);

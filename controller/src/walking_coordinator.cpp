@@ -34,7 +34,7 @@ WalkingCoordinator::WalkingCoordinator(ControlArchitecture& arch, const WalkingC
   plan_.reserve(cfg_.max_steps, 64 * cfg_.max_steps + 64);
 }
 
-bool WalkingCoordinator::request(const char* command, double now, const char** reason) {
+bool WalkingCoordinator::request(rpc::planning::WalkCommand command, double now, const char** reason) {
   if (arch_.locomotion().current_name() != "Balance") {
     *reason = "walking starts from Balance only";
     return false;
@@ -57,7 +57,7 @@ bool WalkingCoordinator::request(const char* command, double now, const char** r
   r.com_vel = arch_.robot().com_velocity();
   const double z =
       arch_.config().com_height > 0.0 ? arch_.config().com_height : r.com.z() - r.left_pos.z();
-  r.dcm = r.com + r.com_vel / std::sqrt(9.81 / z);
+  r.dcm = r.com + r.com_vel / std::sqrt(arch_.config().gravity / z);
   r.base_pos = arch_.q().head<3>();
   r.base_quat = Eigen::Quaterniond(arch_.q()[3], arch_.q()[4], arch_.q()[5], arch_.q()[6]);
   outgoing_ = true;

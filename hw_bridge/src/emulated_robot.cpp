@@ -1,5 +1,7 @@
 #include "rpc/hw_bridge/emulated_robot.hpp"
 
+#include <cmath>
+
 #include "rpc/config/config.hpp"
 
 namespace rpc::hw_bridge {
@@ -8,10 +10,11 @@ using rpc::can::MotorPlantInput;
 using rpc::can::MotorPlantOutput;
 
 EmulatedRobot::EmulatedRobot(const EmulatorConfig& cfg, JointLayout layout)
-    : app_(cfg.sim),
+    : sim_(cfg.sim),
+      period_us_(static_cast<int64_t>(std::llround(cfg.bridge.description.servo_dt * 1e6))),
       layout_(std::move(layout)),
       temperature_(static_cast<std::uint8_t>(cfg.temperature)) {
-  const auto& names = app_.backend().joint_names();
+  const auto& names = sim_.backend().joint_names();
   if (names != layout_.joint_names) {
     throw rpc::config::ConfigError(
         cfg.file + ": sim_config: the simulated joints differ from the URDF order");
@@ -23,10 +26,7 @@ EmulatedRobot::EmulatedRobot(const EmulatorConfig& cfg, JointLayout layout)
   in_.resize(maps_.size());
   last_round_.resize(maps_.size());
   got_.assign(maps_.size(), 0);
-  const auto n = static_cast<std::size_t>(layout_.num_joints());
-  cmd_.num_joints = static_cast<int16_t>(n);
-  for (auto* v : {&cmd_.q_des, &cmd_.qd_des, &cmd_.kp, &cmd_.kd, &cmd_.tau_ff}) v->assign(n, 0.0);
-  cmd_.mode = rpc::joint_command_t::MODE_RUN;
+  targets_.resize(layout_.num_joints());
 }
 
 MotorPlantOutput EmulatedRobot::on_frame(std::size_t m, const MotorPlantInput& in) {
@@ -35,8 +35,7 @@ MotorPlantOutput EmulatedRobot::on_frame(std::size_t m, const MotorPlantInput& i
   got_[m] = 1;
   ++got_count_;
   const auto j = static_cast<Eigen::Index>(layout_.joint_of_motor[m]);
-  const auto& core = app_.core();
-  rpc::can::JointState js{core.q()[j], core.qd()[j], core.applied_tau()[j]};
+  rpc::can::JointState js{sim_.q()[j], sim_.qd()[j], sim_.applied_tau()[j]};
   MotorPlantOutput out;
   double tau_m = 0.0;
   maps_[m].stateToMotor(js, out.q, out.qd, tau_m);
@@ -53,24 +52,23 @@ bool EmulatedRobot::step_if_round_complete() {
 
 void EmulatedRobot::step() {
   for (std::size_t m = 0; m < maps_.size(); ++m) {
-    const auto j = static_cast<std::size_t>(layout_.joint_of_motor[m]);
+    const auto j = static_cast<Eigen::Index>(layout_.joint_of_motor[m]);
     const MotorPlantInput& in = in_[m];
     rpc::can::JointCommand jc;
     if (in.enabled)
       jc = maps_[m].toJoint(rpc::can::MotorCommand{in.q_des, in.qd_des, in.kp, in.kd, in.tau_ff});
-    cmd_.q_des[j] = in.enabled ? jc.q : app_.core().q()[static_cast<Eigen::Index>(j)];
-    cmd_.qd_des[j] = jc.qd;
-    cmd_.kp[j] = jc.kp;
-    cmd_.kd[j] = jc.kd;
-    cmd_.tau_ff[j] = jc.tau_ff;
+    targets_.q_des[j] = in.enabled ? jc.q : sim_.q()[j];
+    targets_.qd_des[j] = jc.qd;
+    targets_.kp[j] = jc.kp;
+    targets_.kd[j] = jc.kd;
+    targets_.tau_ff[j] = jc.tau_ff;
     last_round_[m] = in;
     got_[m] = 0;
   }
   got_count_ = 0;
-  cmd_.utime = app_.utime();
-  cmd_.seq = app_.seq();
-  app_.core().accept_command(cmd_);
-  app_.tick();
+  sim_.step(targets_, utime_);
+  ++seq_;
+  utime_ = (seq_ - 1) * period_us_;
   ++rounds_;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rpc/config/config.hpp"
+#include "rpc/robot/robot_description.hpp"
 
 namespace rpc::hw_bridge {
 
@@ -14,7 +15,14 @@ EmulatorConfig load_emulator_config(const std::string& path) {
   EmulatorConfig e;
   e.file = path;
   e.bridge = load_hw_config(c.get<std::string>("bridge_config"));
-  e.sim = rpc::sim_bridge::load_sim_config(c.get<std::string>("sim_config"));
+  {
+    const auto sc = rpc::config::Config::load(c.get<std::string>("sim_config"));
+    const auto robot = rpc::robot::load_robot_of(sc);
+    if (robot.file != e.bridge.description.file) {
+      c.fail("sim_config", "robot '" + robot.file + "' differs from the bridge's '" + e.bridge.description.file + "'");
+    }
+    e.sim = rpc::sim::load_sim_config(sc, robot);
+  }
   e.imu_channel = c.get_or<std::string>("imu_channel", e.imu_channel);
   e.imu_idle_period_s = c.get_or<double>("imu_idle_period", e.imu_idle_period_s);
   e.foot_wrench_channel = c.get_or<std::string>("foot_wrench_channel", "");
@@ -23,14 +31,6 @@ EmulatorConfig load_emulator_config(const std::string& path) {
   e.temperature = c.get_or<int>("temperature", e.temperature);
   if (e.temperature < 0 || e.temperature > 255)
     throw ConfigError(c.where("temperature", "must be in 0..255"));
-  if (e.sim.spec.urdf_path != e.bridge.urdf) {
-    throw ConfigError(c.where(
-        "sim_config",
-        "URDF '" + e.sim.spec.urdf_path + "' differs from the bridge's '" + e.bridge.urdf + "'"));
-  }
-  if (std::abs(e.sim.servo_dt - e.bridge.can.safety.servo_dt) > 1e-12) {
-    throw ConfigError(c.where("sim_config", "servo_dt differs from the bridge's safety.servo_dt"));
-  }
   return e;
 }
 

@@ -1,6 +1,7 @@
 #include "rpc/hw_bridge/hw_config.hpp"
 
 #include "rpc/can/bridge_config_loader.hpp"
+#include "rpc/bridge/bridge_settings.hpp"
 #include "rpc/config/config.hpp"
 
 namespace rpc::hw_bridge {
@@ -68,74 +69,37 @@ TransportConfig parse_transport(const Config& c, const rpc::can::BridgeConfig& c
   return t;
 }
 
-std::vector<std::pair<std::string, std::string>> parse_coupled(const Config& c) {
-  std::vector<std::pair<std::string, std::string>> out;
-  if (!c.has("coupled_joints")) return out;
-  const YAML::Node n = c.node()["coupled_joints"];
-  if (!n.IsSequence())
-    throw ConfigError(c.where("coupled_joints", "expected a list of [passive, driver]"));
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsSequence() || n[i].size() != 2) {
-      throw ConfigError(
-          c.where("coupled_joints[" + std::to_string(i) + "]", "expected [passive, driver]"));
-    }
-    out.emplace_back(n[i][0].as<std::string>(), n[i][1].as<std::string>());
-  }
-  return out;
-}
-
 }  // namespace
 
 HwBridgeConfig load_hw_config(const std::string& path) {
   const Config c = Config::load(path);
-  c.check_keys({"robot",
-                "urdf",
-                "floating_base",
-                "mode",
-                "lockstep_timeout",
-                "reply_wait",
-                "lockstep_reply_wait",
-                "startup_timeout",
-                "num_feet",
-                "foot_frames",
-                "coupled_joints",
-                "imu",
-                "foot_force",
-                "transport",
-                "socketcan",
-                "udp",
-                "safety",
-                "buses",
-                "motor_defaults",
-                "motors"});
+  c.check_keys({"robot", "bridge", "reply_wait", "lockstep_reply_wait", "startup_timeout", "imu", "foot_force",
+                "transport", "socketcan", "udp", "safety", "buses", "motor_defaults", "motors"});
   HwBridgeConfig h;
   h.file = path;
+  h.description = rpc::robot::load_robot_of(c);
+  h.robot = h.description.name;
   h.can = rpc::can::parseBridgeConfig(c);
-  h.robot = c.get<std::string>("robot");
-  h.urdf = c.get<std::string>("urdf");
-  h.floating_base = c.get<bool>("floating_base");
-  const std::string mode = c.get_or<std::string>("mode", "lockstep");
-  if (mode != "lockstep" && mode != "realtime") {
-    throw ConfigError(c.where("mode", "expected lockstep or realtime, got '" + mode + "'"));
+  if (c.has("safety.servo_dt")) c.fail("safety.servo_dt", "the servo period is the robot file's servo_dt");
+  if (c.has("safety.gain_ramp_time")) {
+    c.fail("safety.gain_ramp_time", "the gain ramp is the bridge policy's (the robot file's safety.gain_ramp_time)");
   }
-  h.lockstep = mode == "lockstep";
-  h.lockstep_timeout_s = c.get_or<double>("lockstep_timeout", h.lockstep_timeout_s);
+  h.can.safety.servo_dt = h.description.servo_dt;
+  h.can.safety.gain_ramp_time = 0.0;  // BridgePolicy ramps (one policy for both bridges)
+  h.bridge = rpc::bridge::load_bridge_settings(c, h.description);
+  h.lockstep = h.bridge.lockstep;
   h.reply_wait_s = c.get_or<double>("reply_wait", h.reply_wait_s);
   h.startup_timeout_s = c.get_or<double>("startup_timeout", h.startup_timeout_s);
   h.lockstep_reply_wait_s = c.get_or<double>("lockstep_reply_wait", h.lockstep_reply_wait_s);
-  if (!(h.lockstep_reply_wait_s > 0.0))
-    throw ConfigError(c.where("lockstep_reply_wait", "must be > 0"));
+  if (!(h.lockstep_reply_wait_s > 0.0)) c.fail("lockstep_reply_wait", "must be > 0");
   if (h.reply_wait_s < 0.0 || h.reply_wait_s > h.can.safety.servo_dt) {
-    throw ConfigError(c.where("reply_wait", "must be in [0, safety.servo_dt]"));
+    c.fail("reply_wait", "must be in [0, the robot's servo_dt]");
   }
-  h.num_feet = c.get_or<int>("num_feet", 0);
-  if (h.num_feet < 0 || h.num_feet > 8) throw ConfigError(c.where("num_feet", "must be in 0..8"));
-  if (c.has("foot_frames")) h.foot_frames = c.get_vector<std::string>("foot_frames");
-  if (!h.foot_frames.empty() && static_cast<int>(h.foot_frames.size()) != h.num_feet) {
-    throw ConfigError(
-        c.where("foot_frames", "expected num_feet = " + std::to_string(h.num_feet) + " entries"));
-  }
-  h.coupled = parse_coupled(c);
+  h.num_feet = h.description.num_feet();
+  h.foot_frames = h.description.foot_frames();
+  h.coupled = h.description.coupled_pairs();
+  h.urdf = h.description.urdf;
+  h.floating_base = h.description.floating_base;
   if (c.has("imu")) h.imu = parse_imu(c.child("imu"));
   if (c.has("foot_force")) h.foot_force = parse_foot_force(c.child("foot_force"));
   h.transport = parse_transport(c, h.can);

@@ -12,4 +12,4 @@ add_library(rpc_estimation STATIC
   src/estimator_config.cpp
   src/state_estimator.cpp)
 target_include_directories(rpc_estimation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rpc_estimation PUBLIC rpc_model rpc_runtime rpc_lcmtypes Eigen3::Eigen)
+target_link_libraries(rpc_estimation PUBLIC rpc_model rpc_interface rpc_planning rpc_config rpc_robot Eigen3::Eigen)

@@ -14,11 +14,12 @@
 #include "rpc/operator_console/curses_screen.hpp"
 #include "rpc/operator_console/key_input.hpp"
 #include "rpc/operator_console/outgoing_publisher.hpp"
+#include "rpc/bus/lcm_bus.hpp"
+#include "rpc/node/status_reporter.hpp"
+#include "rpc/runtime/clock.hpp"
 #include "rpc/runtime/log.hpp"
-#include "rpc/runtime/loop_stats.hpp"
 #include "rpc/runtime/process_args.hpp"
 #include "rpc/runtime/shutdown.hpp"
-#include "rpc/runtime/status_publisher.hpp"
 #include "rpc/sensors_t.hpp"
 
 namespace {
@@ -35,33 +36,32 @@ class ConsoleProcess {
         table_(cfg_.mpc),
         parser_(table_, cfg_.gains),
         input_(table_),
-        node_(args.lcm_url),
-        view_(table_, cfg_, node_.url()),
+        bus_(args.lcm_url),
+        view_(table_, cfg_, bus_.url()),
         factory_("console", MessageFactory::first_id_from_clock()),
-        stats_(200),
-        status_(node_, stats_, args.name) {
-    node_.subscribe<rpc::process_status_t>(
-        "PROCESS_STATUS", [this](const rpc::process_status_t& s, const RxInfo& rx) {
-          state_.on_process_status(s, rx.recv_mono_us);
-        });
-    node_.subscribe<rpc::controller_status_t>(
-        "CONTROLLER_STATUS", [this](const rpc::controller_status_t& s, const RxInfo& rx) {
-          state_.on_controller_status(s, rx.recv_mono_us);
-        });
-    node_.subscribe<rpc::sensors_t>("SENSORS", [this](const rpc::sensors_t& s, const RxInfo& rx) {
+        status_(bus_, args.name, 200) {
+    using rpc::bus::RawMessage;
+    rpc::bus::subscribe<rpc::process_status_t>(bus_, "PROCESS_STATUS", [this](const rpc::process_status_t& s, const RawMessage& rx) {
+      state_.on_process_status(s, rx.recv_mono_us);
+    });
+    rpc::bus::subscribe<rpc::controller_status_t>(bus_, "CONTROLLER_STATUS",
+                                                  [this](const rpc::controller_status_t& s, const RawMessage& rx) {
+                                                    state_.on_controller_status(s, rx.recv_mono_us);
+                                                  });
+    rpc::bus::subscribe<rpc::sensors_t>(bus_, "SENSORS", [this](const rpc::sensors_t& s, const RawMessage& rx) {
       state_.on_bridge_mode(s.bridge_mode, s.utime, rx.recv_mono_us);
     });
   }
 
   int run() {
     CursesScreen screen;
-    stats_.set_state(rpc::process_status_t::STATE_RUNNING);
-    status_.publish_now();
+    status_.set_state(ProcessState::kRunning);
+    status_.publish();
     int64_t next_draw_us = 0;
     bool quit = false;
     while (!shutdown_requested() && !quit) {
-      node_.handle_pending(20);
-      stats_.tick_begin();
+      bus_.handle(20000);
+      status_.stats().tick_begin();
       bool dirty = false;
       for (int key = screen.read_key(); key >= 0 && !quit; key = screen.read_key()) {
         quit = handle(input_.feed(key));
@@ -72,11 +72,11 @@ class ConsoleProcess {
         screen.draw(view_.render(state_, input_, now, screen.cols()));
         next_draw_us = now + kRedrawPeriodUs;
       }
-      stats_.tick_end();
-      status_.maybe_publish();
+      status_.stats().tick_end();
+      status_.maybe_publish(mono_us());
     }
-    stats_.set_state(rpc::process_status_t::STATE_STOPPING);
-    status_.publish_now();
+    status_.set_state(ProcessState::kStopping);
+    status_.publish();
     return 0;
   }
 
@@ -102,11 +102,11 @@ class ConsoleProcess {
     const ParseResult r = parser_.parse(line);
     if (!r.ok) {
       state_.on_refused(line, r.error, mono_us());
-      stats_.add_rejected(1);
+      status_.stats().add_rejected(1);
       return;
     }
     const Outgoing out = factory_.make(r.request, state_.robot_utime());
-    publish_outgoing(node_, out);
+    publish_outgoing(bus_, out);
     state_.on_sent(out, mono_us());
   }
 
@@ -114,12 +114,11 @@ class ConsoleProcess {
   const CommandTable table_;
   const CommandParser parser_;
   KeyInput input_;
-  LcmNode node_;
+  rpc::bus::LcmBus bus_;
   ConsoleView view_;
   MessageFactory factory_;
   ConsoleState state_;
-  LoopStats stats_;
-  StatusPublisher status_;
+  rpc::node::StatusReporter status_;
 };
 
 }  // namespace

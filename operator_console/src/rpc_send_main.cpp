@@ -22,14 +22,14 @@
 #include "rpc/operator_console/command_parser.hpp"
 #include "rpc/operator_console/outgoing_publisher.hpp"
 #include "rpc/runtime/clock.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "rpc/bus/lcm_bus.hpp"
+#include "rpc/bus/typed.hpp"
 #include "rpc/sensors_t.hpp"
 
 namespace {
 
 using namespace rpc::operator_console;
-using rpc::runtime::LcmNode;
-using rpc::runtime::RxInfo;
+using rpc::bus::LcmBus;
 
 struct SendArgs {
   std::string lcm_url;
@@ -89,10 +89,10 @@ void print_table(const CommandTable& table) {
 }
 
 // Waits until `ack` (updated by the subscriptions) leaves pending; returns the exit code.
-int wait_for_ack(LcmNode& node, const Outgoing& out, const Ack& ack, double timeout_s) {
+int wait_for_ack(LcmBus& node, const Outgoing& out, const Ack& ack, double timeout_s) {
   const int64_t deadline = rpc::runtime::mono_us() + static_cast<int64_t>(timeout_s * 1e6);
   while (ack.state == AckState::kPending && rpc::runtime::mono_us() < deadline)
-    node.handle_timeout(20);
+    node.handle(20000);
   if (ack.state == AckState::kPending) {
     std::fprintf(stderr, "rpc_send: no acknowledgement of #%d (%s) within %.1f s\n", out.id,
                  out.channel == Channel::kEstop ? "SENSORS.bridge_mode" : "CONTROLLER_STATUS",
@@ -118,18 +118,18 @@ int run(const SendArgs& args) {
     std::fprintf(stderr, "rpc_send: refused: %s (nothing sent)\n", parsed.error.c_str());
     return 2;
   }
-  LcmNode node(args.lcm_url);
+  LcmBus node(args.lcm_url);
   MessageFactory factory(args.source, MessageFactory::first_id_from_clock());
   const Outgoing out = factory.make(parsed.request);
   // Subscribe before publishing so the acknowledgement cannot be missed.
   Ack ack;
   if (args.wait_ack && out.channel == Channel::kEstop) {
-    node.subscribe<rpc::sensors_t>("SENSORS", [&](const rpc::sensors_t& s, const RxInfo&) {
+    rpc::bus::subscribe<rpc::sensors_t>(node, "SENSORS", [&](const rpc::sensors_t& s) {
       if (ack.state == AckState::kPending) ack = match_bridge_ack(out, s.bridge_mode);
     });
   } else if (args.wait_ack) {
-    node.subscribe<rpc::controller_status_t>("CONTROLLER_STATUS",
-                                             [&](const rpc::controller_status_t& s, const RxInfo&) {
+    rpc::bus::subscribe<rpc::controller_status_t>(node, "CONTROLLER_STATUS",
+                                             [&](const rpc::controller_status_t& s) {
                                                if (ack.state == AckState::kPending)
                                                  ack = match_controller_ack(out, s);
                                              });

@@ -5,6 +5,7 @@
 #include "rpc/planning/dcm_planner.hpp"
 #include "rpc/planning/footstep_generator.hpp"
 #include "rpc/config/config.hpp"
+#include "rpc/robot/robot_description.hpp"
 
 namespace rpc::planner {
 
@@ -13,10 +14,11 @@ using rpc::config::ConfigError;
 
 PlannerConfig load_planner_config(const std::string& path) {
   const Config c = Config::load(path);
-  c.check_keys({"footsteps", "dcm", "in_place_steps", "segment_resolution", "max_steps",
+  c.check_keys({"robot", "footsteps", "dcm", "in_place_steps", "segment_resolution", "max_steps",
                 "max_stance_width", "min_stance_width", "max_stance_height_diff"});
   PlannerConfig cfg;
   cfg.file = path;
+  const rpc::robot::RobotDescription robot = rpc::robot::load_robot_of(c);
   const Config f = c.child("footsteps");
   f.check_keys(
       {"step_length", "step_width", "strafe_length", "turn_angle", "num_steps", "min_separation"});
@@ -33,15 +35,15 @@ PlannerConfig load_planner_config(const std::string& path) {
     throw ConfigError(c.where("footsteps", e.what()));
   }
   const Config d = c.child("dcm");
-  d.check_keys({"t_transfer", "t_ds", "t_ss", "alpha_ds", "t_settle", "z_vrp", "gravity"});
+  d.check_keys({"t_transfer", "t_ds", "t_ss", "alpha_ds", "t_settle"});
   auto& dc = cfg.dcm;
   dc.t_transfer = d.get<double>("t_transfer");
   dc.t_ds = d.get<double>("t_ds");
   dc.t_ss = d.get<double>("t_ss");
   dc.alpha_ds = d.get<double>("alpha_ds");
   dc.t_settle = d.get<double>("t_settle");
-  dc.z_vrp = d.get<double>("z_vrp");
-  dc.gravity = d.get_or<double>("gravity", dc.gravity);
+  dc.z_vrp = robot.com_height;    // the robot file's CoM height (one number for every process)
+  dc.gravity = robot.gravity();   // the model's
   try {
     rpc::planning::DcmPlanner check(dc);
   } catch (const std::invalid_argument& e) {

@@ -1,1 +1,6 @@
 rpc_add_test(test_bus SOURCES test_bus.cpp LIBS rpc_bus)
+add_executable(rpc_test_publisher publisher_main.cpp)
+target_link_libraries(rpc_test_publisher PRIVATE rpc_bus rpc_runtime)
+set_target_properties(rpc_test_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+rpc_add_test(test_lcm_bus_processes SOURCES test_lcm_bus_processes.cpp LIBS rpc_bus rpc_runtime)
+add_dependencies(test_lcm_bus_processes rpc_test_publisher)

@@ -153,7 +153,7 @@ TEST(LcmBus, AnyDatagramIsRejectedAndCountedNeverACrash) {
   }
   // A datagram on our channel whose payload is garbage, a bad string, the wrong type.
   tx.send(short_datagram("ESTOP", pattern(40, 5)));
-  rpc::estop_t e;
+  rpc::estop_t e{};
   e.engaged = true;
   e.source = "test";
   std::vector<uint8_t> enc(static_cast<std::size_t>(e.getEncodedSize()));
@@ -161,7 +161,7 @@ TEST(LcmBus, AnyDatagramIsRejectedAndCountedNeverACrash) {
   auto bad_string = enc;
   bad_string[25] = 0x7f;  // string length far beyond the datagram
   tx.send(short_datagram("ESTOP", bad_string));
-  rpc::sensors_t s;
+  rpc::sensors_t s{};
   std::vector<uint8_t> other(static_cast<std::size_t>(s.getEncodedSize()));
   s.encode(other.data(), 0, static_cast<int>(other.size()));
   tx.send(short_datagram("ESTOP", other));
@@ -271,7 +271,7 @@ TEST(MemoryBus, TypedRoundTripAndRingGrowth) {
   MemoryBus bus;
   std::vector<int64_t> seqs;
   rpc::bus::subscribe<rpc::sensors_t>(bus, "SENSORS", [&](const rpc::sensors_t& s) { seqs.push_back(s.seq); });
-  rpc::sensors_t s;
+  rpc::sensors_t s{};
   s.num_joints = 3;
   s.q = s.qd = s.tau = {1, 2, 3};
   s.num_feet = 0;

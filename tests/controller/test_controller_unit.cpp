@@ -19,7 +19,6 @@ const std::string kRoot = RPC_SOURCE_DIR;
 
 ControllerConfig humanoid_config(const std::string& wbc) {
   ControllerConfig c = load_controller_config(kRoot + "/config/controller/humanoid.yaml");
-  c.urdf = kRoot + "/" + c.urdf;
   c.wbc = wbc;
   return c;
 }
@@ -135,11 +134,15 @@ TEST(ControllerConfig, ErrorsNameFileAndKey) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  const std::string base = "robot: r\nurdf: u\nfloating_base: true\nservo_dt: 0.001\njoint_gains: {kp: 1, kd: 1}\n";
+  const std::string base = "robot: humanoid\njoint_gains: {kp: 1, kd: 1}\n";
   expect_error(base + "wbc: qp\ntasks: []\n", path + ": wbc: expected ihwbc or wbic");
   expect_error(base + "wbc: ihwbc\ntasks:\n  - {name: a, type: spin}\n", path + ": tasks[0].type: unknown task type");
-  expect_error(base + "wbc: ihwbc\ntasks: []\ncontacts:\n  - {name: f, type: point, frame: x, mu: 0.5}\n",
+  expect_error(base + "wbc: ihwbc\ntasks: []\ncontacts:\n  - {foot: l_foot, mu: 0.5}\n",
                path + ": contacts[0].max_fz: missing");
+  expect_error(base + "wbc: ihwbc\ntasks: []\ncontacts:\n  - {foot: hand, mu: 0.5, max_fz: 10}\n",
+               path + ": contacts[0].foot: 'hand' is not a foot of");
+  expect_error(base + "wbc: ihwbc\ntasks: []\nurdf: x.urdf\n", path + ": urdf: unknown key");
+  expect_error("robot: nobody\nwbc: ihwbc\ntasks: []\njoint_gains: {kp: 1, kd: 1}\n", path + ": robot: no robot file");
   expect_error(base + "wbc: ihwbc\ntasks: []\nlocomotion: {sway_amplitude: [1, 2]}\n",
                path + ": locomotion.sway_amplitude: expected 3 values");
 }

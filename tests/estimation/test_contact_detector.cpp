@@ -6,6 +6,7 @@
 #include "rpc/estimation/contact_schedule.hpp"
 #include "rpc/estimation/estimator_config.hpp"
 #include "rpc/estimation/velocity_filter.hpp"
+#include "rpc/planning/locomotion_plan.hpp"
 #include "rpc/config/config.hpp"
 
 namespace re = rpc::estimation;
@@ -52,18 +53,17 @@ TEST(ContactDetector, RejectsBadThresholds) {
 }
 
 TEST(ContactSchedule, PlanPhasesGiveBipedContacts) {
-  rpc::locomotion_plan_t plan{};
+  rpc::planning::LocomotionPlan plan;
   plan.accepted = true;
-  plan.t_plan_start_utime = 1000000;
+  plan.t_start = 1.0;
   plan.duration = 1.0;
-  plan.num_phases = 2;
   plan.phases.resize(2);
   plan.phases[0].t_start = 0.0;
   plan.phases[0].duration = 0.5;
-  plan.phases[0].type = rpc::contact_phase_t::DOUBLE_SUPPORT;
+  plan.phases[0].type = rpc::planning::PhaseType::DoubleSupport;
   plan.phases[1].t_start = 0.5;
   plan.phases[1].duration = 0.5;
-  plan.phases[1].type = rpc::contact_phase_t::LEFT_SWING;
+  plan.phases[1].type = rpc::planning::PhaseType::LeftSwing;
   re::ContactSchedule sched(2);
   sched.set_plan(plan);
   re::ContactDetector c(2, 60.0, 25.0);
@@ -111,8 +111,7 @@ std::string error_of(const std::string& yaml) {
   return "";
 }
 
-const char* kBase =
-    "mode: kf\nurdf: x.urdf\nimu_frame: imu\nfoot_frames: [a, b]\nfoot_type: surface\n";
+const char* kBase = "robot: humanoid\nmode: kf\n";
 
 }  // namespace
 
@@ -132,16 +131,13 @@ TEST(EstimatorConfig, ErrorsNameFileAndKey) {
             std::string::npos);
   EXPECT_NE(error_of(std::string(kBase) + "kf: {accel_sdt: 1}\n").find("accel_sdt"),
             std::string::npos);
-  EXPECT_NE(error_of("mode: fancy\nurdf: x\nimu_frame: i\nfoot_frames: [a]\nfoot_type: point\n")
-                .find("est.yaml: mode"),
-            std::string::npos);
+  EXPECT_NE(error_of("robot: humanoid\nmode: fancy\n").find("est.yaml: mode"), std::string::npos);
   EXPECT_NE(error_of(std::string(kBase) + "simple: {velocity_filter: kalman}\n")
                 .find("simple.velocity_filter"),
             std::string::npos);
-  EXPECT_NE(
-      error_of("mode: kf\nurdf: x\nimu_frame: i\nfoot_frames: [a, b, c, d, e]\nfoot_type: point\n")
-          .find("foot_frames"),
-      std::string::npos);
-  EXPECT_NE(error_of("mode: kf\nimu_frame: i\nfoot_frames: [a]\nfoot_type: point\n").find("urdf"),
-            std::string::npos);
+  EXPECT_NE(error_of("robot: no_such_robot\nmode: kf\n").find("est.yaml: robot: no robot file"), std::string::npos);
+  EXPECT_NE(error_of("robot: arm\nmode: kf\n").find("est.yaml: robot: arm has a fixed base"), std::string::npos);
+  EXPECT_NE(error_of("mode: kf\n").find("est.yaml: robot: missing"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kBase) + "urdf: x.urdf\n").find("est.yaml: urdf: unknown key"), std::string::npos)
+      << "robot facts live in the robot file";
 }

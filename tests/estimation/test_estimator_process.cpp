@@ -21,7 +21,7 @@
 #include "../runtime/test_helpers.hpp"
 #include "rpc/ground_truth_t.hpp"
 #include "rpc/process_status_t.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "../common/lcm_test_node.hpp"
 #include "rpc/sensors_t.hpp"
 #include "rpc/state_t.hpp"
 #include "rpc/wrench_disturbance_t.hpp"
@@ -48,12 +48,12 @@ int run_scenario(const std::string& launch, const std::string& log, int salt,
       rpc::test::spawn({rpc::test::bin("rpc_supervisor"), "up", launch, "--launch-dir",
                         kRoot + "/tests/estimation/launch", "--lcm", url, "--log", log});
   if (sup <= 0) return -1;
-  rpc::runtime::LcmNode node(url);
+  rpc::test::LcmNode node(url);
   const std::map<int64_t, Eigen::Vector3d> pushes = {
       {2000, {60.0, 0.0, 0.0}}, {4500, {0.0, -60.0, 0.0}}, {7000, {-50.0, 40.0, 0.0}}};
   int64_t sent_up_to = 0;
   node.subscribe<rpc::sensors_t>("SENSORS",
-                                 [&](const rpc::sensors_t& s, const rpc::runtime::RxInfo&) {
+                                 [&](const rpc::sensors_t& s, const rpc::test::RxInfo&) {
                                    for (const auto& [seq, f] : pushes) {
                                      if (seq <= sent_up_to || s.seq < seq) continue;
                                      rpc::wrench_disturbance_t d{};
@@ -148,7 +148,7 @@ RunResult run_and_compare(const std::string& launch, int salt, const std::string
       if (ev->channel == "STATE_SIMPLE") decode_into(ev, simple);
       if (ev->channel == "STATE_CHEATER") decode_into(ev, cheater);
       if (ev->channel == "PROCESS_STATUS") {
-        rpc::process_status_t st;
+        rpc::process_status_t st{};
         if (st.decode(ev->data, 0, ev->datalen) == ev->datalen &&
             st.name.rfind("estimator", 0) == 0) {
           last_status[st.name] = st;
@@ -234,10 +234,10 @@ TEST(EstimatorProcess, RejectsNanAndStaleSensorsOverLcm) {
                                       kRoot + "/config/estimator/humanoid.yaml", "--lcm", url,
                                       "--name", "est_under_test"});
   ASSERT_GT(est, 0);
-  rpc::runtime::LcmNode node(url);
+  rpc::test::LcmNode node(url);
   std::map<int64_t, rpc::state_t> states;
   node.subscribe<rpc::state_t>(
-      "STATE", [&](const rpc::state_t& s, const rpc::runtime::RxInfo&) { states[s.seq] = s; });
+      "STATE", [&](const rpc::state_t& s, const rpc::test::RxInfo&) { states[s.seq] = s; });
   auto& status = node.subscribe_latest<rpc::process_status_t>("PROCESS_STATUS");
   const int64_t ready_deadline = rpc::runtime::mono_us() + 10000000;
   while (!status.has() && rpc::runtime::mono_us() < ready_deadline) node.handle_timeout(20);

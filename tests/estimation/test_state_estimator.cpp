@@ -13,6 +13,7 @@
 
 #include "alloc_counter.hpp"
 #include "rpc/estimation/state_estimator.hpp"
+#include "estimator_msgs.hpp"
 #include "rpc/model/centroidal.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/config/config.hpp"
@@ -26,7 +27,6 @@ const std::string kRoot = RPC_SOURCE_DIR;
 
 re::EstimatorConfig config(const std::string& robot, re::EstimatorMode mode) {
   re::EstimatorConfig c = re::load_estimator_config(kRoot + "/config/estimator/" + robot + ".yaml");
-  c.urdf = kRoot + "/" + c.urdf;
   c.mode = mode;
   return c;
 }
@@ -80,12 +80,12 @@ TEST(StateEstimator, FirstSampleFramesAndComAgainstModel) {
   for (const auto mode : {re::EstimatorMode::kKf, re::EstimatorMode::kSimple}) {
     const re::EstimatorConfig cfg = config("humanoid", mode);
     re::StateEstimator est(cfg);
-    rpc::state_t st;
-    est.init_state(st);
+    rpc::state_t st{};
+    rpc::test::init_state(est, st);
     const Eigen::Quaterniond q_WI(
         Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, 0.1, 1.0).normalized()));
     const rpc::sensors_t s = sample(est, q_WI, 200.0, 1);
-    ASSERT_EQ(est.update(s, st), re::UpdateResult::kPublished);
+    ASSERT_EQ(rpc::test::update(est, s, st), re::UpdateResult::kPublished);
     EXPECT_EQ(st.seq, 1);
     EXPECT_EQ(st.utime, 1000);
     EXPECT_TRUE(st.foot_contact[0] && st.foot_contact[1]);
@@ -122,9 +122,9 @@ TEST(StateEstimator, FirstSampleFramesAndComAgainstModel) {
 
 TEST(StateEstimator, QuadrupedPointFeetStartAtSphereRadius) {
   re::StateEstimator est(config("quadruped", re::EstimatorMode::kKf));
-  rpc::state_t st;
-  est.init_state(st);
-  ASSERT_EQ(est.update(sample(est, Eigen::Quaterniond::Identity(), 30.0, 1), st),
+  rpc::state_t st{};
+  rpc::test::init_state(est, st);
+  ASSERT_EQ(rpc::test::update(est, sample(est, Eigen::Quaterniond::Identity(), 30.0, 1), st),
             re::UpdateResult::kPublished);
   rm::Data data(est.model());
   rm::forward_kinematics(est.model(), data, full_q(est.model(), st));
@@ -138,13 +138,13 @@ TEST(StateEstimator, QuadrupedPointFeetStartAtSphereRadius) {
 
 TEST(StateEstimator, RejectsNanStaleAndMisSizedSamplesWithoutPublishing) {
   re::StateEstimator est(config("humanoid", re::EstimatorMode::kKf));
-  rpc::state_t st;
-  est.init_state(st);
+  rpc::state_t st{};
+  rpc::test::init_state(est, st);
   const Eigen::Quaterniond qi = Eigen::Quaterniond::Identity();
-  ASSERT_EQ(est.update(sample(est, qi, 200.0, 10), st), re::UpdateResult::kPublished);
+  ASSERT_EQ(rpc::test::update(est, sample(est, qi, 200.0, 10), st), re::UpdateResult::kPublished);
   const rpc::state_t before = st;
   auto expect_rejected = [&](const rpc::sensors_t& s, int64_t count, const char* what) {
-    EXPECT_EQ(est.update(s, st), re::UpdateResult::kRejected) << what;
+    EXPECT_EQ(rpc::test::update(est, s, st), re::UpdateResult::kRejected) << what;
     EXPECT_EQ(est.rejected(), count) << what;
     EXPECT_EQ(st.seq, before.seq) << what << ": STATE must be untouched";
     EXPECT_EQ(st.base_pos[2], before.base_pos[2]) << what;
@@ -172,10 +172,10 @@ TEST(StateEstimator, RejectsNanStaleAndMisSizedSamplesWithoutPublishing) {
   s.q.pop_back();
   expect_rejected(s, 8, "wrong joint count");
   // The exact same tick again is a repeat (lockstep re-send): not counted, not re-run.
-  EXPECT_EQ(est.update(sample(est, qi, 200.0, 10), st), re::UpdateResult::kRepeat);
+  EXPECT_EQ(rpc::test::update(est, sample(est, qi, 200.0, 10), st), re::UpdateResult::kRepeat);
   EXPECT_EQ(est.rejected(), 8);
   // A good sample continues, and STATE reports the count.
-  ASSERT_EQ(est.update(sample(est, qi, 200.0, 11), st), re::UpdateResult::kPublished);
+  ASSERT_EQ(rpc::test::update(est, sample(est, qi, 200.0, 11), st), re::UpdateResult::kPublished);
   EXPECT_EQ(st.seq, 11);
   EXPECT_EQ(st.rejected_inputs, 8);
   EXPECT_TRUE(std::isfinite(st.base_pos[0]) && std::isfinite(st.base_lin_vel[0]));
@@ -183,8 +183,8 @@ TEST(StateEstimator, RejectsNanStaleAndMisSizedSamplesWithoutPublishing) {
 
 TEST(StateEstimator, CheaterPassesGroundTruthAndComputesCom) {
   re::StateEstimator est(config("humanoid", re::EstimatorMode::kCheater));
-  rpc::state_t st;
-  est.init_state(st);
+  rpc::state_t st{};
+  rpc::test::init_state(est, st);
   const rpc::sensors_t s = sample(est, Eigen::Quaterniond::Identity(), 200.0, 5);
   rpc::ground_truth_t gt{};
   gt.seq = 5;
@@ -202,7 +202,8 @@ TEST(StateEstimator, CheaterPassesGroundTruthAndComputesCom) {
   gt.base_quat[3] = qt.z();
   gt.num_feet = 2;
   gt.foot_contact = {true, false};
-  ASSERT_EQ(est.update_cheater(s, gt, st), re::UpdateResult::kPublished);
+  gt.foot_force_world.assign(2, std::vector<double>(3, 0.0));
+  ASSERT_EQ(rpc::test::update_cheater(est, s, gt, st), re::UpdateResult::kPublished);
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(st.base_pos[k], pos[k]);
     EXPECT_EQ(st.base_lin_vel[k], vel[k]);
@@ -215,7 +216,7 @@ TEST(StateEstimator, CheaterPassesGroundTruthAndComputesCom) {
   rm::center_of_mass(est.model(), data, full_q(est.model(), st));
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(st.com_pos[k], data.com_W[k], 1e-9);
   gt.seq = 6;  // mismatched pair
-  EXPECT_EQ(est.update_cheater(sample(est, Eigen::Quaterniond::Identity(), 200.0, 7), gt, st),
+  EXPECT_EQ(rpc::test::update_cheater(est, sample(est, Eigen::Quaterniond::Identity(), 200.0, 7), gt, st),
             re::UpdateResult::kRejected);
 }
 
@@ -223,19 +224,20 @@ TEST(StateEstimator, UpdateDoesNotAllocateInAnyMode) {
   for (const auto mode :
        {re::EstimatorMode::kKf, re::EstimatorMode::kSimple, re::EstimatorMode::kCheater}) {
     re::StateEstimator est(config("humanoid", mode));
-    rpc::state_t st;
-    est.init_state(st);
+    rpc::state_t st{};
+    rpc::test::init_state(est, st);
     std::vector<rpc::sensors_t> in;
     for (int k = 1; k <= 20; ++k)
       in.push_back(sample(est, Eigen::Quaterniond::Identity(), k < 10 ? 200.0 : 10.0, k));
     rpc::ground_truth_t gt{};
     gt.num_feet = 2;
     gt.foot_contact = {true, true};
+    gt.foot_force_world.assign(2, std::vector<double>(3, 0.0));
     gt.base_quat[0] = 1.0;
     auto run = [&](const rpc::sensors_t& s) {
       gt.seq = s.seq;
-      return mode == re::EstimatorMode::kCheater ? est.update_cheater(s, gt, st)
-                                                 : est.update(s, st);
+      return mode == re::EstimatorMode::kCheater ? rpc::test::update_cheater(est, s, gt, st)
+                                                 : rpc::test::update(est, s, st);
     };
     ASSERT_EQ(run(in[0]), re::UpdateResult::kPublished);  // initialisation tick outside the guard
     rpc::test::AllocGuard g;
@@ -262,12 +264,13 @@ TEST(StateEstimator, RotatedImuMountIsComposedWithTheImuQuaternion) {
   std::ofstream(path) << urdf;
   re::EstimatorConfig cfg = config("humanoid", re::EstimatorMode::kKf);
   cfg.urdf = path;
+  cfg.model.reset();  // load this URDF, not the robot file's
   re::StateEstimator est(cfg);
-  rpc::state_t st;
-  est.init_state(st);
+  rpc::state_t st{};
+  rpc::test::init_state(est, st);
   const Eigen::Quaterniond q_WI(
       Eigen::AngleAxisd(0.4, Eigen::Vector3d(1.0, -0.3, 0.5).normalized()));
-  ASSERT_EQ(est.update(sample(est, q_WI, 200.0, 1), st), re::UpdateResult::kPublished);
+  ASSERT_EQ(rpc::test::update(est, sample(est, q_WI, 200.0, 1), st), re::UpdateResult::kPublished);
   rm::Data data(est.model());
   rm::forward_kinematics(est.model(), data, full_q(est.model(), st));
   const Eigen::Matrix3d R_WI =

@@ -35,23 +35,23 @@ HwStack::HwStack(const std::string& robot, int salt, const std::vector<std::stri
       node(url + "&recv_buf_size=8388608") {
   std::remove(report.c_str());
   node.subscribe<rpc::sensors_t>("SENSORS",
-                                 [this](const rpc::sensors_t& m, const rpc::runtime::RxInfo& rx) {
+                                 [this](const rpc::sensors_t& m, const rpc::test::RxInfo& rx) {
                                    sensors.emplace(m.seq, m);
                                    sensors_mono_us.emplace(m.seq, rx.recv_mono_us);
                                  });
   node.subscribe<rpc::sensors_t>(
       "EMULATOR_SENSORS",
-      [this](const rpc::sensors_t& m, const rpc::runtime::RxInfo&) { truth.emplace(m.seq, m); });
+      [this](const rpc::sensors_t& m, const rpc::test::RxInfo&) { truth.emplace(m.seq, m); });
   node.subscribe<rpc::ground_truth_t>(
-      "GROUND_TRUTH", [this](const rpc::ground_truth_t& m, const rpc::runtime::RxInfo&) {
+      "GROUND_TRUTH", [this](const rpc::ground_truth_t& m, const rpc::test::RxInfo&) {
         ground_truth.emplace(m.seq, m);
       });
   node.subscribe<rpc::joint_command_t>(
-      "JOINT_COMMAND", [this](const rpc::joint_command_t& m, const rpc::runtime::RxInfo&) {
+      "JOINT_COMMAND", [this](const rpc::joint_command_t& m, const rpc::test::RxInfo&) {
         commands.push_back(m);
       });
   node.subscribe<rpc::process_status_t>(
-      "PROCESS_STATUS", [this](const rpc::process_status_t& m, const rpc::runtime::RxInfo&) {
+      "PROCESS_STATUS", [this](const rpc::process_status_t& m, const rpc::test::RxInfo&) {
         status[m.name] = m;
         if (m.name == "hw_bridge" && !m.last_error.empty() &&
             std::find(bridge_errors.begin(), bridge_errors.end(), m.last_error) ==

@@ -11,7 +11,7 @@
 #include "rpc/ground_truth_t.hpp"
 #include "rpc/joint_command_t.hpp"
 #include "rpc/process_status_t.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "../common/lcm_test_node.hpp"
 #include "rpc/sensors_t.hpp"
 
 namespace rpc::test {
@@ -43,7 +43,7 @@ struct HwStack {
   int port_base = 0;
   std::string report;
   pid_t emulator = -1, bridge = -1, pd_hold = -1;
-  rpc::runtime::LcmNode node;
+  rpc::test::LcmNode node;
   std::map<int64_t, rpc::sensors_t> sensors;            ///< hw_bridge SENSORS by seq (first seen)
   std::map<int64_t, int64_t> sensors_mono_us;           ///< arrival time of each SENSORS seq
   std::map<int64_t, rpc::sensors_t> truth;              ///< emulator EMULATOR_SENSORS by seq

@@ -101,8 +101,14 @@ TEST(HwBridgeConfig, BrokenConfigsNameFileAndKey) {
   EXPECT_NE(load_error(no_j3).find("actuated joint 'joint3' has no motor"), std::string::npos)
       << load_error(no_j3);
   // a typo at the top level
-  const std::string typo = std::regex_replace(arm, std::regex("num_feet: 0"), "num_foot: 0");
-  EXPECT_NE(load_error(typo).find("num_foot: unknown key"), std::string::npos) << load_error(typo);
+  const std::string typo = std::regex_replace(arm, std::regex("startup_timeout: 5.0"), "startup_timout: 5.0");
+  EXPECT_NE(load_error(typo).find("startup_timout: unknown key"), std::string::npos) << load_error(typo);
+  // robot facts live in the robot file
+  const std::string fact = std::regex_replace(arm, std::regex("robot: arm\n"), "robot: arm\nurdf: x.urdf\n");
+  EXPECT_NE(load_error(fact).find("urdf: unknown key"), std::string::npos) << load_error(fact);
+  const std::string servo = std::regex_replace(arm, std::regex("  max_missed_replies: 3"), "  servo_dt: 0.002\n  max_missed_replies: 3");
+  EXPECT_NE(load_error(servo).find("safety.servo_dt: the servo period is the robot file's"), std::string::npos)
+      << load_error(servo);
   // hardware limits beyond the URDF
   const std::string over =
       std::regex_replace(arm, std::regex("qd: 3.9, tau: 12\\}\\}\n  - \\{joint: joint7"),

@@ -201,11 +201,11 @@ TEST(HwBridgeProcess, HumanoidStandsOnEightBusesWithCoupledKnees) {
 TEST(HwBridgeProcess, NanCommandRejectedAndEstopHonoured) {
   HwStack s("arm", 43);
   ASSERT_GT(s.status.count("hw_bridge"), 0u);
-  rpc::joint_command_t cmd;
+  rpc::joint_command_t cmd{};
   bool init = false;
   std::map<int64_t, int> mode_at;
   s.node.subscribe<rpc::sensors_t>(
-      "SENSORS", [&](const rpc::sensors_t& m, const rpc::runtime::RxInfo&) {
+      "SENSORS", [&](const rpc::sensors_t& m, const rpc::test::RxInfo&) {
         if (mode_at.count(m.seq)) return;  // republished tick
         mode_at[m.seq] = m.bridge_mode;
         if (!init) {
@@ -219,7 +219,7 @@ TEST(HwBridgeProcess, NanCommandRejectedAndEstopHonoured) {
         }
         if (m.seq == 800) cmd.q_des = m.q;  // after the e-stop: hold where the arm sagged to
         if (m.seq == 600 || m.seq == 800) {
-          rpc::estop_t e;
+          rpc::estop_t e{};
           e.utime = m.utime;
           e.seq = m.seq;
           e.engaged = m.seq == 600;
@@ -346,10 +346,10 @@ TEST(HwBridgeProcess, RealTimeModeTicksAtServoRate) {
 // startup_timeout (5 s), naming the motors (on stderr), and publishes no SENSORS.
 TEST(HwBridgeProcess, BridgeRefusesToStartWithoutMotors) {
   const std::string url = rpc::test::unique_udpm_url(49);
-  rpc::runtime::LcmNode node(url);
+  rpc::test::LcmNode node(url);
   int sensors = 0;
   node.subscribe<rpc::sensors_t>(
-      "SENSORS", [&](const rpc::sensors_t&, const rpc::runtime::RxInfo&) { ++sensors; });
+      "SENSORS", [&](const rpc::sensors_t&, const rpc::test::RxInfo&) { ++sensors; });
   const pid_t bridge = rpc::test::spawn(
       {rpc::test::bin("hw_bridge"), "--config", kRoot + "/config/hw/arm.yaml", "--lcm", url,
        "--udp-port-base", std::to_string(rpc::test::unique_udp_port_base(49))});

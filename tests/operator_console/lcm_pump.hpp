@@ -12,14 +12,14 @@
 #include <vector>
 
 #include "rpc/runtime/clock.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "../common/lcm_test_node.hpp"
 
 extern char** environ;
 
 namespace rpc::test {
 
 /// Handles messages until `done()` is true (returns true) or `timeout_s` passes.
-inline bool pump_until(rpc::runtime::LcmNode& node, const std::function<bool()>& done,
+inline bool pump_until(rpc::test::LcmNode& node, const std::function<bool()>& done,
                        double timeout_s) {
   const int64_t end = rpc::runtime::mono_us() + static_cast<int64_t>(timeout_s * 1e6);
   while (!done()) {
@@ -30,7 +30,7 @@ inline bool pump_until(rpc::runtime::LcmNode& node, const std::function<bool()>&
 }
 
 /// Handles messages for `seconds`.
-inline void pump_for(rpc::runtime::LcmNode& node, double seconds) {
+inline void pump_for(rpc::test::LcmNode& node, double seconds) {
   pump_until(
       node, [] { return false; }, seconds);
 }

@@ -17,8 +17,8 @@
 
 namespace {
 
-using rpc::runtime::LcmNode;
-using rpc::runtime::RxInfo;
+using rpc::test::LcmNode;
+using rpc::test::RxInfo;
 using rpc::test::TmuxSession;
 
 class ConsoleInTmux : public ::testing::Test {

@@ -12,8 +12,8 @@
 
 namespace {
 
-using rpc::runtime::LcmNode;
-using rpc::runtime::RxInfo;
+using rpc::test::LcmNode;
+using rpc::test::RxInfo;
 using rpc::test::TmuxSession;
 
 const std::string kRoot = RPC_SOURCE_DIR;

@@ -14,8 +14,8 @@
 
 namespace {
 
-using rpc::runtime::LcmNode;
-using rpc::runtime::RxInfo;
+using rpc::test::LcmNode;
+using rpc::test::RxInfo;
 
 struct Bus {
   explicit Bus(int salt) : url(rpc::test::unique_udpm_url(salt)), node(url) {

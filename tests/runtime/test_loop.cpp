@@ -32,7 +32,7 @@ TEST(RateLoop, RejectsNonPositivePeriod) { EXPECT_THROW(RateLoop(0.0), std::inva
 TEST(LoopStats, PercentilesOverWindow) {
   LoopStats stats(100);
   for (int i = 1; i <= 100; ++i) stats.record_compute_us(static_cast<double>(i));
-  rpc::process_status_t msg;
+  rpc::runtime::ProcessStats msg;
   stats.fill(msg);
   EXPECT_NEAR(msg.compute_p50_us, 50.0, 1.0);
   EXPECT_NEAR(msg.compute_p99_us, 99.0, 1.0);
@@ -50,14 +50,14 @@ TEST(LoopStats, CountersAndErrorReachTheMessage) {
   stats.add_rejected(2);
   stats.add_deadline_misses(1);
   stats.set_error("command timeout: damping");
-  stats.set_state(rpc::process_status_t::STATE_DEGRADED);
-  rpc::process_status_t msg;
+  stats.set_state(rpc::runtime::ProcessState::kDegraded);
+  rpc::runtime::ProcessStats msg;
   stats.fill(msg);
-  EXPECT_EQ(msg.messages_dropped, 3);
-  EXPECT_EQ(msg.messages_rejected, 2);
+  EXPECT_EQ(msg.dropped, 3);
+  EXPECT_EQ(msg.rejected, 2);
   EXPECT_EQ(msg.deadline_misses, 1);
-  EXPECT_EQ(msg.last_error, "command timeout: damping");
-  EXPECT_EQ(+msg.state, +rpc::process_status_t::STATE_DEGRADED);
+  EXPECT_STREQ(msg.last_error, "command timeout: damping");
+  EXPECT_EQ(msg.state, rpc::runtime::ProcessState::kDegraded);
 }
 
 TEST(LoopStats, TickBookkeepingDoesNotAllocate) {

@@ -41,7 +41,7 @@ std::vector<double> random_vec(std::mt19937& rng, int n) {
 }
 
 rpc::sensors_t make_sensors(std::mt19937& rng, int joints, int feet) {
-  rpc::sensors_t m;
+  rpc::sensors_t m{};
   m.utime = 123456789;
   m.seq = 42;
   m.num_joints = static_cast<int16_t>(joints);
@@ -57,7 +57,7 @@ rpc::sensors_t make_sensors(std::mt19937& rng, int joints, int feet) {
 }
 
 rpc::joint_command_t make_command(std::mt19937& rng, int joints) {
-  rpc::joint_command_t m;
+  rpc::joint_command_t m{};
   m.utime = 1000;
   m.seq = 7;
   m.num_joints = static_cast<int16_t>(joints);
@@ -71,7 +71,7 @@ rpc::joint_command_t make_command(std::mt19937& rng, int joints) {
 }
 
 rpc::state_t make_state(std::mt19937& rng, int joints, int feet) {
-  rpc::state_t m;
+  rpc::state_t m{};
   m.utime = 55;
   m.seq = 56;
   m.num_joints = static_cast<int16_t>(joints);
@@ -85,7 +85,7 @@ rpc::state_t make_state(std::mt19937& rng, int joints, int feet) {
 }
 
 rpc::ground_truth_t make_truth(int feet) {
-  rpc::ground_truth_t m;
+  rpc::ground_truth_t m{};
   m.utime = 9;
   m.seq = 10;
   m.num_feet = static_cast<int8_t>(feet);
@@ -121,7 +121,7 @@ TEST(Messages, JointCommandRoundTrip) {
 }
 
 TEST(Messages, LocomotionPlanRoundTripWithNestedTypes) {
-  rpc::locomotion_plan_t p;
+  rpc::locomotion_plan_t p{};
   p.utime = 1;
   p.seq = 2;
   p.request_id = 3;
@@ -148,7 +148,7 @@ TEST(Messages, LocomotionPlanRoundTripWithNestedTypes) {
 }
 
 TEST(Messages, MpcPlanMultiDimensionalArrays) {
-  rpc::mpc_plan_t m;
+  rpc::mpc_plan_t m{};
   m.horizon = 10;
   m.num_contacts = 4;
   m.force.assign(10, std::vector<std::vector<double>>(4, std::vector<double>(3, 0.0)));
@@ -180,13 +180,13 @@ TEST(Messages, ServoRateMessagesFitOneDatagram) {
 }
 
 TEST(Messages, StatusMessagesCarryStrings) {
-  rpc::process_status_t s;
+  rpc::process_status_t s{};
   s.name = "controller";
   s.last_error = "qp infeasible";
   const auto back = decode<rpc::process_status_t>(encode(s));
   EXPECT_EQ(back.name, "controller");
   EXPECT_EQ(back.last_error, "qp infeasible");
-  rpc::controller_status_t c;
+  rpc::controller_status_t c{};
   c.locomotion_state = "Balance";
   c.num_feet = 2;
   c.contact = {true, false};

@@ -63,7 +63,7 @@ TEST(Schema, FingerprintsEqualLcmGen) {
 }
 
 rpc::sensors_t sample_sensors(int nj, int nf) {
-  rpc::sensors_t s;
+  rpc::sensors_t s{};
   s.utime = 123456;
   s.seq = 42;
   s.num_joints = static_cast<int16_t>(nj);
@@ -77,7 +77,7 @@ rpc::sensors_t sample_sensors(int nj, int nf) {
 }
 
 rpc::locomotion_plan_t sample_plan() {
-  rpc::locomotion_plan_t p;
+  rpc::locomotion_plan_t p{};
   p.request_id = 7;
   p.accepted = true;
   p.reason = "ok";
@@ -127,10 +127,10 @@ TEST(Schema, NegativeAndHugeCountsAndBadStrings) {
   huge[25] = 0xff;
   EXPECT_EQ(rpc::schema::validate(*s, huge.data(), static_cast<int>(huge.size())).fault, Fault::kTruncated);
   // The generated decode really throws on the negative count (what the validator prevents).
-  rpc::sensors_t m;
+  rpc::sensors_t m{};
   EXPECT_ANY_THROW(m.decode(neg.data(), 0, static_cast<int>(neg.size())));
 
-  rpc::estop_t e;
+  rpc::estop_t e{};
   e.source = "console";
   auto eb = encode(e);
   // string length (int32) sits after fingerprint 8 + utime 8 + seq 8 + engaged 1 = 25.
@@ -151,7 +151,7 @@ TEST(Schema, FuzzValidatedDatagramsAlwaysDecode) {
   std::mt19937 rng(7);
   const auto sensors = encode(sample_sensors(27, 2));
   const auto plan = encode(sample_plan());
-  rpc::controller_status_t st;
+  rpc::controller_status_t st{};
   st.num_feet = 2;
   st.contact = {true, false};
   st.locomotion_state = "Balance";
@@ -171,13 +171,13 @@ TEST(Schema, FuzzValidatedDatagramsAlwaysDecode) {
     int used = -1;
     EXPECT_NO_THROW({
       if (which == 0) {
-        rpc::sensors_t m;
+        rpc::sensors_t m{};
         used = m.decode(d.data(), 0, static_cast<int>(d.size()));
       } else if (which == 1) {
-        rpc::locomotion_plan_t m;
+        rpc::locomotion_plan_t m{};
         used = m.decode(d.data(), 0, static_cast<int>(d.size()));
       } else {
-        rpc::controller_status_t m;
+        rpc::controller_status_t m{};
         used = m.decode(d.data(), 0, static_cast<int>(d.size()));
       }
     });

@@ -1,3 +1,3 @@
-rpc_add_test(test_mujoco_backend SOURCES test_mujoco_backend.cpp LIBS rpc_sim_backend rpc_test_alloc_counter)
-rpc_add_test(test_sim_bridge_process SOURCES test_sim_bridge_process.cpp LIBS rpc_runtime TIMEOUT 300)
+rpc_add_test(test_mujoco_backend SOURCES test_mujoco_backend.cpp LIBS rpc_sim rpc_test_alloc_counter)
+rpc_add_test(test_sim_bridge_process SOURCES test_sim_bridge_process.cpp LIBS rpc_bus rpc_runtime TIMEOUT 300)
 add_dependencies(test_sim_bridge_process sim_bridge rpc_pd_hold rpc_supervisor)

@@ -1,6 +1,7 @@
-// MuJoCo backend and bridge core, in process: free fall matches g, the arm
-// holds a pose with the steady-state error gravity/kp predicts, effort limits
-// hold, timeouts / NaN commands / e-stop put the robot in damping.
+// MuJoCo backend and SimRobot (lib/sim), in process: free fall matches g, the arm holds a pose
+// with the steady-state error gravity/kp predicts, effort limits hold, the humanoid starts on the
+// ground in its posture, scheduled pushes act from their start time for their duration, and the
+// physics tick allocates nothing. (The command policy is tests/bridge.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,34 +11,32 @@
 #include "rpc/model/dynamics.hpp"
 #include "rpc/model/model.hpp"
 #include "rpc/sim/mujoco_backend.hpp"
-#include "rpc/sim_bridge/sim_bridge_app.hpp"
+#include "rpc/sim/sim_robot.hpp"
 
-using namespace rpc::sim_bridge;
 using namespace rpc::sim;
 
 namespace {
-const std::string kRoot = RPC_SOURCE_DIR;
 
 SimConfig config(const std::string& name) {
-  SimConfig c = load_sim_config(kRoot + "/config/sim/" + name + ".yaml");
-  c.spec.urdf_path = kRoot + "/" + c.spec.urdf_path;
-  return c;
+  const auto c = rpc::config::Config::load("config/sim/" + name + ".yaml");
+  return load_sim_config(c, rpc::robot::load_robot_of(c));
 }
 
-rpc::joint_command_t hold_command(const Eigen::VectorXd& q, double kp, double kd, int64_t seq, int64_t utime) {
-  rpc::joint_command_t c;
-  const auto n = static_cast<std::size_t>(q.size());
-  c.num_joints = static_cast<int16_t>(n);
-  c.q_des.assign(q.data(), q.data() + n);
-  c.qd_des.assign(n, 0.0);
-  c.kp.assign(n, kp);
-  c.kd.assign(n, kd);
-  c.tau_ff.assign(n, 0.0);
-  c.seq = seq;
-  c.utime = utime;
-  c.mode = rpc::joint_command_t::MODE_RUN;
-  return c;
+rpc::interface::JointTargets hold(const Eigen::VectorXd& q, double kp, double kd) {
+  rpc::interface::JointTargets t;
+  t.resize(static_cast<int>(q.size()));
+  t.q_des = q;
+  t.kp.setConstant(kp);
+  t.kd.setConstant(kd);
+  return t;
 }
+
+// Steps `n` ticks holding `t`; returns the robot time reached.
+int64_t run(SimRobot& r, const rpc::interface::JointTargets& t, int n, int64_t utime = 0) {
+  for (int k = 0; k < n; ++k, utime += 1000) r.step(t, utime);
+  return utime;
+}
+
 }  // namespace
 
 // Free fall: with semi-implicit Euler, z_n = z0 - g dt^2 n (n + 1) / 2 exactly;
@@ -48,7 +47,7 @@ TEST(MujocoBackend, FreeFallMatchesGravity) {
     // No passive joint damping: MuJoCo's Euler integrates it implicitly, which
     // couples it into the base; joints inside their limits (no limit forces).
     cfg.spec.joint_damping = 0.0;
-    const Eigen::VectorXd q0 = SimBridgeApp(cfg).initial_q();
+    const Eigen::VectorXd q0 = cfg.initial_q;
     MujocoBackend b(cfg.spec);
     BaseState base;
     base.pos_W = Eigen::Vector3d(0, 0, 2.0);
@@ -78,16 +77,13 @@ TEST(MujocoBackend, FreeFallMatchesGravity) {
 // gravity torque over kp (g from our own RNEA on the URDF).
 TEST(MujocoBackend, ArmHoldsPoseWithGravityOverKpError) {
   SimConfig cfg = config("arm_mujoco");
-  SimBridgeApp app(cfg);
-  const Eigen::VectorXd q_des = app.initial_q();
-  const double kp = 200.0, kd = 20.0;
-  for (int k = 0; k < 5000; ++k) {
-    ASSERT_TRUE(app.core().accept_command(hold_command(q_des, kp, kd, app.seq(), app.utime())));
-    app.tick();
-  }
+  SimRobot r(cfg);
+  const Eigen::VectorXd q_des = cfg.initial_q;
+  const double kp = 200.0;
+  run(r, hold(q_des, kp, 20.0), 5000);
   const auto model = rpc::model::Model::from_urdf(cfg.spec.urdf_path, rpc::model::BaseType::kFixed);
   rpc::model::Data data(model);
-  const Eigen::VectorXd q = app.core().q();
+  const Eigen::VectorXd q = r.q();
   const Eigen::VectorXd g = rpc::model::generalized_gravity(model, data, q);
   double max_g = 0.0;
   for (int j = 0; j < q.size(); ++j) {
@@ -96,23 +92,23 @@ TEST(MujocoBackend, ArmHoldsPoseWithGravityOverKpError) {
     max_g = std::max(max_g, std::abs(g[j]));
   }
   EXPECT_GT(max_g, 1.0) << "the pose must load the joints for the test to mean something";
-  EXPECT_LT(app.core().qd().norm(), 1e-4);
+  EXPECT_LT(r.qd().norm(), 1e-4);
 }
 
 TEST(MujocoBackend, EffortLimitsAreNeverExceeded) {
   SimConfig cfg = config("arm_mujoco");
-  SimBridgeApp app(cfg);
+  SimRobot r(cfg);
   const auto model = rpc::model::Model::from_urdf(cfg.spec.urdf_path, rpc::model::BaseType::kFixed);
-  Eigen::VectorXd far = app.initial_q();
+  Eigen::VectorXd far = cfg.initial_q;
   far.array() += 2.0;
-  auto* backend = dynamic_cast<MujocoBackend*>(&app.backend());
+  auto* backend = dynamic_cast<MujocoBackend*>(&r.backend());
   ASSERT_NE(backend, nullptr);
+  const auto t = hold(far, 1e5, 0.0);
   for (int k = 0; k < 200; ++k) {
-    ASSERT_TRUE(app.core().accept_command(hold_command(far, 1e5, 0.0, app.seq(), app.utime())));
-    app.tick();
+    r.step(t, 1000 * k);
     for (int j = 0; j < model.nv(); ++j) {
       const double lim = model.joints()[j].effort_limit;
-      ASSERT_LE(std::abs(app.core().applied_tau()[j]), lim + 1e-12) << model.joints()[j].name;
+      ASSERT_LE(std::abs(r.applied_tau()[j]), lim + 1e-12) << model.joints()[j].name;
     }
     for (int a = 0; a < backend->mj_model()->nu; ++a) {
       const double lim = backend->mj_model()->actuator_ctrlrange[2 * a + 1];
@@ -120,126 +116,97 @@ TEST(MujocoBackend, EffortLimitsAreNeverExceeded) {
     }
   }
   // The first joint is saturated: the 1e5 gain asks for far more than 87 N m.
-  EXPECT_NEAR(std::abs(app.core().applied_tau()[0]), model.joints()[0].effort_limit, 1e-12);
+  EXPECT_NEAR(std::abs(r.applied_tau()[0]), model.joints()[0].effort_limit, 1e-12);
 }
 
-TEST(SimBridgeCore, TimeoutNanAndEstopMeanDamping) {
+// Damping targets (kp 0, kd_damp, q_des = q) give tau = -kd_damp qd exactly (the bridge policy's
+// damping law as the simulator applies it).
+TEST(SimRobot, DampingTargetsGiveMinusKdTimesRate) {
   SimConfig cfg = config("arm_mujoco");
-  cfg.command_timeout_s = 0.02;
-  SimBridgeApp app(cfg);
-  auto& core = app.core();
-  EXPECT_EQ(core.mode(), BridgeMode::kNoCommand);
-  const Eigen::VectorXd q0 = app.initial_q();
-  ASSERT_TRUE(core.accept_command(hold_command(q0, 100, 5, app.seq(), app.utime())));
-  app.tick();
-  EXPECT_EQ(core.mode(), BridgeMode::kNormal);
-  // No new command: after 20 ms of robot time the bridge damps.
-  for (int k = 0; k < 25; ++k) app.tick();
-  EXPECT_EQ(core.mode(), BridgeMode::kTimeout);
-  EXPECT_EQ(core.damping_entries(), 1);
-  // Damping torque -kd qd (qd measured before the step, within one step of core.qd()).
-  const Eigen::VectorXd tau = core.applied_tau();
-  EXPECT_LE((tau + cfg.damping_kd * core.qd()).norm(), 0.05 * (cfg.damping_kd * core.qd()).norm() + 1e-6);
-  // A fresh valid command resumes.
-  ASSERT_TRUE(core.accept_command(hold_command(q0, 100, 5, app.seq(), app.utime())));
-  app.tick();
-  EXPECT_EQ(core.mode(), BridgeMode::kNormal);
-  // NaN is rejected, counted, and damps until the next valid command.
-  auto bad = hold_command(q0, 100, 5, app.seq(), app.utime());
-  bad.tau_ff[3] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(core.accept_command(bad));
-  auto inf = hold_command(q0, 100, 5, app.seq(), app.utime());
-  inf.kp[0] = std::numeric_limits<double>::infinity();
-  EXPECT_FALSE(core.accept_command(inf));
-  EXPECT_EQ(core.commands_rejected(), 2);
-  app.tick();
-  EXPECT_EQ(core.mode(), BridgeMode::kRejected);
-  for (int j = 0; j < core.applied_tau().size(); ++j) EXPECT_TRUE(std::isfinite(core.applied_tau()[j]));
-  auto wrong_size = hold_command(q0.head(3), 100, 5, app.seq(), app.utime());
-  EXPECT_FALSE(core.accept_command(wrong_size));
-  ASSERT_TRUE(core.accept_command(hold_command(q0, 100, 5, app.seq(), app.utime())));
-  app.tick();
-  EXPECT_EQ(core.mode(), BridgeMode::kNormal);
-  // E-stop latches until released, whatever the commands say.
-  core.set_estop(true);
-  ASSERT_TRUE(core.accept_command(hold_command(q0, 100, 5, app.seq(), app.utime())));
-  app.tick();
-  EXPECT_EQ(core.mode(), BridgeMode::kEstop);
-  core.set_estop(false);
-  ASSERT_TRUE(core.accept_command(hold_command(q0, 100, 5, app.seq(), app.utime())));
-  app.tick();
-  EXPECT_EQ(core.mode(), BridgeMode::kNormal);
+  SimRobot r(cfg);
+  run(r, hold(cfg.initial_q + Eigen::VectorXd::Constant(cfg.initial_q.size(), 0.3), 50.0, 1.0), 50);
+  ASSERT_GT(r.qd().norm(), 0.05) << "moving, so damping has something to act on";
+  rpc::interface::JointTargets d = hold(r.q(), 0.0, 2.0);
+  const Eigen::VectorXd qd_before = r.qd();
+  r.step(d, 50000);
+  const Eigen::VectorXd expected = (-2.0 * qd_before).cwiseMax(-cfg.effort_limit).cwiseMin(cfg.effort_limit);
+  EXPECT_LT((r.applied_tau() - expected).norm(), 1e-12);
 }
 
-// The humanoid starts standing on its soles: right after start-up the feet
-// carry the weight and nothing else touches the ground.
-TEST(SimBridgeApp, HumanoidStartsOnTheGroundInItsPosture) {
+TEST(SimRobot, HumanoidStartsOnTheGroundInItsPosture) {
   SimConfig cfg = config("humanoid_mujoco");
-  SimBridgeApp app(cfg);
+  SimRobot r(cfg);
   const auto model = rpc::model::Model::from_urdf(cfg.spec.urdf_path, rpc::model::BaseType::kFloating);
-  const Eigen::VectorXd q0 = app.initial_q();
+  const Eigen::VectorXd q0 = cfg.initial_q;
   EXPECT_DOUBLE_EQ(q0[model.joint_index("l_knee_distal")], 0.35);
+  EXPECT_DOUBLE_EQ(q0[model.joint_index("l_knee_proximal")], 0.35) << "the coupled joint follows";
   // Stiff hold (kd below the explicit-PD stability bound 2 I/dt of the lightest joint).
-  for (int k = 0; k < 300; ++k) {
-    ASSERT_TRUE(app.core().accept_command(hold_command(q0, 2000, 10, app.seq(), app.utime())));
-    app.tick();
-  }
-  rpc::ground_truth_t gt;
-  app.fill_truth(gt);
+  run(r, hold(q0, 2000, 10), 300);
+  rpc::interface::GroundTruth gt;
+  gt.resize(2);
+  r.read_truth(gt);
   EXPECT_TRUE(gt.foot_contact[0]);
   EXPECT_TRUE(gt.foot_contact[1]);
   EXPECT_EQ(gt.num_other_contacts, 0);
   const double weight = model.total_mass() * 9.81;
-  EXPECT_NEAR(gt.foot_force_world[0][2] + gt.foot_force_world[1][2], weight, 0.02 * weight);
-  rpc::sensors_t s;
-  app.fill_sensors(s);
+  EXPECT_NEAR(gt.foot_force_W(2, 0) + gt.foot_force_W(2, 1), weight, 0.02 * weight);
+  rpc::interface::SensorData s;
+  s.resize(r.num_joints(), 2);
+  r.read(s);
   // Sole-frame wrenches: normal force up, CoP inside the 0.16 x 0.08 foot.
   for (int f = 0; f < 2; ++f) {
-    const auto& w = s.foot_wrench[static_cast<std::size_t>(f)];
+    const auto w = s.foot_wrench_S.col(f);
     ASSERT_GT(w[2], 0.0);
     EXPECT_LT(std::abs(-w[4] / w[2]), 0.08);
     EXPECT_LT(std::abs(w[3] / w[2]), 0.04);
   }
-  EXPECT_NEAR(s.imu_accel[2], 9.81, 0.2);  // at rest: specific force = +g up
+  EXPECT_NEAR(s.imu_accel_I.z(), 9.81, 0.2);  // at rest: specific force = +g up
 }
 
-TEST(SimBridgeApp, DisturbancePushesTheBaseForItsDuration) {
+// A push starts at its effect time (not at reception) and lasts its duration of robot time.
+TEST(SimRobot, PushActsFromItsStartTimeForItsDuration) {
   SimConfig cfg = config("humanoid_mujoco");
-  SimBridgeApp app(cfg);
-  rpc::wrench_disturbance_t d;
-  d.body = "pelvis";
-  d.force[1] = 100.0;
-  d.duration = 0.05;
+  SimRobot r(cfg);
+  Push p;
+  p.body = "pelvis";
+  p.force_W = Eigen::Vector3d(0, 100.0, 0);
+  p.start_utime = 20000;
+  p.duration = 0.05;
   std::string err;
-  ASSERT_TRUE(app.apply_disturbance(d, &err)) << err;
-  rpc::wrench_disturbance_t bad = d;
+  ASSERT_TRUE(r.push(p, &err)) << err;
+  Push bad = p;
   bad.body = "no_such_link";
-  EXPECT_FALSE(app.apply_disturbance(bad, &err));
+  EXPECT_FALSE(r.push(bad, &err));
   EXPECT_NE(err.find("no_such_link"), std::string::npos);
-  const Eigen::VectorXd q0 = app.initial_q();
-  for (int k = 0; k < 50; ++k) {
-    app.core().accept_command(hold_command(q0, 400, 8, app.seq(), app.utime()));
-    app.tick();
-  }
-  rpc::ground_truth_t gt;
-  app.fill_truth(gt);
-  EXPECT_GT(gt.com_vel[1], 0.02);  // pushed sideways
+  bad = p;
+  bad.force_W.x() = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(r.push(bad, &err));
+  rpc::interface::GroundTruth gt;
+  gt.resize(2);
+  const auto t = hold(cfg.initial_q, 400, 8);
+  run(r, t, 20);  // before the start: no push
+  r.read_truth(gt);
+  EXPECT_LT(std::abs(gt.com_vel_W.y()), 0.005);
+  run(r, t, 50, 20000);  // during
+  r.read_truth(gt);
+  EXPECT_GT(gt.com_vel_W.y(), 0.02) << "pushed sideways";
 }
 
 TEST(MujocoBackend, StepDoesNotAllocate) {
   SimConfig cfg = config("humanoid_mujoco");
-  SimBridgeApp app(cfg);
-  rpc::sensors_t s;
-  rpc::ground_truth_t gt;
-  app.fill_sensors(s);
-  app.fill_truth(gt);
-  const auto cmd = hold_command(app.initial_q(), 400, 8, 1, 0);
+  SimRobot r(cfg);
+  rpc::interface::SensorData s;
+  s.resize(r.num_joints(), 2);
+  rpc::interface::GroundTruth gt;
+  gt.resize(2);
+  const auto t = hold(cfg.initial_q, 400, 8);
+  r.read(s);
+  r.read_truth(gt);
   rpc::test::AllocGuard guard;
   for (int k = 0; k < 100; ++k) {
-    app.core().accept_command(cmd);
-    app.tick();
-    app.fill_sensors(s);
-    app.fill_truth(gt);
+    r.step(t, 1000 * k);
+    r.read(s);
+    r.read_truth(gt);
   }
   EXPECT_EQ(guard.count(), 0u);
 }

@@ -6,105 +6,101 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
-#include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
 #include <limits>
+#include <fstream>
 #include <map>
+#include <sys/stat.h>
 
 #include "../runtime/test_helpers.hpp"
 #include "rpc/joint_command_t.hpp"
 #include "rpc/process_status_t.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "../common/lcm_test_node.hpp"
 #include "rpc/sensors_t.hpp"
 
 namespace {
 
 const std::string kRoot = RPC_SOURCE_DIR;
 
-int run_supervised(const std::string& log, int salt) {
-  const pid_t pid = rpc::test::spawn({rpc::test::bin("rpc_supervisor"), "up", "lockstep_pd_hold", "--launch-dir",
-                                      kRoot + "/tests/sim_bridge/launch", "--lcm", rpc::test::unique_udpm_url(salt),
-                                      "--log", log});
+// A copy of tests/sim_bridge/launch/lockstep_pd_hold.yaml whose sim_bridge writes its digest
+// (see rpc/bridge/bridge_node.hpp) to `digest`.
+std::string launch_with_digest(const std::string& digest, const std::string& dir) {
+  const std::string text =
+      "description: sim_bridge (humanoid, MuJoCo, lockstep) against a PD-hold controller for 1000 ticks\n"
+      "processes:\n"
+      "  - {name: sim_bridge, exec: sim_bridge, args: [--config, config/sim/humanoid_mujoco.yaml, --digest, " +
+      digest + "]}\n"
+      "  - {name: pd_hold, exec: rpc_pd_hold, args: [--kp, '400', --kd, '8', --exit-after-ticks, '1000'], role: scenario}\n";
+  ::mkdir(dir.c_str(), 0755);
+  std::ofstream(dir + "/lockstep_digest.yaml") << text;
+  return "lockstep_digest";
+}
+
+std::map<std::string, std::string> read_digest(const std::string& path) {
+  std::map<std::string, std::string> out;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto colon = line.find(": ");
+    if (colon != std::string::npos) out[line.substr(0, colon)] = line.substr(colon + 2);
+  }
+  return out;
+}
+
+int run_supervised(const std::string& digest, int salt, bool in_process) {
+  const std::string dir = testing::TempDir() + "/launch_" + std::to_string(::getpid()) + "_" + std::to_string(salt);
+  const std::string launch = launch_with_digest(digest, dir);
+  std::vector<std::string> args{rpc::test::bin("rpc_supervisor"), "up", launch, "--launch-dir", dir, "--lcm",
+                                rpc::test::unique_udpm_url(salt)};
+  if (in_process) args.push_back("--in-process");
+  const pid_t pid = rpc::test::spawn(args);
   const int status = rpc::test::wait_for(pid, 120.0);
   if (status == -1) rpc::test::kill_and_reap(pid);
   return status;
 }
 
-// seq -> encoded payload of the first SENSORS with that seq. Also returns the
-// largest tick count and lockstep-timeout count sim_bridge reported.
-std::map<int64_t, std::vector<uint8_t>> read_sensors(const std::string& log, int64_t* ticks, int64_t* timeouts) {
-  std::map<int64_t, std::vector<uint8_t>> out;
-  lcm::LogFile file(log, "r");
-  EXPECT_TRUE(file.good()) << log;
-  *ticks = 0;
-  *timeouts = -1;
-  while (const lcm::LogEvent* ev = file.readNextEvent()) {
-    if (ev->channel == "SENSORS") {
-      rpc::sensors_t m;
-      EXPECT_EQ(m.decode(ev->data, 0, ev->datalen), ev->datalen);
-      const auto* p = static_cast<const uint8_t*>(ev->data);
-      out.emplace(m.seq, std::vector<uint8_t>(p, p + ev->datalen));
-    } else if (ev->channel == "PROCESS_STATUS") {
-      rpc::process_status_t st;
-      EXPECT_EQ(st.decode(ev->data, 0, ev->datalen), ev->datalen);
-      if (st.name == "sim_bridge" && st.ticks >= *ticks) {
-        *ticks = st.ticks;
-        *timeouts = st.messages_dropped;  // lockstep ticks stepped without their command
-      }
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
+// No tick lost and reproducible, from the processes' own accounting (no observer that could drop
+// a datagram): pd_hold (the scenario) exits 0 only if it saw SENSORS 1..1000 without a gap, and the
+// bridge's digest says every tick was stepped on its own command (no lockstep timeout) and every
+// SENSORS / JOINT_COMMAND byte was the same in two runs - and the same again with the nodes in one
+// process over the in-memory bus.
 TEST(SimBridgeProcess, LockstepLosesNoTickAndIsReproducible) {
-  const std::string log_a = testing::TempDir() + "/lockstep_a_" + std::to_string(::getpid()) + ".lcm";
-  const std::string log_b = testing::TempDir() + "/lockstep_b_" + std::to_string(::getpid()) + ".lcm";
-  const int sa = run_supervised(log_a, 31);
-  ASSERT_TRUE(WIFEXITED(sa) && WEXITSTATUS(sa) == 0) << "pd_hold saw a gap or the run failed";
-  const int sb = run_supervised(log_b, 32);
-  ASSERT_TRUE(WIFEXITED(sb) && WEXITSTATUS(sb) == 0);
-  // No tick lost: pd_hold (the scenario) exits 0 only if it saw SENSORS 1..1000 without a gap,
-  // and sim_bridge stepped every tick on its own command (no lockstep timeout).
-  int64_t ticks_a = 0, ticks_b = 0, timeouts_a = 0, timeouts_b = 0;
-  const auto a = read_sensors(log_a, &ticks_a, &timeouts_a);
-  const auto b = read_sensors(log_b, &ticks_b, &timeouts_b);
-  EXPECT_GE(ticks_a, 1000);
-  EXPECT_GE(ticks_b, 1000);
-  EXPECT_EQ(timeouts_a, 0) << "a lockstep tick ran without its JOINT_COMMAND";
-  EXPECT_EQ(timeouts_b, 0);
-  // Same scenario, same bytes, on every tick both logs hold. lcm-logger is an
-  // observer that may drop a datagram on a loaded machine; the comparison must
-  // still cover nearly the whole run to mean something.
-  int compared = 0, differing = 0;
-  for (int64_t k = 1; k <= 1000; ++k) {
-    if (a.count(k) == 0 || b.count(k) == 0) continue;
-    ++compared;
-    differing += a.at(k) != b.at(k) ? 1 : 0;
+  const std::string base = testing::TempDir() + "/digest_" + std::to_string(::getpid());
+  std::map<std::string, std::string> d[3];
+  for (int run = 0; run < 3; ++run) {
+    const std::string path = base + "_" + std::to_string(run) + ".txt";
+    const int st = run_supervised(path, 31 + run, run == 2);
+    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << "pd_hold saw a gap or run " << run << " failed";
+    d[run] = read_digest(path);
+    std::remove(path.c_str());
+    ASSERT_FALSE(d[run].empty()) << "no digest from run " << run;
+    EXPECT_GE(std::stoll(d[run]["ticks"]), 1000) << run;
+    EXPECT_EQ(d[run]["lockstep_timeouts"], "0") << "a lockstep tick ran without its JOINT_COMMAND (run " << run << ")";
   }
-  EXPECT_GE(compared, 990);
-  EXPECT_EQ(differing, 0);
-  std::remove(log_a.c_str());
-  std::remove(log_b.c_str());
+  EXPECT_EQ(d[0]["sensors"], d[1]["sensors"]) << "two multi-process runs";
+  EXPECT_EQ(d[0]["commands"], d[1]["commands"]);
+  EXPECT_EQ(d[0]["tick 1000"], d[2]["tick 1000"]) << "multi-process vs in-process, tick 1000";
 }
 
-// A test controller over LCM: valid commands, then one with NaN, then valid,
-// then stale ones (utime frozen): the bridge reports damping in SENSORS and
-// counts the rejection in PROCESS_STATUS.
-TEST(SimBridgeProcess, NanAndStaleCommandsMeanDamping) {
+// A test controller over LCM: valid commands, then one with NaN, then valid, then stale ones
+// (utime frozen). The bridge policy (lib/bridge/include/rpc/bridge/bridge_policy.hpp): the NaN
+// command is rejected and counted in PROCESS_STATUS while the previous valid one stays in force;
+// stale commands time out into damping.
+TEST(SimBridgeProcess, NanIsRejectedAndStaleCommandsMeanDamping) {
   const std::string url = rpc::test::unique_udpm_url(33);
   const pid_t bridge = rpc::test::spawn({rpc::test::bin("sim_bridge"), "--config", kRoot + "/config/sim/arm_mujoco.yaml",
                                          "--lcm", url, "--name", "sim_bridge"});
   ASSERT_GT(bridge, 0);
-  rpc::runtime::LcmNode node(url);
+  rpc::test::LcmNode node(url);
   auto& status = node.subscribe_latest<rpc::process_status_t>("PROCESS_STATUS");
   std::map<int64_t, int> mode_at;
-  rpc::joint_command_t cmd;
+  rpc::joint_command_t cmd{};
   bool init = false;
   int64_t frozen_utime = -1;
-  node.subscribe<rpc::sensors_t>("SENSORS", [&](const rpc::sensors_t& s, const rpc::runtime::RxInfo&) {
+  node.subscribe<rpc::sensors_t>("SENSORS", [&](const rpc::sensors_t& s, const rpc::test::RxInfo&) {
     mode_at[s.seq] = s.bridge_mode;
     if (!init) {
       cmd.num_joints = s.num_joints;
@@ -138,11 +134,17 @@ TEST(SimBridgeProcess, NanAndStaleCommandsMeanDamping) {
   ASSERT_GE(mode_at.size(), 420u);
   // SENSORS(k) reports the mode used to step tick k - 1.
   EXPECT_EQ(mode_at[99], +rpc::sensors_t::MODE_NORMAL);
-  EXPECT_EQ(mode_at[101], +rpc::sensors_t::MODE_DAMPING) << "NaN command must put the robot in damping";
-  EXPECT_EQ(mode_at[103], +rpc::sensors_t::MODE_NORMAL) << "the next valid command resumes";
+  EXPECT_EQ(mode_at[101], +rpc::sensors_t::MODE_NORMAL) << "a NaN command is rejected: the previous one stays";
+  EXPECT_EQ(mode_at[103], +rpc::sensors_t::MODE_NORMAL);
   EXPECT_EQ(mode_at[330], +rpc::sensors_t::MODE_NORMAL) << "30 ms stale: still within the 50 ms timeout";
   EXPECT_EQ(mode_at[360], +rpc::sensors_t::MODE_DAMPING) << "60 ms stale: command timeout";
   ASSERT_TRUE(status.has());
   EXPECT_EQ(status.get().name, "sim_bridge");
   EXPECT_GE(status.get().messages_rejected, 1);
+  bool listed = false;  // the rejection is named by channel and reason
+  for (int i = 0; i < status.get().num_rejections; ++i) {
+    listed = listed || (status.get().rejection_channel[static_cast<std::size_t>(i)] == "JOINT_COMMAND" &&
+                        status.get().rejection_reason[static_cast<std::size_t>(i)] == "invalid");
+  }
+  EXPECT_TRUE(listed);
 }

@@ -156,7 +156,7 @@ TEST(Supervisor, LogOptionRecordsEveryProcessStatus) {
   std::set<std::string> names;
   while (const lcm::LogEvent* ev = file.readNextEvent()) {
     if (ev->channel != "PROCESS_STATUS") continue;
-    rpc::process_status_t m;
+    rpc::process_status_t m{};
     ASSERT_EQ(m.decode(ev->data, 0, ev->datalen), ev->datalen);
     names.insert(m.name);
   }

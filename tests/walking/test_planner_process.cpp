@@ -9,7 +9,7 @@
 #include "rpc/plan_request_t.hpp"
 #include "rpc/process_status_t.hpp"
 #include "rpc/runtime/clock.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "../common/lcm_test_node.hpp"
 
 namespace {
 
@@ -35,15 +35,15 @@ TEST(PlannerProcess, AnswersAndRejectsWithAReason) {
                                       std::string(RPC_SOURCE_DIR) + "/config/planner/humanoid.yaml",
                                       "--lcm", url, "--name", "planner"});
   ASSERT_GT(pid, 0);
-  rpc::runtime::LcmNode node(url);
+  rpc::test::LcmNode node(url);
   std::vector<rpc::locomotion_plan_t> plans;
   std::string last_error;
   bool running = false;
   node.subscribe<rpc::locomotion_plan_t>(
       "LOCOMOTION_PLAN",
-      [&](const rpc::locomotion_plan_t& p, const rpc::runtime::RxInfo&) { plans.push_back(p); });
+      [&](const rpc::locomotion_plan_t& p, const rpc::test::RxInfo&) { plans.push_back(p); });
   node.subscribe<rpc::process_status_t>(
-      "PROCESS_STATUS", [&](const rpc::process_status_t& s, const rpc::runtime::RxInfo&) {
+      "PROCESS_STATUS", [&](const rpc::process_status_t& s, const rpc::test::RxInfo&) {
         if (s.name != "planner") return;
         running = true;
         last_error = s.last_error;

@@ -1,5 +1,6 @@
 // Walking in process (no LCM):
-//   PlanBuilder (the planner's algorithm): an accepted forward plan has the
+//   PlanBuilder (the planner's algorithm, fed PLAN_REQUEST messages through rpc::codec as the
+//   PlannerNode does): an accepted forward plan has the
 //   footsteps, one swing phase per footstep, continuous DCM/CoM pieces covering
 //   the plan, and a final pelvis moved by the body displacement; requests it
 //   cannot satisfy are rejected with a reason (unknown command, NaN stance,
@@ -13,24 +14,43 @@
 
 #include <set>
 
-#include "../../controller/src/plan_codec.hpp"
 #include "alloc_counter.hpp"
 #include "rpc/controller/control_architecture.hpp"
 #include "rpc/controller/interrupt_handler.hpp"
 #include "rpc/model/kinematics.hpp"
+#include "rpc/codec/codec.hpp"
 #include "rpc/planner/plan_builder.hpp"
 
 using namespace rpc::controller;
+using rpc::planning::LocomotionPlan;
+using rpc::planning::PlanRequest;
 
 namespace {
 const std::string kRoot = RPC_SOURCE_DIR;
+
+// PLAN_REQUEST -> LOCOMOTION_PLAN as the PlannerNode does it (an unknown command is refused by
+// the codec with that reason).
+bool build(rpc::planner::PlanBuilder& b, const rpc::plan_request_t& m, rpc::locomotion_plan_t& out) {
+  rpc::planning::PlanRequest req;
+  rpc::planning::LocomotionPlan plan;
+  bool ok = false;
+  if (rpc::codec::from_msg(m, req)) {
+    ok = b.build(req, plan);
+  } else {
+    plan.request_id = m.request_id;
+    plan.accepted = false;
+    plan.reason = "unknown command '" + m.command + "'";
+  }
+  rpc::codec::to_msg(plan, out);
+  return ok;
+}
 
 rpc::planner::PlannerConfig planner_config() {
   return rpc::planner::load_planner_config(kRoot + "/config/planner/humanoid.yaml");
 }
 
 rpc::plan_request_t standing_request(const char* command) {
-  rpc::plan_request_t r;
+  rpc::plan_request_t r{};
   r.utime = 1000000;
   r.seq = 1000;
   r.request_id = 7;
@@ -55,9 +75,7 @@ rpc::plan_request_t standing_request(const char* command) {
 }
 
 ControllerConfig humanoid_config() {
-  ControllerConfig c = load_controller_config(kRoot + "/config/controller/humanoid.yaml");
-  c.urdf = kRoot + "/" + c.urdf;
-  return c;
+  return load_controller_config(kRoot + "/config/controller/humanoid.yaml");
 }
 
 void standing_state(const ControlArchitecture& arch, Eigen::VectorXd& q, Eigen::VectorXd& v) {
@@ -79,8 +97,8 @@ void standing_state(const ControlArchitecture& arch, Eigen::VectorXd& q, Eigen::
 TEST(PlanBuilder, ForwardPlanIsConsistent) {
   const auto cfg = planner_config();
   rpc::planner::PlanBuilder b(cfg);
-  rpc::locomotion_plan_t p;
-  ASSERT_TRUE(b.build(standing_request("walk-forward"), p)) << p.reason;
+  rpc::locomotion_plan_t p{};
+  ASSERT_TRUE(build(b, standing_request("walk-forward"), p)) << p.reason;
   EXPECT_EQ(p.request_id, 7);
   EXPECT_EQ(p.num_footsteps, cfg.footsteps.num_steps + 1);
   int swings = 0;
@@ -110,26 +128,26 @@ TEST(PlanBuilder, ForwardPlanIsConsistent) {
 
 TEST(PlanBuilder, RejectsWhatItCannotPlanWithAReason) {
   rpc::planner::PlanBuilder b(planner_config());
-  rpc::locomotion_plan_t p;
+  rpc::locomotion_plan_t p{};
   auto r = standing_request("moonwalk");
-  EXPECT_FALSE(b.build(r, p));
+  EXPECT_FALSE(build(b, r, p));
   EXPECT_NE(p.reason.find("unknown command"), std::string::npos) << p.reason;
   EXPECT_EQ(p.num_footsteps, 0);
   r = standing_request("walk-forward");
   r.left_sole.pos[0] = std::nan("");
-  EXPECT_FALSE(b.build(r, p));
+  EXPECT_FALSE(build(b, r, p));
   EXPECT_NE(p.reason.find("non-finite"), std::string::npos) << p.reason;
   r = standing_request("walk-forward");
   r.left_sole.pos[1] = 0.8;
-  EXPECT_FALSE(b.build(r, p));
+  EXPECT_FALSE(build(b, r, p));
   EXPECT_NE(p.reason.find("apart"), std::string::npos) << p.reason;
   r = standing_request("walk-forward");
   r.num_steps = 99;
-  EXPECT_FALSE(b.build(r, p));
+  EXPECT_FALSE(build(b, r, p));
   EXPECT_NE(p.reason.find("num_steps"), std::string::npos) << p.reason;
   r = standing_request("walk-forward");
   r.base_quat[0] = 2.0;
-  EXPECT_FALSE(b.build(r, p));
+  EXPECT_FALSE(build(b, r, p));
   EXPECT_NE(p.reason.find("quaternion"), std::string::npos) << p.reason;
 }
 
@@ -152,11 +170,13 @@ TEST(WalkingController, PlanRunsTheWalkingStatesWithoutAllocating) {
   ASSERT_TRUE(arch.walking()->take_request(req));
   EXPECT_FALSE(arch.walking()->take_request(req)) << "published once";
   rpc::planner::PlanBuilder b(planner_config());
-  rpc::locomotion_plan_t msg;
-  ASSERT_TRUE(b.build(to_message(req, 0), msg)) << msg.reason;
+  rpc::plan_request_t req_msg{};
+  rpc::codec::to_msg(req, req_msg);
+  rpc::locomotion_plan_t msg{};
+  ASSERT_TRUE(build(b, req_msg, msg)) << msg.reason;
   LocomotionPlan plan;
   plan.reserve(32, 64 * 32 + 64);
-  from_message(msg, plan);
+  ASSERT_TRUE(rpc::codec::from_msg(msg, plan));
   ASSERT_TRUE(arch.walking()->deliver(plan, &reason)) << reason;
   std::set<std::string> visited;
   std::size_t allocations = 0;

@@ -46,7 +46,7 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
   lf.description = cfg.get_or<std::string>("description", "");
   lf.lcm_url = cfg.get_or<std::string>("lcm_url", "");
   for (const Config& p : cfg.list("processes")) {
-    p.check_keys({"name", "exec", "args", "wait_ready", "ready_timeout", "role"});
+    p.check_keys({"name", "exec", "args", "wait_ready", "ready_timeout", "role", "realtime"});
     ProcessSpec s;
     s.name = p.get<std::string>("name");
     s.exec = p.get<std::string>("exec");
@@ -58,6 +58,13 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
       throw rpc::config::ConfigError(p.where("role", "expected service or scenario, got '" + role + "'"));
     }
     s.scenario = role == "scenario";
+    if (p.has("realtime")) {
+      const Config rt = p.child("realtime");
+      rt.check_keys({"priority", "cpus"});
+      s.rt_priority = rt.get_or<int>("priority", 0);
+      if (s.rt_priority < 0 || s.rt_priority > 99) rt.fail("priority", "must be in 1..99 (SCHED_FIFO)");
+      s.cpus = rt.get_or<std::string>("cpus", "");
+    }
     for (const auto& other : lf.processes) {
       if (other.name == s.name) throw rpc::config::ConfigError(p.where("name", "duplicate name '" + s.name + "'"));
     }

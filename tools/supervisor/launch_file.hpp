@@ -11,6 +11,9 @@
 //       ready_timeout: 10           # [s]
 //       role: service               # service (default): must not exit;
 //                                   # scenario: its exit ends the run (0 = success)
+//       realtime: {priority: 80, cpus: "1"}   # optional: SCHED_FIFO priority (mlockall) and CPU
+//                                   # affinity of the process (--rt-priority / --cpus); the
+//                                   # servo path (bridge, estimator, controller) uses it
 #pragma once
 
 #include <string>
@@ -26,6 +29,8 @@ struct ProcessSpec {
   bool wait_ready = true;
   double ready_timeout_s = 10.0;
   bool scenario = false;
+  int rt_priority = 0;  ///< 0: none
+  std::string cpus;     ///< "": no affinity
 };
 
 struct LaunchFile {

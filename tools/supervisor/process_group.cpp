@@ -25,17 +25,15 @@ std::string describe_exit(int status) {
   return "stopped (status " + std::to_string(status) + ")";
 }
 
-ProcessGroup::ProcessGroup(rpc::runtime::LcmNode& node, double stop_timeout_s)
-    : node_(node), stop_timeout_s_(stop_timeout_s) {
-  node_.subscribe<rpc::process_status_t>(
-      "PROCESS_STATUS",
-      [this](const rpc::process_status_t& m, const rpc::runtime::RxInfo&) { reported_.insert(m.name); });
-}
+ProcessGroup::ProcessGroup(rpc::bus::Bus& bus, ProcessMonitor& monitor, double stop_timeout_s)
+    : bus_(bus), monitor_(monitor), stop_timeout_s_(stop_timeout_s) {}
 
 bool ProcessGroup::start(const ProcessSpec& spec) {
   std::vector<std::string> args{spec.resolved};
   args.insert(args.end(), spec.args.begin(), spec.args.end());
   if (spec.name != "lcm-logger") args.insert(args.end(), {"--name", spec.name});
+  if (spec.rt_priority > 0) args.insert(args.end(), {"--rt-priority", std::to_string(spec.rt_priority)});
+  if (!spec.cpus.empty()) args.insert(args.end(), {"--cpus", spec.cpus});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -62,7 +60,7 @@ bool ProcessGroup::start(const ProcessSpec& spec) {
   if (!spec.wait_ready) return true;
 
   const int64_t deadline = rpc::runtime::mono_us() + static_cast<int64_t>(spec.ready_timeout_s * 1e6);
-  while (reported_.count(spec.name) == 0) {
+  while (!monitor_.ready(spec.name)) {
     int status = 0;
     if (reap(&status) >= 0) {
       std::fprintf(stderr, "supervisor: '%s' %s while starting\n", spec.name.c_str(), describe_exit(status).c_str());
@@ -74,7 +72,7 @@ bool ProcessGroup::start(const ProcessSpec& spec) {
                    spec.ready_timeout_s);
       return false;
     }
-    node_.handle_timeout(20);
+    bus_.handle(20000);
   }
   return true;
 }
@@ -115,7 +113,7 @@ int ProcessGroup::watch(double duration_s) {
                    c.pid, describe_exit(status).c_str());
       return 1;
     }
-    node_.handle_timeout(20);
+    bus_.handle(20000);
   }
 }
 

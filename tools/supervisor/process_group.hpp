@@ -11,13 +11,14 @@
 #include <vector>
 
 #include "launch_file.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "process_monitor.hpp"
+#include "rpc/bus/bus.hpp"
 
 namespace rpc::supervisor {
 
 class ProcessGroup {
  public:
-  ProcessGroup(rpc::runtime::LcmNode& node, double stop_timeout_s);
+  ProcessGroup(rpc::bus::Bus& bus, ProcessMonitor& monitor, double stop_timeout_s);
 
   /// Starts `spec`, prints its pid, waits for readiness when asked. Returns
   /// false (after printing why) if it could not start or died while starting.
@@ -39,10 +40,10 @@ class ProcessGroup {
   int reap(int* status);
   bool stop_one(Child& c);
 
-  rpc::runtime::LcmNode& node_;
+  rpc::bus::Bus& bus_;
+  ProcessMonitor& monitor_;
   double stop_timeout_s_;
   std::vector<Child> children_;
-  std::set<std::string> reported_;
 };
 
 /// "exited with code 3" / "was killed by signal 9 (Killed)".

@@ -3,6 +3,10 @@
 //
 //   rpc_supervisor up LAUNCH [--log FILE] [--lcm URL] [--duration S]
 //                  [--launch-dir DIR] [--bin-dir DIR] [--stop-timeout S]
+//                  [--in-process [--mirror]]
+// --in-process: the launch's nodes in this one process over the in-memory bus (sim launches);
+// --mirror (implied by --log): every message also published on LCM (lcm-logger, lcm-spy, the
+// console see everything, and the console's commands come in).
 //   rpc_supervisor list [--launch-dir DIR]
 //   rpc_supervisor check-lcm [--lcm URL]
 //
@@ -15,13 +19,16 @@
 #include <string>
 #include <vector>
 
-#include "launch_file.hpp"
 #include <unistd.h>
 
+#include "in_process.hpp"
+#include "launch_file.hpp"
 #include "process_group.hpp"
-#include "rpc/process_status_t.hpp"
+#include "process_monitor.hpp"
+#include "rpc/bus/lcm_bus.hpp"
+#include "rpc/bus/typed.hpp"
 #include "rpc/config/config.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "rpc/process_status_t.hpp"
 #include "rpc/runtime/log.hpp"
 #include "rpc/runtime/shutdown.hpp"
 
@@ -29,6 +36,9 @@ namespace {
 
 using rpc::supervisor::LaunchFile;
 using rpc::supervisor::ProcessGroup;
+using rpc::supervisor::ProcessMonitor;
+using rpc::supervisor::in_process_capable;
+using rpc::supervisor::run_in_process;
 
 struct Options {
   std::string command;
@@ -39,11 +49,13 @@ struct Options {
   std::string bin_dir = std::string(RPC_BINARY_DIR) + "/bin";
   double duration_s = 0.0;
   double stop_timeout_s = 5.0;
+  bool in_process = false;
+  bool mirror = false;
 };
 
 void usage() {
   std::fprintf(stderr,
-               "usage: rpc up LAUNCH [--log FILE] [--lcm URL] [--duration S] [--launch-dir DIR]\n"
+               "usage: rpc up LAUNCH [--log FILE] [--lcm URL] [--duration S] [--launch-dir DIR] [--in-process [--mirror]]\n"
                "       rpc list\n"
                "       rpc check-lcm [--lcm URL]\n");
 }
@@ -59,6 +71,14 @@ bool parse(int argc, char** argv, Options& o) {
   }
   for (; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--in-process") {
+      o.in_process = true;
+      continue;
+    }
+    if (a == "--mirror") {
+      o.mirror = true;
+      continue;
+    }
     if (i + 1 >= argc) return false;
     const std::string v = argv[++i];
     if (a == "--log") o.log_file = v;
@@ -76,21 +96,19 @@ bool parse(int argc, char** argv, Options& o) {
 // udpm this proves that multicast loops back on this machine.
 bool check_lcm(const std::string& url) {
   try {
-    rpc::runtime::LcmNode node(url);
+    rpc::bus::LcmBus bus(url);
     const std::string ch = "RPC_SUPERVISOR_PROBE_" + std::to_string(::getpid());
     bool heard = false;
-    node.subscribe<rpc::process_status_t>(ch, [&](const rpc::process_status_t&, const rpc::runtime::RxInfo&) {
-      heard = true;
-    });
-    rpc::process_status_t probe;
+    rpc::bus::subscribe<rpc::process_status_t>(bus, ch, [&](const rpc::process_status_t&) { heard = true; });
+    rpc::process_status_t probe{};
     probe.name = "supervisor-probe";
     for (int attempt = 0; attempt < 5 && !heard; ++attempt) {
-      node.publish(ch, probe);
-      node.handle_timeout(200);
+      rpc::bus::publish(bus, ch, probe);
+      bus.handle(200000);
     }
     if (heard) return true;
     std::fprintf(stderr, "supervisor: LCM started on %s but its own messages do not come back:\n",
-                 node.url().c_str());
+                 bus.url().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "supervisor: %s\n", e.what());
   }
@@ -110,22 +128,37 @@ int run_up(const Options& o) {
     std::fprintf(stderr, "supervisor: %s\n", e.what());
     return 2;
   }
-  const std::string url = rpc::runtime::resolve_lcm_url(!o.lcm_url.empty() ? o.lcm_url : launch.lcm_url);
-  if (!check_lcm(url)) return 3;
+  const std::string url = rpc::bus::resolve_lcm_url(!o.lcm_url.empty() ? o.lcm_url : launch.lcm_url);
+  const bool use_lcm = !o.in_process || o.mirror || !o.log_file.empty();
+  if (o.in_process) {
+    std::string why;
+    if (!in_process_capable(launch, &why)) {
+      std::fprintf(stderr, "supervisor: --in-process: %s\n", why.c_str());
+      return 2;
+    }
+  }
+  if (use_lcm && !check_lcm(url)) return 3;
   ::setenv("LCM_DEFAULT_URL", url.c_str(), 1);
 
-  rpc::runtime::LcmNode node(url);
-  ProcessGroup group(node, o.stop_timeout_s);
+  rpc::bus::LcmBus node(url);
+  ProcessMonitor monitor(node);
+  ProcessGroup group(node, monitor, o.stop_timeout_s);
   std::printf("supervisor: launch '%s'%s%s on %s\n", launch.name.c_str(),
               launch.description.empty() ? "" : ": ", launch.description.c_str(), url.c_str());
   if (!o.log_file.empty()) {
     rpc::supervisor::ProcessSpec logger;
     logger.name = "lcm-logger";
     logger.resolved = "/usr/bin/lcm-logger";
-    logger.args = {"-q", "-f", "--lcm-url=" + url, o.log_file};
+    // A 4 MiB socket buffer (liblcm's default 208 kB drops datagrams when the host is busy).
+    logger.args = {"-q", "-f", "--lcm-url=" + url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304",
+                   o.log_file};
     logger.wait_ready = false;
     if (!group.start(logger)) return group.stop_all(1);
     std::printf("supervisor: logging every channel to %s\n", o.log_file.c_str());
+  }
+  if (o.in_process) {
+    const int code = run_in_process(launch, use_lcm ? url : std::string(), o.duration_s);
+    return group.stop_all(code);
   }
   for (const auto& spec : launch.processes) {
     if (rpc::runtime::shutdown_requested()) return group.stop_all(0);
@@ -151,8 +184,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (o.command == "check-lcm") {
-    const bool ok = check_lcm(rpc::runtime::resolve_lcm_url(o.lcm_url));
-    if (ok) std::printf("supervisor: LCM ok on %s\n", rpc::runtime::resolve_lcm_url(o.lcm_url).c_str());
+    const bool ok = check_lcm(rpc::bus::resolve_lcm_url(o.lcm_url));
+    if (ok) std::printf("supervisor: LCM ok on %s\n", rpc::bus::resolve_lcm_url(o.lcm_url).c_str());
     return ok ? 0 : 3;
   }
   return run_up(o);

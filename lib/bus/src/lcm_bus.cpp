@@ -259,7 +259,10 @@ class UdpmTransport final : public LcmBus::Transport {
     return ::sendmsg(tx_, &m, 0) >= 0;
   }
 
+  // Our datagrams leave from one of this host's addresses, or from 0.0.0.0 (a namespace whose only
+  // interface is lo, multicast routed to it without a source address).
   void collect_own_addresses() {
+    own_addrs_.push_back(htonl(INADDR_ANY));
     ifaddrs* list = nullptr;
     if (::getifaddrs(&list) != 0) return;
     for (ifaddrs* a = list; a != nullptr; a = a->ifa_next) {

@@ -12,10 +12,21 @@ int64_t mono_us() {
 }
 }  // namespace
 
+MemoryBus::MemoryBus(Bus* mirror) : mirror_(mirror) {
+  for (Slot& s : ring_) reserve(s);
+  reserve(current_);
+}
+
+void MemoryBus::reserve(Slot& s) {
+  s.channel.reserve(kChannelCapacity);
+  s.data.reserve(kDataCapacity);
+}
+
 void MemoryBus::push(std::string_view channel, const uint8_t* data, int size) {
   if (count_ == ring_.size()) {  // grow: unroll the ring into a larger one
     std::vector<Slot> bigger(ring_.size() * 2);
     for (std::size_t i = 0; i < count_; ++i) bigger[i] = std::move(ring_[(head_ + i) % ring_.size()]);
+    for (std::size_t i = count_; i < bigger.size(); ++i) reserve(bigger[i]);
     ring_ = std::move(bigger);
     head_ = 0;
   }
@@ -39,8 +50,10 @@ void MemoryBus::inject(std::string_view channel, const uint8_t* data, int size) 
 int MemoryBus::handle(int64_t) {
   int n = 0;
   while (count_ > 0) {
-    // Move the message out of the ring first: handlers may publish (and grow the ring).
-    std::swap(current_, ring_[head_]);
+    // Copy the message out of the ring first: handlers may publish (and grow the ring). Copies,
+    // not swaps, so every buffer keeps the capacity it grew to (steady traffic: no allocation).
+    current_.channel.assign(ring_[head_].channel);
+    current_.data.assign(ring_[head_].data.begin(), ring_[head_].data.end());
     head_ = (head_ + 1) % ring_.size();
     --count_;
     if (wanted(current_.channel)) {

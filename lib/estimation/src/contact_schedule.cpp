@@ -2,12 +2,11 @@
 
 #include <algorithm>
 
-#include "rpc/contact_phase_t.hpp"
 
 namespace rpc::estimation {
 
-void ContactSchedule::set_plan(const rpc::locomotion_plan_t& plan) {
-  start_utime_ = plan.t_plan_start_utime;
+void ContactSchedule::set_plan(const rpc::planning::LocomotionPlan& plan) {
+  t_start_ = plan.t_start;
   duration_ = plan.duration;
   num_phases_ = std::min<int>(kMaxPhases, static_cast<int>(plan.phases.size()));
   for (int i = 0; i < num_phases_; ++i) {
@@ -17,7 +16,7 @@ void ContactSchedule::set_plan(const rpc::locomotion_plan_t& plan) {
 }
 
 void ContactSchedule::apply(int64_t utime, ContactDetector& contacts) const {
-  const double t = static_cast<double>(utime - start_utime_) * 1e-6;
+  const double t = static_cast<double>(utime) * 1e-6 - t_start_;
   if (num_feet_ != 2 || num_phases_ == 0 || t < 0.0 || t > duration_) {
     contacts.clear_schedule();
     return;
@@ -26,8 +25,8 @@ void ContactSchedule::apply(int64_t utime, ContactDetector& contacts) const {
     const Phase& ph = phases_[static_cast<std::size_t>(i)];
     if (t < ph.t_start || t >= ph.t_start + ph.duration) continue;
     bool c[2] = {true, true};
-    if (ph.type == rpc::contact_phase_t::LEFT_SWING) c[0] = false;
-    if (ph.type == rpc::contact_phase_t::RIGHT_SWING) c[1] = false;
+    if (ph.type == rpc::planning::PhaseType::LeftSwing) c[0] = false;
+    if (ph.type == rpc::planning::PhaseType::RightSwing) c[1] = false;
     contacts.set_schedule(c);
     return;
   }

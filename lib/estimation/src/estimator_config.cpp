@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rpc/config/config.hpp"
+#include "rpc/robot/robot_description.hpp"
 
 namespace rpc::estimation {
 
@@ -74,33 +75,31 @@ EstimatorMode parse_mode(const Config& c) {
 }
 
 EstimatorConfig from_config(const Config& c) {
-  c.check_keys({"mode", "urdf", "imu_frame", "foot_frames", "foot_type", "foot_ground_height",
-                "initial_base_xy", "servo_dt", "gravity", "com_height_nominal", "contact", "simple",
-                "kf"});
+  c.check_keys({"robot", "mode", "initial_base_xy", "contact", "simple", "kf"});
   EstimatorConfig e;
   e.file = c.file();
   e.mode = parse_mode(c);
-  e.urdf = c.get<std::string>("urdf");
-  e.imu_frame = c.get<std::string>("imu_frame");
-  e.foot_frames = c.get_vector<std::string>("foot_frames");
+  const rpc::robot::RobotDescription robot = rpc::robot::load_robot_of(c);
+  if (!robot.floating_base) c.fail("robot", robot.name + " has a fixed base: nothing to estimate");
+  e.model = robot.model;
+  e.urdf = robot.urdf;
+  e.imu_frame = robot.imu_frame;
+  e.foot_frames = robot.foot_frames();
   if (e.foot_frames.empty() || static_cast<int>(e.foot_frames.size()) > kMaxFeet) {
-    throw ConfigError(
-        c.where("foot_frames", "expected 1 to " + std::to_string(kMaxFeet) + " frames"));
+    c.fail("robot", robot.file + ": expected 1 to " + std::to_string(kMaxFeet) + " feet");
   }
-  const std::string ft = c.get<std::string>("foot_type");
-  if (ft == "surface") {
-    e.foot_type = FootType::kSurface;
-  } else if (ft == "point") {
-    e.foot_type = FootType::kPoint;
-  } else {
-    throw ConfigError(c.where("foot_type", "expected surface or point, got '" + ft + "'"));
+  const auto type = robot.feet.front().type;
+  for (const auto& f : robot.feet) {
+    if (f.type != type || f.ground_height != robot.feet.front().ground_height) {
+      c.fail("robot", robot.file + ": the estimator needs feet of one type and ground height");
+    }
   }
-  e.foot_ground_height = c.get_or<double>("foot_ground_height", 0.0);
+  e.foot_type = type == rpc::robot::FootType::kSurface ? FootType::kSurface : FootType::kPoint;
+  e.foot_ground_height = robot.feet.front().ground_height;
   if (c.has("initial_base_xy")) e.initial_base_xy = c.get_eigen("initial_base_xy", 2);
-  e.servo_dt = positive(c, "servo_dt", e.servo_dt);
-  if (e.servo_dt > 0.05) throw ConfigError(c.where("servo_dt", "must be <= 0.05"));
-  e.gravity = positive(c, "gravity", e.gravity);
-  e.com_height_nominal = positive(c, "com_height_nominal", e.com_height_nominal);
+  e.servo_dt = robot.servo_dt;
+  e.gravity = robot.gravity();
+  e.com_height_nominal = robot.com_height;
   if (c.has("contact")) load_contact(c.child("contact"), e.contact);
   if (c.has("simple")) load_simple(c.child("simple"), e.simple);
   if (c.has("kf")) load_kf(c.child("kf"), e.kf);

@@ -30,32 +30,29 @@ LegKinematics::LegKinematics(const rm::Model& model, const std::string& imu_fram
   m_.num_feet = static_cast<int>(foot_frames.size());
 }
 
-void LegKinematics::orientation_from_imu(const rpc::sensors_t& s, Eigen::Quaterniond& quat_WB,
+void LegKinematics::orientation_from_imu(const rpc::interface::SensorData& s, Eigen::Quaterniond& quat_WB,
                                          Eigen::Vector3d& omega_W) const {
-  Eigen::Quaterniond q_WI(s.imu_quat[0], s.imu_quat[1], s.imu_quat[2], s.imu_quat[3]);
-  q_WI.normalize();
+  const Eigen::Quaterniond q_WI = s.imu_quat_WI.normalized();
   const Eigen::Quaterniond q_BI(X_BI_.R);
   quat_WB = (q_WI * q_BI.conjugate()).normalized();
-  omega_W = q_WI * Eigen::Vector3d(s.imu_gyro[0], s.imu_gyro[1], s.imu_gyro[2]);
+  omega_W = q_WI * s.imu_gyro_I;
 }
 
-const LegMeasurement& LegKinematics::update(const rpc::sensors_t& s) {
+const LegMeasurement& LegKinematics::update(const rpc::interface::SensorData& s) {
   Eigen::Quaterniond quat_WB;
   Eigen::Vector3d omega_W;
   orientation_from_imu(s, quat_WB, omega_W);
   return compute(s, quat_WB, omega_W);
 }
 
-const LegMeasurement& LegKinematics::compute(const rpc::sensors_t& s,
+const LegMeasurement& LegKinematics::compute(const rpc::interface::SensorData& s,
                                              const Eigen::Quaterniond& quat_WB,
                                              const Eigen::Vector3d& omega_W) {
   m_.quat_WB = quat_WB.normalized();
   m_.R_WB = m_.quat_WB.toRotationMatrix();
   m_.omega_W = omega_W;
   m_.omega_B = m_.R_WB.transpose() * omega_W;
-  Eigen::Quaterniond q_WI(s.imu_quat[0], s.imu_quat[1], s.imu_quat[2], s.imu_quat[3]);
-  q_WI.normalize();
-  m_.accel_W = q_WI * Eigen::Vector3d(s.imu_accel[0], s.imu_accel[1], s.imu_accel[2]) + g_W_;
+  m_.accel_W = s.imu_quat_WI.normalized() * s.imu_accel_I + g_W_;
 
   q0_.head<3>().setZero();
   q0_.segment<4>(3) << m_.quat_WB.w(), m_.quat_WB.x(), m_.quat_WB.y(), m_.quat_WB.z();
@@ -63,8 +60,8 @@ const LegMeasurement& LegKinematics::compute(const rpc::sensors_t& s,
   v0_.segment<3>(3) = m_.omega_B;
   const auto& joints = model_.joints();
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    q0_[joints[j].idx_q] = s.q[j];
-    v0_[joints[j].idx_v] = s.qd[j];
+    q0_[joints[j].idx_q] = s.q[static_cast<Eigen::Index>(j)];
+    v0_[joints[j].idx_v] = s.qd[static_cast<Eigen::Index>(j)];
   }
   rm::center_of_mass(model_, data_, q0_, v0_);  // also forward kinematics with velocities
   m_.com_rel_W = data_.com_W;
@@ -76,8 +73,7 @@ const LegMeasurement& LegKinematics::compute(const rpc::sensors_t& s,
     m_.rdot_W[k] =
         rm::frame_velocity(model_, data_, foot_frame_[k], rm::ReferenceFrame::kLocalWorldAligned)
             .head<3>();
-    const auto& w = s.foot_wrench[k];
-    m_.normal_force[k] = X_WF.R.row(2).dot(Eigen::Vector3d(w[0], w[1], w[2]));
+    m_.normal_force[k] = X_WF.R.row(2).dot(s.foot_wrench_S.col(i).head<3>());
   }
   return m_;
 }

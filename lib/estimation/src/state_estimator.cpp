@@ -14,14 +14,15 @@ namespace {
 
 // Loads the URDF and checks the configured frames, so that a wrong name fails at
 // start-up as "<file>: <key>: <what>".
-std::unique_ptr<const rm::Model> load_model(const EstimatorConfig& cfg) {
+std::shared_ptr<const rm::Model> load_model(const EstimatorConfig& cfg) {
   using rpc::config::ConfigError;
-  std::unique_ptr<const rm::Model> model;
-  try {
-    model =
-        std::make_unique<const rm::Model>(rm::Model::from_urdf(cfg.urdf, rm::BaseType::kFloating));
-  } catch (const std::exception& e) {
-    throw ConfigError(cfg.file + ": urdf: " + e.what());
+  std::shared_ptr<const rm::Model> model = cfg.model;
+  if (!model) {
+    try {
+      model = std::make_shared<const rm::Model>(rm::Model::from_urdf(cfg.urdf, rm::BaseType::kFloating));
+    } catch (const std::exception& e) {
+      throw ConfigError(cfg.file + ": urdf: " + e.what());
+    }
   }
   auto check = [&](const std::string& frame, const char* key) {
     try {
@@ -51,14 +52,9 @@ StateEstimator::StateEstimator(const EstimatorConfig& cfg)
       kf_(cfg, static_cast<int>(cfg.foot_frames.size())),
       omega_(std::sqrt(cfg.gravity / cfg.com_height_nominal)) {}
 
-void StateEstimator::init_state(rpc::state_t& out) const {
-  const auto nj = static_cast<std::size_t>(num_joints());
-  out.num_joints = static_cast<int16_t>(nj);
-  out.q.assign(nj, 0.0);
-  out.qd.assign(nj, 0.0);
-  out.num_feet = static_cast<int8_t>(num_feet());
-  out.foot_contact.assign(static_cast<std::size_t>(num_feet()), false);
-}
+void StateEstimator::init_state(rpc::interface::RobotState& out) const { out.resize(num_joints(), num_feet()); }
+void StateEstimator::init_sensors(rpc::interface::SensorData& s) const { s.resize(num_joints(), num_feet()); }
+void StateEstimator::init_ground_truth(rpc::interface::GroundTruth& gt) const { gt.resize(num_feet()); }
 
 UpdateResult StateEstimator::reject(const char* why) {
   ++rejected_;
@@ -66,7 +62,7 @@ UpdateResult StateEstimator::reject(const char* why) {
   return UpdateResult::kRejected;
 }
 
-UpdateResult StateEstimator::screen(const rpc::sensors_t& s, double& dt) {
+UpdateResult StateEstimator::screen(const rpc::interface::SensorData& s, double& dt) {
   last_verdict_ = validator_.check(s);
   if (last_verdict_ == InputVerdict::kRepeat) return UpdateResult::kRepeat;
   if (last_verdict_ != InputVerdict::kOk) return reject(to_string(last_verdict_));
@@ -77,19 +73,19 @@ UpdateResult StateEstimator::screen(const rpc::sensors_t& s, double& dt) {
   return UpdateResult::kPublished;
 }
 
-UpdateResult StateEstimator::update(const rpc::sensors_t& s, rpc::state_t& out) {
+UpdateResult StateEstimator::update(const rpc::interface::SensorData& s, rpc::interface::RobotState& out) {
   double dt = 0.0;
   const UpdateResult r = screen(s, dt);
   if (r != UpdateResult::kPublished) return r;
   const LegMeasurement& m = kin_.update(s);
   contacts_.update(m.normal_force.data());
   Eigen::Vector3d p, v;
-  int8_t kind = rpc::state_t::EST_KF;
+  auto kind = rpc::interface::EstimatorKind::kKf;
   if (cfg_.mode == EstimatorMode::kSimple) {
     simple_.update(m, contacts_, dt);
     p = simple_.position();
     v = simple_.velocity();
-    kind = rpc::state_t::EST_SIMPLE;
+    kind = rpc::interface::EstimatorKind::kSimple;
   } else {
     kf_.update(m, contacts_, dt);
     p = kf_.position();
@@ -103,30 +99,27 @@ UpdateResult StateEstimator::update(const rpc::sensors_t& s, rpc::state_t& out) 
   return UpdateResult::kPublished;
 }
 
-UpdateResult StateEstimator::update_cheater(const rpc::sensors_t& s, const rpc::ground_truth_t& gt,
-                                            rpc::state_t& out) {
+UpdateResult StateEstimator::update_cheater(const rpc::interface::SensorData& s,
+                                            const rpc::interface::GroundTruth& gt,
+                                            rpc::interface::RobotState& out) {
   if (gt.seq != s.seq || !validator_.ground_truth_ok(gt)) {
     return reject("GROUND_TRUTH rejected: seq mismatch, NaN/Inf or foot count");
   }
   double dt = 0.0;
   const UpdateResult r = screen(s, dt);
   if (r != UpdateResult::kPublished) return r;
-  const Eigen::Quaterniond quat_WB(gt.base_quat[0], gt.base_quat[1], gt.base_quat[2],
-                                   gt.base_quat[3]);
-  const Eigen::Vector3d omega_W(gt.base_ang_vel[0], gt.base_ang_vel[1], gt.base_ang_vel[2]);
-  const LegMeasurement& m = kin_.compute(s, quat_WB, omega_W);
+  const LegMeasurement& m = kin_.compute(s, gt.base_quat_WB, gt.base_ang_vel_W);
   contacts_.update(m.normal_force.data());  // kept warm for a switch of mode; STATE uses gt
-  const Eigen::Vector3d p(gt.base_pos[0], gt.base_pos[1], gt.base_pos[2]);
-  const Eigen::Vector3d v(gt.base_lin_vel[0], gt.base_lin_vel[1], gt.base_lin_vel[2]);
-  if (!fill_state(s, p, v, rpc::state_t::EST_CHEATER, out))
+  if (!fill_state(s, gt.base_pos_W, gt.base_lin_vel_W, rpc::interface::EstimatorKind::kCheater, out))
     return reject("cheater state not finite");
   for (int i = 0; i < num_feet(); ++i)
     out.foot_contact[static_cast<std::size_t>(i)] = gt.foot_contact[static_cast<std::size_t>(i)];
   return UpdateResult::kPublished;
 }
 
-bool StateEstimator::fill_state(const rpc::sensors_t& s, const Eigen::Vector3d& p_W,
-                                const Eigen::Vector3d& v_W, int8_t kind, rpc::state_t& out) const {
+bool StateEstimator::fill_state(const rpc::interface::SensorData& s, const Eigen::Vector3d& p_W,
+                                const Eigen::Vector3d& v_W, rpc::interface::EstimatorKind kind,
+                                rpc::interface::RobotState& out) const {
   const LegMeasurement& m = kin_.measurement();
   const Eigen::Vector3d com = p_W + m.com_rel_W;
   const Eigen::Vector3d vcom = v_W + m.vcom_rel_W;
@@ -137,20 +130,15 @@ bool StateEstimator::fill_state(const rpc::sensors_t& s, const Eigen::Vector3d& 
   }
   out.utime = s.utime;
   out.seq = s.seq;
-  out.base_quat[0] = m.quat_WB.w();
-  out.base_quat[1] = m.quat_WB.x();
-  out.base_quat[2] = m.quat_WB.y();
-  out.base_quat[3] = m.quat_WB.z();
-  for (int k = 0; k < 3; ++k) {
-    out.base_pos[k] = p_W[k];
-    out.base_lin_vel[k] = v_W[k];
-    out.base_ang_vel[k] = m.omega_W[k];
-    out.com_pos[k] = com[k];
-    out.com_vel[k] = vcom[k];
-    out.dcm[k] = dcm[k];
-  }
-  std::copy(s.q.begin(), s.q.end(), out.q.begin());
-  std::copy(s.qd.begin(), s.qd.end(), out.qd.begin());
+  out.base_quat_WB = m.quat_WB;
+  out.base_pos_W = p_W;
+  out.base_lin_vel_W = v_W;
+  out.base_ang_vel_W = m.omega_W;
+  out.com_W = com;
+  out.com_vel_W = vcom;
+  out.dcm_W = dcm;
+  out.q = s.q;
+  out.qd = s.qd;
   for (int i = 0; i < num_feet(); ++i)
     out.foot_contact[static_cast<std::size_t>(i)] = contacts_.contact(i);
   out.estimator = kind;

@@ -30,7 +30,7 @@ void LoopStats::set_error(const char* text) {
   error_[sizeof(error_) - 1] = '\0';
 }
 
-void LoopStats::fill(process_status_t& msg) {
+void LoopStats::fill(ProcessStats& msg) {
   const int64_t now = mono_ns();
   const double dt = static_cast<double>(now - last_fill_ns_) * 1e-9;
   msg.loop_rate_hz = dt > 0.0 ? static_cast<double>(ticks_ - last_fill_ticks_) / dt : 0.0;
@@ -54,12 +54,11 @@ void LoopStats::fill(process_status_t& msg) {
   }
   msg.utime = robot_utime_;
   msg.seq = robot_seq_;
-  msg.wall_utime = wall_us();
   msg.state = state_;
   msg.ticks = ticks_;
   msg.deadline_misses = deadline_misses_;
-  msg.messages_dropped = dropped_;
-  msg.messages_rejected = rejected_;
+  msg.dropped = dropped_;
+  msg.rejected = rejected_;
   msg.last_error = error_;
 }
 

@@ -1,20 +1,14 @@
 // Controller configuration (config/controller/<robot>.yaml), validated at
 // start-up; every error names the file and the key path.
 //
-//   robot: humanoid
-//   urdf: config/robots/humanoid/humanoid.urdf
-//   floating_base: true
+//   robot: humanoid                   # the robot file gives the URDF, base, servo_dt, torso
+//                                     # frame, nominal posture, com_height (StandUp/Balance CoM
+//                                     # height; 0 = keep the current one), the rolling-knee
+//                                     # couplings (internal constraints) and the feet
 //   wbc: ihwbc                        # ihwbc | wbic
-//   servo_dt: 0.001
 //   joint_gains: {kp: 40, kd: 2, overrides: {l_ankle_roll: {kp: 20, kd: 1}}}
-//   nominal_posture: {l_hip_pitch: -0.35, ...}      # others 0
-//   torso_frame: torso
-//   com_height: 0.68                  # CoM height in StandUp/Balance; 0 = keep the current one
-//   rolling_joints: [[l_knee_proximal, l_knee_distal], ...]
-//   contacts:
-//     - {name: l_foot, type: surface, frame: l_foot_contact, mu: 0.6, half_length: 0.08,
-//        half_width: 0.04, max_fz: 600}
-//     - {name: fl_foot, type: point, frame: fl_foot, mu: 0.6, max_fz: 150}
+//   contacts:                         # WBC contacts on the robot's feet (frame, type, sole size
+//     - {foot: l_foot, mu: 0.6, max_fz: 600}   # from the robot file)
 //   tasks:                             # list order = WBIC priority
 //     - {name: com, type: com, kp: [..3], kd: [..3], weight: [..3]}
 //     - {name: torso_ori, type: link_ori, frame: torso, kp: 100, kd: 20, weight: 10}
@@ -37,12 +31,17 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "rpc/controller/walking_config.hpp"
 #include "rpc/wbc/ihwbc.hpp"
 #include "rpc/wbc/wbic.hpp"
+
+namespace rpc::model {
+class Model;
+}
 
 namespace rpc::controller {
 
@@ -64,6 +63,8 @@ struct HandSpec {
 
 struct ControllerConfig {
   std::string file, robot, urdf, wbc = "ihwbc", torso_frame;
+  std::shared_ptr<const rpc::model::Model> model;  ///< the robot file's (else loaded from urdf)
+  double gravity = 9.81;                           ///< |g| of the model [m/s^2]
   bool floating_base = true;
   double servo_dt = 0.001;
   double joint_kp = 0.0, joint_kd = 0.0;

@@ -18,10 +18,12 @@
 #include <vector>
 
 #include "rpc/controller/floating_base_manager.hpp"
-#include "rpc/controller/locomotion_plan.hpp"
+#include "rpc/planning/locomotion_plan.hpp"
 #include "rpc/interp/hermite_quaternion_curve.hpp"
 
 namespace rpc::controller {
+
+using rpc::planning::LocomotionPlan;
 
 class DcmManager {
  public:

@@ -20,6 +20,10 @@
 #include <string>
 #include <vector>
 
+namespace rpc::robot {
+struct RobotDescription;
+}
+
 namespace rpc::config {
 class Config;
 }
@@ -44,6 +48,6 @@ struct WalkingConfig {
 };
 
 /// Reads `walking:` (node `w`) into cfg; throws ConfigError naming the key.
-void load_walking_config(const rpc::config::Config& w, WalkingConfig& cfg);
+void load_walking_config(const rpc::config::Config& w, const rpc::robot::RobotDescription& robot, WalkingConfig& cfg);
 
 }  // namespace rpc::controller

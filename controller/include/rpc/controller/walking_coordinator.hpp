@@ -28,13 +28,16 @@
 #include <string>
 
 #include "rpc/controller/dcm_manager.hpp"
-#include "rpc/controller/locomotion_plan.hpp"
+#include "rpc/planning/locomotion_plan.hpp"
 #include "rpc/controller/max_normal_force_manager.hpp"
-#include "rpc/controller/plan_request.hpp"
+#include "rpc/planning/plan_request.hpp"
 #include "rpc/controller/swing_foot_manager.hpp"
 #include "rpc/controller/walking_config.hpp"
 
 namespace rpc::controller {
+
+using rpc::planning::LocomotionPlan;
+using rpc::planning::PlanRequest;
 
 class ControlArchitecture;
 
@@ -44,7 +47,7 @@ class WalkingCoordinator {
   WalkingCoordinator(ControlArchitecture& arch, const WalkingConfig& cfg);
 
   // ---- handshake ----
-  bool request(const char* command, double now, const char** reason);
+  bool request(rpc::planning::WalkCommand command, double now, const char** reason);
   bool take_request(PlanRequest& out);
   bool awaiting_plan() const { return awaiting_; }
   /// True when the tick at time t must wait for the pending plan.

@@ -1,6 +1,7 @@
-// EmulatedRobot: the physics behind the emulated CAN motors. A MuJoCo robot (SimBridgeApp with
-// the sim_bridge config: same URDF, physics, initial posture) whose actuated joints are driven by
-// the impedance commands the motors receive on the bus.
+// EmulatedRobot: the physics behind the emulated CAN motors. A simulated robot (rpc::sim::SimRobot
+// from the sim_bridge config: same robot file, physics, initial posture) whose actuated joints are
+// driven by the impedance commands the motors receive on the bus (no bridge policy: motors do
+// what they are told).
 //
 // Time: lockstep on the bus. One physics servo tick (servo_dt, sim config substeps) per command
 // ROUND: a round is complete when every motor received one frame since the last tick; a second
@@ -12,7 +13,7 @@
 // into motor space with the inverse of the bridge's JointMotorMap:
 //   q_m = s g q_j + o, qd_m = s g qd_j, reply current = (s tau_j / g) / torque_per_reply_unit.
 // Per tick: motor commands -> joint impedance via JointMotorMap::toJoint (q_j = s (q_m - o) / g,
-// kp_j = g^2 kp_m, ...); SimBridgeCore evaluates tau = tau_ff + kp (q_des - q) + kd (qd_des - qd)
+// kp_j = g^2 kp_m, ...); SimRobot evaluates tau = tau_ff + kp (q_des - q) + kd (qd_des - qd)
 // at EVERY physics substep, clamped to the URDF effort. A disabled motor (not in motor mode) is
 // limp: zero gains and torque. Passive joints get zero torque (coupled by the simulator).
 // So there is one servo tick of actuation delay between a reply and the command answering it.
@@ -26,8 +27,8 @@
 #include "rpc/can/motor_emulator.hpp"
 #include "rpc/hw_bridge/emulator_config.hpp"
 #include "rpc/hw_bridge/joint_layout.hpp"
-#include "rpc/joint_command_t.hpp"
-#include "rpc/sim_bridge/sim_bridge_app.hpp"
+#include "rpc/interface/joint_targets.hpp"
+#include "rpc/sim/sim_robot.hpp"
 
 namespace rpc::hw_bridge {
 
@@ -41,7 +42,10 @@ class EmulatedRobot {
   /// Runs the physics tick if every motor has a frame for this round. Returns true if it did.
   bool step_if_round_complete();
 
-  rpc::sim_bridge::SimBridgeApp& app() { return app_; }
+  rpc::sim::SimRobot& sim() { return sim_; }
+  /// Tick of the current physics state (k = 1, 2, ...) and its robot time (k - 1) servo_dt.
+  int64_t seq() const { return seq_; }
+  int64_t utime() const { return utime_; }
   std::size_t num_motors() const { return maps_.size(); }
   int64_t rounds() const { return rounds_; }
   /// Input of the last completed round for motor m (motor side).
@@ -50,14 +54,17 @@ class EmulatedRobot {
  private:
   void step();
 
-  rpc::sim_bridge::SimBridgeApp app_;
+  rpc::sim::SimRobot sim_;
+  int64_t seq_ = 1;
+  int64_t utime_ = 0;
+  int64_t period_us_ = 1000;
   JointLayout layout_;
   std::vector<rpc::can::JointMotorMap> maps_;
   std::vector<double> torque_per_unit_;
   std::vector<rpc::can::MotorPlantInput> in_, last_round_;
   std::vector<char> got_;
   std::size_t got_count_ = 0;
-  rpc::joint_command_t cmd_;
+  rpc::interface::JointTargets targets_;
   std::uint8_t temperature_;
   int64_t rounds_ = 0;
 };

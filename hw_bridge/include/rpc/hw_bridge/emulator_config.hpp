@@ -3,7 +3,8 @@
 //   bridge_config: config/hw/arm.yaml      # the wiring the emulator plays: buses, motors (ids,
 //                                          # ranges, direction, gear, offset), transport + ports.
 //                                          # The "hardware" is wired as the bridge file says.
-//   sim_config: config/sim/arm_mujoco.yaml # robot physics + initial posture (sim_bridge's file)
+//   sim_config: config/sim/arm_mujoco.yaml # robot physics + initial posture (sim_bridge's file;
+//                                          # the same robot file as the bridge config)
 //   imu_channel: IMU                       # imu_t from the simulated IMU ("" = none)
 //   imu_idle_period: 0.005                 # [s wall] IMU also published while no command arrives
 //   foot_wrench_channel: FOOT_WRENCH       # foot F/T "sensor": a sensors_t with only num_feet and
@@ -17,14 +18,14 @@
 #include <string>
 
 #include "rpc/hw_bridge/hw_config.hpp"
-#include "rpc/sim_bridge/sim_config.hpp"
+#include "rpc/sim/sim_robot.hpp"
 
 namespace rpc::hw_bridge {
 
 struct EmulatorConfig {
   std::string file;
   HwBridgeConfig bridge;
-  rpc::sim_bridge::SimConfig sim;
+  rpc::sim::SimConfig sim;
   std::string imu_channel = "IMU";
   double imu_idle_period_s = 0.005;
   std::string foot_wrench_channel;
@@ -34,7 +35,7 @@ struct EmulatorConfig {
 };
 
 /// Throws rpc::config::ConfigError naming file and key. Checks that the bridge and sim configs
-/// describe the same robot (URDF path) and the same servo period.
+/// name the same robot file.
 EmulatorConfig load_emulator_config(const std::string& path);
 
 }  // namespace rpc::hw_bridge

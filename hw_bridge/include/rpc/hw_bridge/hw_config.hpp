@@ -2,20 +2,16 @@
 //
 // One file holds the process settings below AND the CAN layer's schema (safety, buses,
 // motor_defaults, motors: see lib/can/include/rpc/can/bridge_config_loader.hpp), so the joint <->
-// motor map has exactly one source. Unknown top-level keys are rejected (typos fail before any
-// motor moves); every error reads "<file>: <key.path>: <what>".
+// motor map has exactly one source. The robot file gives the URDF (joint names, order, limits),
+// base, feet, couplings (passive joints read their driver), servo_dt and the bridge policy's
+// numbers (safety:). Unknown keys are rejected; every error reads "<file>: <key.path>: <what>".
 //
 //   robot: arm
-//   urdf: config/robots/arm/arm.urdf     # joint names, order, limits (rpc::model), as sim_bridge
-//   floating_base: false
-//   mode: lockstep                       # lockstep | realtime (see hw_bridge_main.cpp)
-//   lockstep_timeout: 2.0                # [s wall] wait for JOINT_COMMAND(k), then tick anyway
-//   reply_wait: 0.0005                   # [s wall] realtime: per tick, wait for this tick's
-//   replies lockstep_reply_wait: 0.005           # [s wall] lockstep: the same (a silent motor
-//   costs this) startup_timeout: 5.0                 # [s wall] every motor must answer
-//   enter-motor-mode num_feet: 0                          # SENSORS foot_wrench rows (zeros: no
-//   force source yet) coupled_joints: []                   # [[passive, driver], ...] passive q/qd
-//   := driver's imu: {source: lcm, channel: IMU, timeout: 0.1, stale_action: flag}
+//   bridge: {mode: lockstep, lockstep_timeout: 2.0}   # rpc::bridge (see bridge_node.hpp)
+//   reply_wait: 0.0005                   # [s wall] realtime: per tick, wait for this tick's replies
+//   lockstep_reply_wait: 0.005           # [s wall] lockstep: the same (a silent motor costs this)
+//   startup_timeout: 5.0                 # [s wall] every motor must answer enter-motor-mode
+//   imu: {source: lcm, channel: IMU, timeout: 0.1, stale_action: flag}
 //        # source: lcm (imu_t on `channel`) | none (identity, zero rates, +g on z: a fixed base)
 //        # stale_action: fault (latched, every motor damping) | flag (PROCESS_STATUS degraded)
 //   foot_force: {source: none, channel: FOOT_WRENCH, timeout: 0.1}
@@ -26,7 +22,8 @@
 //   socketcan: {can0: can0}              # bus name -> interface (default: the bus name)
 //   udp: {host: 127.0.0.1, port_base: 47100}
 //        # bus i: the bridge binds port_base + 2 i, the motors (emulator) port_base + 2 i + 1
-//   safety: ... buses: ... motor_defaults: ... motors: ...   (rpc::can::BridgeConfig)
+//   safety: ... buses: ... motor_defaults: ... motors: ...   (rpc::can::BridgeConfig; its
+//        # servo_dt is the robot's and its gain ramp is the bridge policy's)
 #pragma once
 
 #include <cstdint>
@@ -34,7 +31,9 @@
 #include <utility>
 #include <vector>
 
+#include "rpc/bridge/bridge_policy.hpp"
 #include "rpc/can/bridge_config.hpp"
+#include "rpc/robot/robot_description.hpp"
 
 namespace rpc::hw_bridge {
 
@@ -72,6 +71,8 @@ struct TransportConfig {
 
 struct HwBridgeConfig {
   std::string file;
+  rpc::robot::RobotDescription description;  ///< the robot file
+  rpc::bridge::BridgeSettings bridge;        ///< policy numbers + bridge.mode / lockstep_timeout
   std::string robot;
   std::string urdf;
   bool floating_base = true;

@@ -18,7 +18,7 @@
 namespace rpc::operator_console {
 
 struct ProcessEntry {
-  rpc::process_status_t status;
+  rpc::process_status_t status{};
   int64_t recv_us = 0;
 };
 

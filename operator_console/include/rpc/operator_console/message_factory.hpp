@@ -26,9 +26,9 @@ struct Outgoing {
   Channel channel = Channel::kOperator;
   int32_t id = 0;
   std::string text;  // Request::describe()
-  rpc::operator_command_t op;
-  rpc::estop_t estop;
-  rpc::task_gains_t gains;
+  rpc::operator_command_t op{};
+  rpc::estop_t estop{};
+  rpc::task_gains_t gains{};
 };
 
 class MessageFactory {

@@ -1,22 +1,21 @@
-// Publishes one Outgoing message on its channel (OPERATOR, ESTOP or GAINS)
-// through the process shell's LcmNode.
+// Publishes one Outgoing message on its channel (OPERATOR, ESTOP or GAINS) on a Bus.
 #pragma once
 
 #include "rpc/operator_console/message_factory.hpp"
-#include "rpc/runtime/lcm_node.hpp"
+#include "rpc/bus/typed.hpp"
 
 namespace rpc::operator_console {
 
-inline void publish_outgoing(rpc::runtime::LcmNode& node, const Outgoing& out) {
+inline void publish_outgoing(rpc::bus::Bus& bus, const Outgoing& out) {
   switch (out.channel) {
     case Channel::kOperator:
-      node.publish(channel_name(out.channel), out.op);
+      rpc::bus::publish(bus, channel_name(out.channel), out.op);
       break;
     case Channel::kEstop:
-      node.publish(channel_name(out.channel), out.estop);
+      rpc::bus::publish(bus, channel_name(out.channel), out.estop);
       break;
     case Channel::kGains:
-      node.publish(channel_name(out.channel), out.gains);
+      rpc::bus::publish(bus, channel_name(out.channel), out.gains);
       break;
   }
 }

@@ -1,10 +1,10 @@
-// PlanBuilder: one PLAN_REQUEST -> one LOCOMOTION_PLAN (the planner process's
-// algorithm, no LCM handle).
+// PlanBuilder: one PlanRequest -> one LocomotionPlan (the planner node's algorithm; plain data,
+// no LCM).
 //
-//   1. validate: known command, 0 <= num_steps <= max_steps (0: configured
-//      default), every number finite, unit quaternions (1e-3), stance soles
+//   1. validate: 0 <= num_steps <= max_steps (0: configured default), every number
+//      finite, unit quaternions (1e-3), stance soles
 //      min_stance_width <= |p_L - p_R|_xy <= max_stance_width and
-//      |z_L - z_R| <= max_stance_height_diff, t_plan_start_utime >= utime;
+//      |z_L - z_R| <= max_stance_height_diff, t_start >= t_request;
 //      otherwise accepted = false and `reason` says which check failed;
 //   2. footsteps = FootstepGenerator(command, stance soles) with num_steps (or
 //      in_place_steps for step-in-place when the request says 0); DCM plan =
@@ -13,17 +13,17 @@
 //      most segment_resolution;
 //   3. final pelvis: the request's base pose moved rigidly with the mid-feet
 //      frame M (midpoint of the soles, mean yaw): X_final = M_end M_0^-1 X_base.
-// Not real-time: build() allocates (message vectors). Thread-compatible.
+// Not real-time: build() allocates (plan vectors). Thread-compatible.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "rpc/locomotion_plan_t.hpp"
-#include "rpc/plan_request_t.hpp"
 #include "rpc/planner/planner_config.hpp"
 #include "rpc/planning/dcm_planner.hpp"
 #include "rpc/planning/footstep_generator.hpp"
+#include "rpc/planning/locomotion_plan.hpp"
+#include "rpc/planning/plan_request.hpp"
 
 namespace rpc::planner {
 
@@ -31,24 +31,20 @@ class PlanBuilder {
  public:
   explicit PlanBuilder(const PlannerConfig& cfg);
 
-  /// Fills `out` (request_id, accepted, reason, plan). Returns out.accepted.
-  bool build(const rpc::plan_request_t& req, rpc::locomotion_plan_t& out);
+  /// Fills `out` (request_id, seq, t_start, accepted, reason, plan). Returns out.accepted.
+  bool build(const rpc::planning::PlanRequest& req, rpc::planning::LocomotionPlan& out);
   const std::vector<rpc::planning::Footstep>& last_footsteps() const { return steps_; }
   const rpc::planning::DcmPlanner& dcm() const { return dcm_; }
 
  private:
-  bool validate(const rpc::plan_request_t& req, std::string& reason) const;
-  void fill_plan(const rpc::plan_request_t& req, rpc::locomotion_plan_t& out);
-  void fill_final_pelvis(const rpc::plan_request_t& req, rpc::locomotion_plan_t& out) const;
+  bool validate(const rpc::planning::PlanRequest& req, std::string& reason) const;
+  void fill_plan(const rpc::planning::PlanRequest& req, rpc::planning::LocomotionPlan& out);
+  void fill_final_pelvis(const rpc::planning::PlanRequest& req, rpc::planning::LocomotionPlan& out) const;
 
   PlannerConfig cfg_;
   rpc::planning::FootstepGenerator generator_;
   rpc::planning::DcmPlanner dcm_;
   std::vector<rpc::planning::Footstep> steps_;
-  std::vector<rpc::planning::HermiteSegment> segs_;
 };
-
-/// Maps walk-forward ... step-in-place to a WalkCommand; false when unknown.
-bool parse_walk_command(const std::string& s, rpc::planning::WalkCommand& out);
 
 }  // namespace rpc::planner

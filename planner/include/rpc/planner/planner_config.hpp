@@ -1,10 +1,11 @@
 // Planner configuration (config/planner/<robot>.yaml), validated at start-up;
 // errors name the file and the key path.
 //
+//   robot: humanoid             # the robot file: com_height is the DCM's z_vrp, gravity the model's
 //   footsteps: {step_length: 0.12, step_width: 0.2, strafe_length: 0.06, turn_angle: 0.2618,
 //               num_steps: 4, min_separation: 0.1}            # rpc::planning::FootstepConfig
-//   dcm: {t_transfer: 0.4, t_ds: 0.2, t_ss: 0.6, alpha_ds: 0.5, t_settle: 1.0,
-//         z_vrp: 0.69, gravity: 9.81}                          # rpc::planning::DcmPlannerConfig
+//   dcm: {t_transfer: 0.4, t_ds: 0.2, t_ss: 0.6, alpha_ds: 0.5, t_settle: 1.0}
+//                                                              # rpc::planning::DcmPlannerConfig
 //   in_place_steps: 20          # footsteps of a step-in-place plan (0: footsteps.num_steps)
 //   segment_resolution: 0.1     # max length of one exported Hermite piece, s (> 0)
 //   max_steps: 20               # largest num_steps a request may ask for (>= 1)

@@ -20,7 +20,7 @@ namespace rpc::bus {
 
 class MemoryBus final : public Bus {
  public:
-  explicit MemoryBus(Bus* mirror = nullptr) : mirror_(mirror) {}
+  explicit MemoryBus(Bus* mirror = nullptr);
 
   bool publish_raw(std::string_view channel, const uint8_t* data, int size) override;
   /// Queues a message without mirroring it.
@@ -37,6 +37,9 @@ class MemoryBus final : public Bus {
     std::vector<uint8_t> data;
   };
   void push(std::string_view channel, const uint8_t* data, int size);
+  static constexpr std::size_t kChannelCapacity = 64;  ///< LCM's longest channel name
+  static constexpr std::size_t kDataCapacity = 2048;   ///< every servo-rate message fits
+  static void reserve(Slot& s);
 
   Bus* mirror_;
   std::vector<Slot> ring_ = std::vector<Slot>(64);

@@ -13,6 +13,7 @@
 // rather than vector sizes.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -87,7 +88,10 @@ class Latest {
   bool has() const { return count_ > 0; }
   const Msg& get() const { return msg_; }
   int64_t count() const { return count_; }
+  int64_t seq() const { return has() ? static_cast<int64_t>(msg_.seq) : -1; }
   int64_t recv_mono_us() const { return recv_mono_us_; }
+  /// Monotonic time since the newest message arrived [us]; huge if none.
+  int64_t age_us(int64_t now_mono_us) const { return has() ? now_mono_us - recv_mono_us_ : INT64_MAX / 2; }
   /// Messages missing between consecutive seq values (a seq going backwards, a restarted
   /// publisher, resets the reference and is not counted).
   int64_t dropped() const { return dropped_; }

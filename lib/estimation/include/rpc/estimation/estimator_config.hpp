@@ -1,16 +1,11 @@
 // Typed configuration of the estimator (config/estimator/<robot>.yaml).
 //
+//   robot: humanoid               # the robot file (config/robots/<robot>/robot.yaml) gives the
+//                                 # URDF, IMU frame, feet (order = SENSORS foot_wrench order,
+//                                 # type, ground height), servo_dt (dt of the first tick),
+//                                 # gravity (the model's) and com_height (DCM: omega = sqrt(g/z))
 //   mode: kf                      # kf | simple | cheater
-//   urdf: config/robots/humanoid/humanoid.urdf
-//   imu_frame: imu                # URDF frame of the IMU (rigidly on the base link)
-//   foot_frames: [l_foot_contact, r_foot_contact]   # order = SENSORS foot_wrench order
-//   foot_type: surface            # surface (sole frame on the ground) | point (sphere centre)
-//   foot_ground_height: 0.0       # [m] height of a foot frame above the ground in contact
-//                                 #     (point feet: the sphere radius)
 //   initial_base_xy: [0, 0]       # [m] base x, y at the first sample (z from the stance feet)
-//   servo_dt: 0.001               # [s] dt of the first tick (then the SENSORS utime difference)
-//   gravity: 9.81                 # [m/s^2]
-//   com_height_nominal: 0.75      # [m] z_com for the DCM: omega = sqrt(gravity / z)
 //   contact:
 //     force_on: 80                # [N] normal force above which a foot touches down
 //     force_off: 30               # [N] below which a foot in contact lifts off (< force_on)
@@ -34,8 +29,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace rpc::model {
+class Model;
+}
 
 namespace rpc::estimation {
 
@@ -72,6 +72,7 @@ struct KfConfig {
 
 struct EstimatorConfig {
   std::string file;  ///< the YAML it came from (for messages)
+  std::shared_ptr<const rpc::model::Model> model;  ///< the robot's (else loaded from urdf)
   EstimatorMode mode = EstimatorMode::kKf;
   std::string urdf;
   std::string imu_frame = "imu";

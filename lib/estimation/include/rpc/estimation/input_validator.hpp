@@ -2,8 +2,9 @@
 // well-formed, finite and newer than the last accepted one.
 //
 // Verdicts, in the order checked:
-//   kBadSize   num_joints / num_feet or array sizes differ from the model/config
-//   kNonFinite any NaN/Inf in q, qd, tau, imu_quat, imu_gyro, imu_accel, foot_wrench,
+//   kBadSize   joint / foot count differs from the model/config (also reported by the node when
+//              the SENSORS message itself has other counts: rpc::codec refuses it)
+//   kNonFinite any NaN/Inf in q, qd, tau, the IMU quaternion, gyro, accelerometer, foot wrenches,
 //              or an IMU quaternion whose norm is not within [0.5, 2]
 //   kRepeat    exactly the last accepted tick again (same seq AND same utime): a lockstep
 //              bridge re-sends SENSORS(k) every 100 ms while it waits for the command, so a
@@ -17,8 +18,8 @@
 
 #include <cstdint>
 
-#include "rpc/ground_truth_t.hpp"
-#include "rpc/sensors_t.hpp"
+#include "rpc/interface/ground_truth.hpp"
+#include "rpc/interface/sensor_data.hpp"
 
 namespace rpc::estimation {
 
@@ -31,9 +32,9 @@ class InputValidator {
   InputValidator(int num_joints, int num_feet) : num_joints_(num_joints), num_feet_(num_feet) {}
 
   /// Classifies `s`; on kOk remembers its seq/utime.
-  InputVerdict check(const rpc::sensors_t& s);
+  InputVerdict check(const rpc::interface::SensorData& s);
   /// True if every number of the base pose/twist and the contact count fit.
-  bool ground_truth_ok(const rpc::ground_truth_t& gt) const;
+  bool ground_truth_ok(const rpc::interface::GroundTruth& gt) const;
 
   int64_t last_seq() const { return last_seq_; }
   int64_t last_utime() const { return last_utime_; }
@@ -41,8 +42,8 @@ class InputValidator {
   void reset() { has_ref_ = false; }
 
  private:
-  bool sizes_ok(const rpc::sensors_t& s) const;
-  static bool finite_ok(const rpc::sensors_t& s);
+  bool sizes_ok(const rpc::interface::SensorData& s) const;
+  static bool finite_ok(const rpc::interface::SensorData& s);
 
   int num_joints_;
   int num_feet_;

@@ -17,8 +17,8 @@
 // A translation of the base adds the same offset / velocity to every point, so the
 // estimators obtain p_WF_i = p_WB + r_i, com_W = p_WB + c_rel, vcom_W = v_WB + cdot_rel.
 //
-// Sizes: sensors.q/qd have model joint count entries (rpc::model order), foot_wrench
-// one row of 6 per foot frame; checked by InputValidator before compute().
+// Sizes: sensors.q/qd have model joint count entries (rpc::model order), foot_wrench_S
+// one column per foot frame; checked by InputValidator before compute().
 // Real-time safety: update()/compute() do not allocate (one forward-kinematics
 // pass with velocities into a Data sized at construction).
 #pragma once
@@ -32,7 +32,7 @@
 #include "rpc/estimation/estimator_config.hpp"
 #include "rpc/model/data.hpp"
 #include "rpc/model/model.hpp"
-#include "rpc/sensors_t.hpp"
+#include "rpc/interface/sensor_data.hpp"
 
 namespace rpc::estimation {
 
@@ -59,13 +59,13 @@ class LegKinematics {
                 const std::vector<std::string>& foot_frames, double gravity);
 
   /// Orientation and angular velocity of the base from the IMU of `s`.
-  void orientation_from_imu(const rpc::sensors_t& s, Eigen::Quaterniond& quat_WB,
+  void orientation_from_imu(const rpc::interface::SensorData& s, Eigen::Quaterniond& quat_WB,
                             Eigen::Vector3d& omega_W) const;
   /// Everything, orientation from the IMU.
-  const LegMeasurement& update(const rpc::sensors_t& s);
+  const LegMeasurement& update(const rpc::interface::SensorData& s);
   /// Everything, with a given base orientation and world angular velocity
   /// (cheater mode: ground truth).
-  const LegMeasurement& compute(const rpc::sensors_t& s, const Eigen::Quaterniond& quat_WB,
+  const LegMeasurement& compute(const rpc::interface::SensorData& s, const Eigen::Quaterniond& quat_WB,
                                 const Eigen::Vector3d& omega_W);
 
   const LegMeasurement& measurement() const { return m_; }

@@ -1,4 +1,4 @@
-// StateEstimator: SENSORS (+ GROUND_TRUTH in cheater mode) -> STATE, one call per tick.
+// StateEstimator: SensorData (+ GroundTruth in cheater mode) -> RobotState, one call per tick.
 //
 // Pipeline of update():
 //   1. InputValidator: bad size / NaN / Inf / stale samples are rejected (counted in
@@ -30,10 +30,10 @@
 #include "rpc/estimation/kf_estimator.hpp"
 #include "rpc/estimation/leg_kinematics.hpp"
 #include "rpc/estimation/simple_estimator.hpp"
-#include "rpc/ground_truth_t.hpp"
+#include "rpc/interface/ground_truth.hpp"
+#include "rpc/interface/robot_state.hpp"
+#include "rpc/interface/sensor_data.hpp"
 #include "rpc/model/model.hpp"
-#include "rpc/sensors_t.hpp"
-#include "rpc/state_t.hpp"
 
 namespace rpc::estimation {
 
@@ -46,15 +46,19 @@ class StateEstimator {
   /// std::runtime_error if the IMU frame is not on the base link.
   explicit StateEstimator(const EstimatorConfig& cfg);
 
-  /// Sizes the vectors of a STATE message for this robot (allocates).
-  void init_state(rpc::state_t& out) const;
+  /// Sizes a RobotState, SensorData and GroundTruth for this robot (allocates).
+  void init_state(rpc::interface::RobotState& out) const;
+  void init_sensors(rpc::interface::SensorData& s) const;
+  void init_ground_truth(rpc::interface::GroundTruth& gt) const;
+  /// Counts a sample the node refused before it reached update() (wrong counts in the message).
+  void count_rejected(const char* why) { reject(why); }
 
   /// Modes kf and simple.
-  UpdateResult update(const rpc::sensors_t& s, rpc::state_t& out);
+  UpdateResult update(const rpc::interface::SensorData& s, rpc::interface::RobotState& out);
   /// Mode cheater (any mode may call it): ground truth base, contacts from `gt`;
   /// gt.seq must equal s.seq (else rejected).
-  UpdateResult update_cheater(const rpc::sensors_t& s, const rpc::ground_truth_t& gt,
-                              rpc::state_t& out);
+  UpdateResult update_cheater(const rpc::interface::SensorData& s, const rpc::interface::GroundTruth& gt,
+                              rpc::interface::RobotState& out);
 
   ContactDetector& contacts() { return contacts_; }
   const ContactDetector& contacts() const { return contacts_; }
@@ -73,13 +77,13 @@ class StateEstimator {
   const char* last_error() const { return last_error_; }
 
  private:
-  UpdateResult screen(const rpc::sensors_t& s, double& dt);
+  UpdateResult screen(const rpc::interface::SensorData& s, double& dt);
   UpdateResult reject(const char* why);
-  bool fill_state(const rpc::sensors_t& s, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
-                  int8_t kind, rpc::state_t& out) const;
+  bool fill_state(const rpc::interface::SensorData& s, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
+                  rpc::interface::EstimatorKind kind, rpc::interface::RobotState& out) const;
 
   EstimatorConfig cfg_;
-  std::unique_ptr<const rpc::model::Model> model_;
+  std::shared_ptr<const rpc::model::Model> model_;
   LegKinematics kin_;
   ContactDetector contacts_;
   InputValidator validator_;

@@ -13,4 +13,10 @@ enum class WalkCommand {
   InPlace,
 };
 
+/// "walk-forward", "walk-backward", "strafe-left", "strafe-right", "turn-left", "turn-right",
+/// "step-in-place".
+const char* to_string(WalkCommand c);
+/// Parses those names; false when unknown.
+bool parse_walk_command(const char* s, WalkCommand& out);
+
 }  // namespace rpc::planning

@@ -3,19 +3,30 @@
 // Records the compute time of each tick into a fixed ring (the last
 // `window` ticks), and counters for deadline misses, dropped and rejected
 // messages and the last error. `fill()` computes p50/p99/max over the ring
-// into a process_status_t.
+// into a ProcessStats (plain data; the node's StatusReporter turns it into
+// a PROCESS_STATUS).
 // Real-time safety: `tick_begin/tick_end`, the counters and `set_error` never
-// allocate (the error text goes into a fixed buffer). `fill()` does not
-// allocate either (percentiles use a preallocated scratch copy) but writes
-// std::string fields of the message, so call it outside the tick.
+// allocate (the error text goes into a fixed buffer); `fill()` neither
+// (percentiles use a preallocated scratch copy); call it outside the tick.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
-#include "rpc/process_status_t.hpp"
+#include <string>
 
 namespace rpc::runtime {
+
+/// Process state as PROCESS_STATUS reports it.
+enum class ProcessState : int8_t { kStarting = 0, kRunning = 1, kDegraded = 2, kFault = 3, kStopping = 4 };
+
+struct ProcessStats {
+  int64_t utime = 0, seq = 0;  ///< newest robot tick processed
+  ProcessState state = ProcessState::kStarting;
+  double loop_rate_hz = 0.0, compute_p50_us = 0.0, compute_p99_us = 0.0, compute_max_us = 0.0;
+  int64_t ticks = 0, deadline_misses = 0, dropped = 0, rejected = 0;
+  const char* last_error = "";  ///< valid until the next set_error()
+};
 
 class LoopStats {
  public:
@@ -35,7 +46,8 @@ class LoopStats {
   }
   /// Records the last error (truncated to the buffer size).
   void set_error(const char* text);
-  void set_state(int8_t state) { state_ = state; }
+  void set_state(ProcessState state) { state_ = state; }
+  ProcessState state() const { return state_; }
 
   int64_t ticks() const { return ticks_; }
   int64_t dropped() const { return dropped_; }
@@ -45,7 +57,7 @@ class LoopStats {
 
   /// Fills `msg` (name and pid are the caller's). Loop rate is computed from
   /// the ticks since the previous fill() over the elapsed monotonic time.
-  void fill(process_status_t& msg);
+  void fill(ProcessStats& out);
 
  private:
   std::vector<double> ring_us_;
@@ -59,7 +71,7 @@ class LoopStats {
   int64_t rejected_ = 0;
   int64_t robot_utime_ = 0;
   int64_t robot_seq_ = 0;
-  int8_t state_ = process_status_t::STATE_STARTING;
+  ProcessState state_ = ProcessState::kStarting;
   int64_t last_fill_ns_ = 0;
   int64_t last_fill_ticks_ = 0;
   char error_[160] = {0};

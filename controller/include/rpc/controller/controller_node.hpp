@@ -1,0 +1,125 @@
+// ControllerNode: STATE -> ControlArchitecture tick -> JOINT_COMMAND, event-driven.
+//
+//   --config config/controller/<robot>.yaml [--input state|ground_truth] [--wbc ihwbc|wbic]
+//
+// Every STATE (or, with --input ground_truth, every SENSORS + GROUND_TRUTH pair of the same seq,
+// assembled into a preallocated RobotState) runs one tick and publishes JOINT_COMMAND with the
+// tick's seq and utime. CONTROLLER_STATUS every 20 ms of robot time and at once to acknowledge.
+// Events: OPERATOR -> InterruptHandler, GAINS -> TaskGainHandler, TELEOP -> hand targets. An
+// event with effect_utime = 0 applies at reception; one with effect_utime > 0 is held
+// (EventQueue) and applied at the start of the first tick whose utime reaches it, so a script
+// lands on the same tick in every run. A late event (its time already passed) applies at the
+// next tick and is counted (status last_error).
+// Walking: an accepted walk command makes the WalkingCoordinator fill a plan request, published
+// as PLAN_REQUEST (t_plan_start = tick time + margin); the LOCOMOTION_PLAN with that request_id
+// is delivered to it. Lockstep handshake: the first tick with utime >= t_plan_start is held (no
+// JOINT_COMMAND, so the bridge waits) until the plan arrived or walking.plan_timeout of wall time
+// passed (then the walk is refused and the tick runs in Balance). Every earlier tick runs
+// normally, so a run is reproducible whatever the planner's latency.
+// Measured foot contacts (STATE foot_contact[0] = left, [1] = right) feed early-touchdown
+// detection. A STATE that is stale, out of order, of the wrong size or not finite is refused and
+// counted (no command: in lockstep the bridge times out and applies its policy).
+// Real-time: the tick (decode, pairing, the architecture update, encode, publish) does not
+// allocate once warm (tests/controller: the node driven over a MemoryBus under an AllocGuard).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "rpc/controller/control_architecture.hpp"
+#include "rpc/controller/interrupt_handler.hpp"
+#include "rpc/controller_status_t.hpp"
+#include "rpc/ground_truth_t.hpp"
+#include "rpc/interface/ground_truth.hpp"
+#include "rpc/interface/joint_command.hpp"
+#include "rpc/interface/robot_state.hpp"
+#include "rpc/interface/sensor_data.hpp"
+#include "rpc/joint_command_t.hpp"
+#include "rpc/locomotion_plan_t.hpp"
+#include "rpc/node/event_queue.hpp"
+#include "rpc/node/node.hpp"
+#include "rpc/operator_command_t.hpp"
+#include "rpc/plan_request_t.hpp"
+#include "rpc/planning/locomotion_plan.hpp"
+#include "rpc/sensors_t.hpp"
+#include "rpc/state_t.hpp"
+#include "rpc/task_gains_t.hpp"
+#include "rpc/teleop_target_t.hpp"
+
+namespace rpc::controller {
+
+class ControllerNode final : public rpc::node::Node {
+ public:
+  enum class Input { kState, kGroundTruth };
+
+  ControllerNode(rpc::node::NodeContext& ctx, const ControllerConfig& cfg, Input input = Input::kState);
+  /// From the command line (see above). Throws ConfigError naming file and key.
+  static std::unique_ptr<rpc::node::Node> make(rpc::node::NodeContext& ctx);
+
+  void start() override;
+  void poll(int64_t now_mono_us) override;
+  int64_t wakeup_us() const override;
+  void stop() override;
+
+  ControlArchitecture& arch() { return arch_; }
+  int64_t ticks() const { return ticks_; }
+  bool parked() const { return parked_; }
+
+  /// Robot time between two CONTROLLER_STATUS publications [us].
+  static constexpr int64_t kStatusPeriodUs = 20000;
+
+ private:
+  void on_state(const rpc::state_t& m);
+  void on_sensors(const rpc::sensors_t& m);
+  void on_truth(const rpc::ground_truth_t& m);
+  void try_ground_truth_tick();
+  void tick(const rpc::interface::RobotState& s);
+  void apply_due_events(int64_t utime);
+  void apply_operator(const rpc::operator_command_t& m);
+  void apply_gains(const rpc::task_gains_t& m);
+  void apply_teleop(const rpc::teleop_target_t& m);
+  void on_plan(const rpc::locomotion_plan_t& m);
+  void run_parked_tick(int64_t now_mono_us);
+  void publish_plan_request();
+  void publish_command(const rpc::interface::RobotState& s);
+  void publish_controller_status(int64_t utime, int64_t seq);
+  template <class Msg>
+  void queue_or_apply(rpc::node::EventQueue<Msg>& q, const Msg& m, void (ControllerNode::*apply)(const Msg&));
+
+  ControlArchitecture arch_;
+  InterruptHandler interrupts_;
+  Input input_;
+  int nj_ = 0;
+  double omega_ = 0.0;
+  rpc::bus::ChannelStats* state_ch_;
+  rpc::bus::ChannelStats* events_ch_;
+  // inputs (sized once)
+  rpc::interface::RobotState state_, parked_state_;
+  rpc::interface::SensorData sensors_;
+  rpc::interface::GroundTruth truth_;
+  bool have_sensors_ = false, have_truth_ = false;
+  Eigen::VectorXd q_, v_;
+  // outputs
+  rpc::interface::JointCommand cmd_;
+  rpc::joint_command_t cmd_msg_{};
+  rpc::controller_status_t status_msg_{};
+  rpc::plan_request_t request_msg_{};
+  rpc::planning::PlanRequest request_;
+  rpc::planning::LocomotionPlan incoming_;
+  // timed events
+  rpc::node::EventQueue<rpc::operator_command_t> operators_;
+  rpc::node::EventQueue<rpc::task_gains_t> gains_;
+  rpc::node::EventQueue<rpc::teleop_target_t> teleops_;
+  int64_t late_events_ = 0;
+  // bookkeeping
+  int64_t last_seq_ = 0;
+  int64_t last_utime_ = -1;
+  int64_t next_status_utime_ = 0;
+  double now_ = 0.0;
+  int64_t ticks_ = 0;
+  bool parked_ = false;
+  int64_t parked_deadline_us_ = 0;
+  std::string plan_reason_;
+};
+
+}  // namespace rpc::controller

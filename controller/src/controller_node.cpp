@@ -1,0 +1,331 @@
+#include "rpc/controller/controller_node.hpp"
+
+#include <cmath>
+
+#include "rpc/bus/typed.hpp"
+#include "rpc/codec/codec.hpp"
+#include "rpc/controller/manipulation_states.hpp"
+#include "rpc/model/kinematics.hpp"
+#include "rpc/runtime/clock.hpp"
+
+namespace rpc::controller {
+
+using rpc::codec::seconds;
+using rpc::runtime::ProcessState;
+
+ControllerNode::ControllerNode(rpc::node::NodeContext& ctx, const ControllerConfig& cfg, Input input)
+    : Node(ctx, "controller", 4000),
+      arch_(cfg),
+      interrupts_(arch_),
+      input_(input),
+      state_ch_(&bus().stats().channel(input == Input::kState ? "STATE" : "SENSORS")),
+      events_ch_(&bus().stats().channel("OPERATOR")) {
+  const auto& model = arch_.robot().model();
+  nj_ = static_cast<int>(model.joints().size());
+  const int nf = static_cast<int>(cfg.contacts.size());
+  omega_ = cfg.com_height > 0.0 ? std::sqrt(cfg.gravity / cfg.com_height) : 0.0;
+  state_.resize(nj_, nf);
+  parked_state_.resize(nj_, nf);
+  sensors_.resize(nj_, nf);
+  truth_.resize(nf);
+  q_ = rpc::model::neutral_configuration(model);
+  v_.setZero(model.nv());
+  cmd_.resize(nj_);
+  rpc::codec::to_msg(cmd_, cmd_msg_);
+  if (arch_.walking() != nullptr) incoming_.reserve(cfg.walking.max_steps, 64 * cfg.walking.max_steps + 64);
+  status_msg_.wbc = arch_.wbc().name();
+  if (input == Input::kGroundTruth) {
+    rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_sensors(m); });
+    rpc::bus::subscribe<rpc::ground_truth_t>(bus(), "GROUND_TRUTH", [this](const rpc::ground_truth_t& m) { on_truth(m); });
+  } else {
+    rpc::bus::subscribe<rpc::state_t>(bus(), "STATE", [this](const rpc::state_t& m) { on_state(m); });
+  }
+  rpc::bus::subscribe<rpc::operator_command_t>(bus(), "OPERATOR", [this](const rpc::operator_command_t& m) {
+    queue_or_apply(operators_, m, &ControllerNode::apply_operator);
+  });
+  rpc::bus::subscribe<rpc::task_gains_t>(bus(), "GAINS", [this](const rpc::task_gains_t& m) {
+    queue_or_apply(gains_, m, &ControllerNode::apply_gains);
+  });
+  rpc::bus::subscribe<rpc::teleop_target_t>(bus(), "TELEOP", [this](const rpc::teleop_target_t& m) {
+    queue_or_apply(teleops_, m, &ControllerNode::apply_teleop);
+  });
+  rpc::bus::subscribe<rpc::locomotion_plan_t>(bus(), "LOCOMOTION_PLAN", [this](const rpc::locomotion_plan_t& m) { on_plan(m); });
+}
+
+std::unique_ptr<rpc::node::Node> ControllerNode::make(rpc::node::NodeContext& ctx) {
+  ControllerConfig cfg = load_controller_config(ctx.args.config);
+  if (ctx.args.has("wbc")) {  // --wbc ihwbc|wbic overrides the file
+    cfg.wbc = ctx.args.get("wbc");
+    if (cfg.wbc != "ihwbc" && cfg.wbc != "wbic") throw std::invalid_argument("--wbc: expected ihwbc or wbic");
+  }
+  const std::string input = ctx.args.get("input", "state");
+  if (input != "state" && input != "ground_truth") throw std::invalid_argument("--input: expected state or ground_truth");
+  return std::make_unique<ControllerNode>(ctx, cfg, input == "state" ? Input::kState : Input::kGroundTruth);
+}
+
+void ControllerNode::start() {
+  status().set_state(ProcessState::kRunning);
+  log().info("%s with %s, %d joints; waiting for %s", arch_.config().robot.c_str(), arch_.wbc().name(), nj_,
+             input_ == Input::kState ? "STATE" : "SENSORS + GROUND_TRUTH");
+}
+
+void ControllerNode::stop() {
+  log().info("stopped after %lld ticks (%lld WBC failures, %lld late events)", static_cast<long long>(ticks_),
+             static_cast<long long>(arch_.wbc_failures()), static_cast<long long>(late_events_));
+  Node::stop();
+}
+
+// ---- inputs ----------------------------------------------------------------------------------
+void ControllerNode::on_state(const rpc::state_t& m) {
+  if (!rpc::codec::from_msg(m, state_)) {
+    reject_input(*state_ch_, "STATE rejected: joint or foot count is not the robot's");
+    return;
+  }
+  if (parked_) return;  // the held tick runs first (and this one is its repeat or its successor)
+  if (last_utime_ >= 0 && state_.seq == last_seq_ && state_.utime == last_utime_) {
+    rpc::bus::publish(bus(), "JOINT_COMMAND", cmd_msg_);  // lockstep repeat of tick k: same answer
+    return;
+  }
+  if (last_utime_ >= 0 && (state_.seq <= last_seq_ || state_.utime <= last_utime_)) {
+    reject_input(*state_ch_, "STATE rejected: stale or out of order (seq/utime not increasing)");
+    return;
+  }
+  tick(state_);
+}
+
+void ControllerNode::on_sensors(const rpc::sensors_t& m) {
+  if (!rpc::codec::from_msg(m, sensors_)) {
+    reject_input(*state_ch_, "SENSORS rejected: joint or foot count is not the robot's");
+    return;
+  }
+  have_sensors_ = true;
+  try_ground_truth_tick();
+}
+
+void ControllerNode::on_truth(const rpc::ground_truth_t& m) {
+  if (!rpc::codec::from_msg(m, truth_)) {
+    reject_input(bus().stats().channel("GROUND_TRUTH"), "GROUND_TRUTH rejected: foot count is not the robot's");
+    return;
+  }
+  have_truth_ = true;
+  try_ground_truth_tick();
+}
+
+// The pair SENSORS(k) + GROUND_TRUTH(k) as a RobotState, in the preallocated state_.
+void ControllerNode::try_ground_truth_tick() {
+  if (!have_sensors_ || !have_truth_ || sensors_.seq != truth_.seq || parked_) return;
+  if (last_utime_ >= 0 && sensors_.seq == last_seq_ && sensors_.utime == last_utime_) {
+    rpc::bus::publish(bus(), "JOINT_COMMAND", cmd_msg_);
+    return;
+  }
+  if (last_utime_ >= 0 && sensors_.seq <= last_seq_) return;
+  state_.utime = sensors_.utime;
+  state_.seq = sensors_.seq;
+  state_.base_pos_W = truth_.base_pos_W;
+  state_.base_quat_WB = truth_.base_quat_WB;
+  state_.base_lin_vel_W = truth_.base_lin_vel_W;
+  state_.base_ang_vel_W = truth_.base_ang_vel_W;
+  state_.q = sensors_.q;
+  state_.qd = sensors_.qd;
+  state_.foot_contact = truth_.foot_contact;
+  state_.com_W = truth_.com_W;
+  state_.com_vel_W = truth_.com_vel_W;
+  tick(state_);
+}
+
+// ---- the tick ---------------------------------------------------------------------------------
+void ControllerNode::tick(const rpc::interface::RobotState& s) {
+  now_ = seconds(s.utime);
+  apply_due_events(s.utime);
+  WalkingCoordinator* walk = arch_.walking();
+  if (walk != nullptr && walk->plan_due(now_)) {
+    parked_state_ = s;  // wait for the plan (lockstep handshake), see the header
+    parked_ = true;
+    parked_deadline_us_ = rpc::runtime::mono_us() + static_cast<int64_t>(arch_.config().walking.plan_timeout * 1e6);
+    return;
+  }
+  if (walk != nullptr && s.num_feet() >= 2) walk->set_measured_contacts(s.foot_contact[0] != 0, s.foot_contact[1] != 0);
+  if (!s.to_generalized(arch_.robot().model().floating_base(), q_, v_)) {
+    reject_input(*state_ch_, "STATE rejected: NaN/Inf or a base quaternion that is not unit");
+    return;
+  }
+  auto& stats = status().stats();
+  if (last_seq_ > 0 && s.seq > last_seq_ + 1) stats.add_dropped(s.seq - last_seq_ - 1);
+  last_seq_ = s.seq;
+  last_utime_ = s.utime;
+  stats.tick_begin();
+  const bool ok = arch_.update(now_, q_, v_);
+  stats.tick_end();
+  stats.set_robot_tick(s.utime, s.seq);
+  ++ticks_;
+  if (!ok) stats.set_error("WBC QP failed: previous command kept");
+  publish_command(s);
+  if (s.utime >= next_status_utime_) {
+    publish_controller_status(s.utime, s.seq);
+    next_status_utime_ = s.utime + kStatusPeriodUs;
+  }
+  publish_plan_request();
+}
+
+void ControllerNode::publish_command(const rpc::interface::RobotState& s) {
+  cmd_.utime = s.utime;
+  cmd_.seq = s.seq;
+  cmd_.damping = !arch_.has_command();
+  cmd_.q_des = arch_.q_des();
+  cmd_.qd_des = arch_.qd_des();
+  cmd_.kp = arch_.kp();
+  cmd_.kd = arch_.kd();
+  cmd_.tau_ff = arch_.tau_ff();
+  rpc::codec::to_msg(cmd_, cmd_msg_);
+  rpc::bus::publish(bus(), "JOINT_COMMAND", cmd_msg_);
+}
+
+void ControllerNode::poll(int64_t now_mono_us) {
+  if (parked_) run_parked_tick(now_mono_us);
+  Node::poll(now_mono_us);
+}
+
+int64_t ControllerNode::wakeup_us() const {
+  const int64_t w = Node::wakeup_us();
+  return parked_ ? std::min(w, parked_deadline_us_) : w;
+}
+
+void ControllerNode::run_parked_tick(int64_t now_mono_us) {
+  WalkingCoordinator* walk = arch_.walking();
+  if (walk->awaiting_plan() && now_mono_us < parked_deadline_us_) return;
+  if (walk->awaiting_plan()) {
+    walk->reject("the planner did not answer before the plan start");
+    status().stats().set_error("walk refused: no LOCOMOTION_PLAN before the plan start");
+    log().warn("no LOCOMOTION_PLAN for request %d: staying in Balance", walk->pending_id());
+  }
+  parked_ = false;
+  tick(parked_state_);
+}
+
+// ---- events -----------------------------------------------------------------------------------
+template <class Msg>
+void ControllerNode::queue_or_apply(rpc::node::EventQueue<Msg>& q, const Msg& m,
+                                    void (ControllerNode::*apply)(const Msg&)) {
+  if (m.effect_utime <= 0) {
+    (this->*apply)(m);
+    return;
+  }
+  if (last_utime_ >= 0 && m.effect_utime <= last_utime_) ++late_events_;  // applies at the next tick
+  if (!q.push(m.effect_utime, m)) reject_input(*events_ch_, "event refused: more than 32 events pending");
+}
+
+void ControllerNode::apply_due_events(int64_t utime) {
+  operators_.pop_due(utime, [this](const rpc::operator_command_t& m) { apply_operator(m); });
+  gains_.pop_due(utime, [this](const rpc::task_gains_t& m) { apply_gains(m); });
+  teleops_.pop_due(utime, [this](const rpc::teleop_target_t& m) { apply_teleop(m); });
+}
+
+void ControllerNode::apply_operator(const rpc::operator_command_t& m) {
+  const char* reason = "";
+  const bool ok = interrupts_.handle(m.command, now_, &reason);
+  status_msg_.last_operator_id = m.command_id;
+  status_msg_.last_operator_command = m.command;
+  status_msg_.last_operator_accepted = ok;
+  status_msg_.last_operator_reason = reason;
+  log().info("operator '%s' (id %d): %s%s%s", m.command.c_str(), m.command_id, ok ? "accepted" : "refused",
+             reason[0] != '\0' ? ": " : "", reason);
+  publish_controller_status(last_utime_ < 0 ? 0 : last_utime_, last_seq_);  // acknowledge now
+  publish_plan_request();
+}
+
+void ControllerNode::apply_gains(const rpc::task_gains_t& m) {
+  const int n = std::min<int>(m.num_values, static_cast<int>(m.values.size()));
+  arch_.gains().apply(m.request_id, m.task, m.field, m.values.data(), n, m.ramp_time, now_);
+  status_msg_.last_gains_request_id = arch_.gains().last_request_id();
+  status_msg_.last_gains_ok = arch_.gains().last_ok();
+  status_msg_.last_gains_reply = arch_.gains().reply();
+  log().info("gains request %d: %s", m.request_id, arch_.gains().reply());
+  publish_controller_status(last_utime_ < 0 ? 0 : last_utime_, last_seq_);  // acknowledge now
+}
+
+void ControllerNode::apply_teleop(const rpc::teleop_target_t& m) {
+  const int hand = arch_.hand_index(m.frame);
+  const Eigen::Vector3d p(m.target.pos[0], m.target.pos[1], m.target.pos[2]);
+  const Eigen::Quaterniond q(m.target.quat[0], m.target.quat[1], m.target.quat[2], m.target.quat[3]);
+  const char* reason = "";
+  const double duration = m.duration > 0.0 ? m.duration : 1.0;
+  if (!p.allFinite() || !q.coeffs().allFinite() || !std::isfinite(duration)) {
+    reject_input(bus().stats().channel("TELEOP"), "TELEOP refused: NaN/Inf");
+    return;
+  }
+  if (!reach_to(arch_, hand, p, q, duration, now_, &reason)) {
+    reject_input(bus().stats().channel("TELEOP"), reason);
+    log().warn("TELEOP for '%s' refused: %s", m.frame.c_str(), reason);
+  }
+  if (m.gripper >= 0.0) arch_.set_gripper(m.gripper > 0.5, now_);
+}
+
+// ---- walking plans ---------------------------------------------------------------------------
+void ControllerNode::publish_plan_request() {
+  WalkingCoordinator* walk = arch_.walking();
+  if (walk == nullptr || !walk->take_request(request_)) return;
+  request_.seq = last_seq_;
+  rpc::codec::to_msg(request_, request_msg_);
+  rpc::bus::publish(bus(), "PLAN_REQUEST", request_msg_);
+  log().info("PLAN_REQUEST %d '%s', plan start %.3f s", request_.request_id, rpc::planning::to_string(request_.command),
+             request_.t_start);
+}
+
+void ControllerNode::on_plan(const rpc::locomotion_plan_t& m) {
+  WalkingCoordinator* walk = arch_.walking();
+  if (walk == nullptr || !walk->awaiting_plan() || m.request_id != walk->pending_id()) return;
+  if (!m.accepted) {
+    walk->reject("the planner rejected the request");
+    log().warn("plan %d rejected by the planner: %s", m.request_id, m.reason.c_str());
+    status_msg_.last_operator_accepted = false;
+    plan_reason_ = "planner: " + m.reason;
+    status_msg_.last_operator_reason = plan_reason_;
+    next_status_utime_ = 0;
+    return;
+  }
+  const char* reason = "";
+  if (!rpc::codec::from_msg(m, incoming_)) {
+    walk->reject("malformed plan");
+    reject_input(bus().stats().channel("LOCOMOTION_PLAN"), "LOCOMOTION_PLAN refused: inconsistent counts");
+    return;
+  }
+  if (!walk->deliver(incoming_, &reason)) {
+    walk->reject(reason);
+    log().warn("plan %d refused: %s", m.request_id, reason);
+    return;
+  }
+  log().info("plan %d: %d footsteps, %.2f s", m.request_id, static_cast<int>(m.num_footsteps), m.duration);
+}
+
+// ---- status -----------------------------------------------------------------------------------
+void ControllerNode::publish_controller_status(int64_t utime, int64_t seq) {
+  auto& st = status_msg_;
+  st.utime = utime;
+  st.seq = seq;
+  st.locomotion_state = arch_.locomotion().current_name();
+  st.manipulation_state = arch_.manipulation().current_name();
+  const auto& tci = arch_.tci();
+  st.num_feet = static_cast<int8_t>(tci.contacts().size());
+  st.contact.resize(tci.contacts().size());
+  for (std::size_t i = 0; i < tci.contacts().size(); ++i) st.contact[i] = tci.contacts()[i]->max_normal_force() > 1e-6;
+  const Eigen::Vector3d c = arch_.robot().com();
+  Eigen::Vector3d cd = c;
+  if (auto* fb = arch_.floating_base()) cd.head(fb->com_task().dim()) = fb->com_task().desired_pos();
+  // DCM: measured xi = c + cdot / omega (omega from the robot's com_height and the model's
+  // gravity); desired = the plan's DCM while walking.
+  const Eigen::Vector3d xi = omega_ > 0.0 ? Eigen::Vector3d(c + arch_.robot().com_velocity() / omega_) : c;
+  const WalkingCoordinator* walk = arch_.walking();
+  const Eigen::Vector3d xi_des = walk != nullptr && walk->walking() ? walk->dcm_des(now_) : cd;
+  for (int k = 0; k < 3; ++k) {
+    st.com_act[k] = c[k];
+    st.com_des[k] = cd[k];
+    st.dcm_act[k] = xi[k];
+    st.dcm_des[k] = xi_des[k];
+  }
+  st.qp_status = static_cast<int8_t>(arch_.wbc().status());
+  st.qp_solve_us = arch_.last_solve_us();
+  st.qp_failures = static_cast<int32_t>(arch_.wbc_failures());
+  rpc::bus::publish(bus(), "CONTROLLER_STATUS", st);
+}
+
+}  // namespace rpc::controller

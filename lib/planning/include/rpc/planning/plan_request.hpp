@@ -1,0 +1,28 @@
+// PlanRequest: what the controller asks the planner for (plain data; on the wire: PLAN_REQUEST,
+// rpc::plan_request_t). Poses in the world frame, SI; times are robot time [s].
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+
+#include "rpc/planning/walk_command.hpp"
+
+namespace rpc::planning {
+
+struct PlanRequest {
+  int request_id = 0;
+  int64_t seq = 0;         ///< seq of the tick that asked
+  WalkCommand command = WalkCommand::Forward;
+  int num_steps = 0;       ///< 0: planner default
+  double t_request = 0.0;  ///< robot time of the request, s
+  double t_start = 0.0;    ///< robot time the plan must start at, s
+  Eigen::Vector3d left_pos = Eigen::Vector3d::Zero(), right_pos = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond left_quat = Eigen::Quaterniond::Identity(),
+                     right_quat = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_vel = Eigen::Vector3d::Zero(),
+                  dcm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_pos = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond base_quat = Eigen::Quaterniond::Identity();
+};
+
+}  // namespace rpc::planning

@@ -1,0 +1,1 @@
+rpc_add_test(test_robot_description SOURCES test_robot_description.cpp LIBS rpc_robot)

@@ -1,0 +1,82 @@
+#include "in_process.hpp"
+
+#include <cstdio>
+#include <functional>
+#include <memory>
+
+#include "../pd_hold/pd_hold_node.hpp"
+#include "../scenario/scenario_node.hpp"
+#include "rpc/controller/controller_node.hpp"
+#include "rpc/estimator/estimator_node.hpp"
+#include "rpc/node/in_process_host.hpp"
+#include "rpc/planner/planner_node.hpp"
+#include "rpc/runtime/process_args.hpp"
+#include "rpc/sim_bridge/sim_bridge_node.hpp"
+
+namespace rpc::supervisor {
+namespace {
+
+using Factory = std::function<std::unique_ptr<rpc::node::Node>(rpc::node::NodeContext&)>;
+
+// The node behind a launch file's exec (nullptr: none).
+Factory factory_of(const std::string& exec) {
+  const auto slash = exec.find_last_of('/');
+  const std::string name = slash == std::string::npos ? exec : exec.substr(slash + 1);
+  if (name == "sim_bridge") return &rpc::sim_bridge::SimBridgeNode::make;
+  if (name == "estimator") return &rpc::estimator::EstimatorNode::make;
+  if (name == "planner") return &rpc::planner::PlannerNode::make;
+  if (name == "controller") return &rpc::controller::ControllerNode::make;
+  if (name == "rpc_scenario") return &rpc::tools::ScenarioNode::make;
+  if (name == "rpc_pd_hold") return &rpc::tools::PdHoldNode::make;
+  return nullptr;
+}
+
+}  // namespace
+
+bool in_process_capable(const LaunchFile& launch, std::string* why) {
+  for (const auto& p : launch.processes) {
+    if (!factory_of(p.exec)) {
+      if (why != nullptr) {
+        *why = "process '" + p.name + "' (" + p.exec + ") has no in-process node (sim_bridge, estimator, planner, "
+               "controller, rpc_scenario, rpc_pd_hold have one; hardware bridges keep their own process)";
+      }
+      return false;
+    }
+  }
+  return true;
+}
+
+int run_in_process(const LaunchFile& launch, const std::string& mirror_url, double duration_s) {
+  rpc::node::InProcessHost host(mirror_url);
+  std::vector<bool> scenario;
+  for (const auto& p : launch.processes) {
+    std::vector<std::string> argv_s{p.exec};
+    argv_s.insert(argv_s.end(), p.args.begin(), p.args.end());
+    argv_s.insert(argv_s.end(), {"--name", p.name});
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    const rpc::runtime::ProcessArgs args =
+        rpc::runtime::parse_process_args(static_cast<int>(argv.size()), argv.data(), p.name);
+    rpc::node::NodeContext ctx = host.context(args);
+    host.add(factory_of(p.exec)(ctx));
+    scenario.push_back(p.scenario);
+    std::printf("supervisor: %-16s in process\n", p.name.c_str());
+  }
+  std::printf("supervisor: all %zu nodes in one process%s%s; Ctrl-C stops them\n", launch.processes.size(),
+              mirror_url.empty() ? "" : ", mirrored on ", mirror_url.c_str());
+  std::fflush(stdout);
+  const int code = host.run(duration_s);
+  for (std::size_t i = 0; i < host.nodes().size(); ++i) {
+    const auto& n = host.nodes()[i];
+    if (!n->exit_code()) continue;
+    if (scenario[i]) {
+      std::printf("supervisor: scenario '%s' exited with code %d\n", n->name().c_str(), *n->exit_code());
+      return *n->exit_code() == 0 ? 0 : 1;
+    }
+    std::fprintf(stderr, "supervisor: '%s' finished unexpectedly (code %d)\n", n->name().c_str(), *n->exit_code());
+    return 1;
+  }
+  return code == 0 ? 0 : 1;
+}
+
+}  // namespace rpc::supervisor
