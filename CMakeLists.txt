@@ -103,7 +103,7 @@ endfunction()
 # ---------------------------------------------------------------------------
 add_subdirectory(lcmtypes)
 foreach(dir
-    lib/runtime lib/model lib/qp lib/interp lib/planning lib/wbc lib/estimation lib/can
+    lib/runtime lib/model lib/qp lib/interp lib/planning lib/mpc lib/wbc lib/estimation lib/can
     lib/sim
     sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor tools/pd_hold tools/scenario
     tests bench)

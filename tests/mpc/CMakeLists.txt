@@ -1,0 +1,4 @@
+rpc_add_test(test_mpc
+  SOURCES test_block_row_qp.cpp
+  LIBS rpc_mpc rpc_qp rpc_test_alloc_counter
+  LABELS mpc)
