@@ -10,6 +10,11 @@ add_library(rpc_mpc STATIC
   src/block_row_qp.cpp
   src/convex_mpc.cpp
   src/gait_table.cpp
-  src/reference.cpp)
+  src/reference.cpp
+  src/inertia_predictor.cpp
+  src/foot_placement.cpp
+  src/swing_trajectory.cpp
+  src/contact_event.cpp
+  src/locomotion_mpc.cpp)
 target_include_directories(rpc_mpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rpc_mpc PUBLIC rpc_qp rpc_model rpc_interp Eigen3::Eigen)

@@ -1,4 +1,4 @@
 rpc_add_test(test_mpc
-  SOURCES test_block_row_qp.cpp test_srbd.cpp test_convex_mpc.cpp
+  SOURCES test_block_row_qp.cpp test_srbd.cpp test_convex_mpc.cpp test_locomotion.cpp test_foot_swing.cpp
   LIBS rpc_mpc rpc_qp rpc_test_alloc_counter
   LABELS mpc)
