@@ -117,7 +117,7 @@ inline MpcConfig humanoid_mpc_config(const RobotFixture& f) {
     c.contacts.push_back(s);
   }
   c.state_weight << 20, 20, 20, 10, 10, 50, 1, 1, 1, 2, 2, 2;
-  c.input_weight << 1e-5, 1e-5, 1e-5, 1e-3, 1e-3, 1e-3;
+  c.input_weight << 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5;
   return c;
 }
 

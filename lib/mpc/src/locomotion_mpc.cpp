@@ -105,8 +105,11 @@ void LocomotionMpc::update_schedule(const LocomotionInput& in) {
 Eigen::Vector3d LocomotionMpc::foothold(const LocomotionInput& in, int c, double t_td) const {
   const double tau = std::max(0.0, t_td - in.time), yaw0 = in.x0(kTheta + 2);
   const VelocityCommand& cmd = in.command;
+  // The hip at touchdown moves with the measured velocity (turning at the commanded rate).
+  const Eigen::Vector3d v_H = rotation_z(yaw0).transpose() * in.x0.segment<3>(kVel);
+  const VelocityCommand moving{v_H.x(), v_H.y(), cmd.yaw_rate};
   const Eigen::Vector3d hip =
-      in.x0.segment<3>(kPos) + heading_displacement(cmd, yaw0, tau) +
+      in.x0.segment<3>(kPos) + heading_displacement(moving, yaw0, tau) +
       rotation_z(yaw0 + cmd.yaw_rate * tau) * config_.hip_H[static_cast<std::size_t>(c)];
   const Eigen::Vector3d v_des = rotation_z(yaw0) * Eigen::Vector3d(cmd.vx, cmd.vy, 0.0);
   return raibert_foothold(config_.foot_placement, hip, in.x0.segment<3>(kVel), v_des, cmd.yaw_rate,

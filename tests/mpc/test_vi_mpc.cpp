@@ -1,0 +1,212 @@
+// VI-MPC: the predicted inertias against lib/model's I_g, and the variable-inertia MPC
+// against the fixed-inertia MPC on a humanoid manoeuvre whose inertia changes (arms swinging
+// out and back while walking and turning).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "mpc_fixtures.hpp"
+#include "rpc/model/centroidal.hpp"
+#include "rpc/mpc/inertia_predictor.hpp"
+#include "rpc/mpc/locomotion_mpc.hpp"
+#include "srbd_sim.hpp"
+
+namespace rpc::mpc {
+namespace {
+
+TEST(InertiaPredictor, EqualsTheCentroidalInertiaOfTheModel) {
+  for (const test::RobotFixture& robot : {test::humanoid(), test::quadruped()}) {
+    const rpc::model::Model& model = robot.rs->model();
+    InertiaPredictor predictor(model);
+    rpc::model::Data data(model);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::VectorXd q = robot.q;
+      for (int j = 7; j < model.nq(); ++j) q(j) += 0.5 * U(rng);
+      const Eigen::Vector3d rpy(0.2 * U(rng), 0.2 * U(rng), 3.0 * U(rng));
+      const Eigen::Quaterniond quat(rotation_from_rpy(rpy));
+      q.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
+      q.head<3>() << U(rng), U(rng), 1.0;  // the base position does not matter
+      rpc::model::centroidal_momentum(model, data, q, Eigen::VectorXd::Zero(model.nv()));
+      const Eigen::Matrix3d I_g = data.I_g.bottomRightCorner<3, 3>();
+      const Eigen::Matrix3d& I = predictor.compute(rpy, q.tail(model.nq() - 7));
+      EXPECT_LE((I - I_g).norm(), 1e-12 * I_g.norm()) << model.name() << " trial " << trial;
+    }
+  }
+}
+
+TEST(InertiaPredictor, FillsEveryStepOfTheHorizonAtItsReferenceOrientation) {
+  const test::RobotFixture robot = test::humanoid();
+  const MpcConfig cfg = test::humanoid_mpc_config(robot);
+  MpcProblem p(cfg);
+  p.x0.segment<3>(kTheta) << 0.05, -0.02, 0.3;
+  for (int k = 0; k < cfg.horizon; ++k) p.x_ref.col(k).segment<3>(kTheta) << 0, 0, 0.3 + 0.1 * k;
+  InertiaPredictor predictor(robot.rs->model());
+  Eigen::MatrixXd joints(predictor.num_joints(), cfg.horizon + 1);
+  for (int k = 0; k <= cfg.horizon; ++k) joints.col(k) = robot.q.tail(predictor.num_joints());
+  joints.row(robot.rs->model().joints()[robot.rs->model().joint_index("l_shoulder_roll")].idx_q - 7)
+      .setLinSpaced(cfg.horizon + 1, 0.2, 1.4);
+  predictor.fill(joints, p);
+  InertiaPredictor check(robot.rs->model());
+  for (int k = 0; k <= cfg.horizon; ++k) {
+    const Eigen::Vector3d rpy = k == 0 ? Eigen::Vector3d(p.x0.segment<3>(kTheta))
+                                       : Eigen::Vector3d(p.x_ref.col(k - 1).segment<3>(kTheta));
+    EXPECT_LE((p.inertia[static_cast<std::size_t>(k)] - check.compute(rpy, joints.col(k))).norm(),
+              1e-14);
+  }
+  // The arm going out raises the inertia about the vertical axis.
+  EXPECT_GT(p.inertia.back()(2, 2), p.inertia.front()(2, 2) + 0.05);
+}
+
+// ---------------------------------------------------------------------------------------
+// Manoeuvre: the humanoid walks (0.3 m/s, alternating single / double support) and turns
+// (0.6 rad/s) while both arms swing out sideways and back (shoulder roll 0.2 -> 1.5 rad,
+// period 1.2 s). The plant's inertia follows the arms exactly (I_B(t) from the model).
+// Variants: fixed nominal inertia (arms down, Di Carlo), fixed current inertia (the inertia
+// at the MPC tick held over the horizon), VI-MPC (the inertia at the predicted arm
+// configuration of every step).
+enum class InertiaModel { FixedNominal, FixedCurrent, Variable };
+
+struct ViRig {
+  test::RobotFixture robot = test::humanoid();
+  int nj = robot.rs->model().nq() - 7;
+  int l_roll =
+      robot.rs->model().joints()[robot.rs->model().joint_index("l_shoulder_roll")].idx_q - 7;
+  int r_roll =
+      robot.rs->model().joints()[robot.rs->model().joint_index("r_shoulder_roll")].idx_q - 7;
+  Eigen::VectorXd q_nominal = robot.q.tail(nj);
+
+  bool arms_swing = true;
+
+  double shoulder(double t) const {
+    const double T = 1.2, t_start = 0.5;
+    if (t < t_start || !arms_swing) return 0.2;
+    return 0.2 + 0.65 * (1.0 - std::cos(2.0 * M_PI * (t - t_start) / T));
+  }
+  Eigen::VectorXd joints(double t) const {
+    Eigen::VectorXd q = q_nominal;
+    q(l_roll) = shoulder(t);
+    q(r_roll) = -shoulder(t);
+    return q;
+  }
+};
+
+struct ViErrors {
+  double yaw_rate = 0.0, roll = 0.0, pitch = 0.0, height = 0.0, velocity = 0.0;
+  double mean_vx = 0.0, mean_vy = 0.0, mean_yaw_rate = 0.0;
+  int failed = 0;
+};
+
+ViErrors run_humanoid(InertiaModel model, double yaw_rate = 0.6, bool arms_swing = true) {
+  ViRig rig;
+  rig.arms_swing = arms_swing;
+  const rpc::model::Model& m = rig.robot.rs->model();
+  InertiaPredictor body(m);  // plant inertia (base axes): rpy = 0
+  InertiaPredictor predictor(m);
+  LocomotionMpcConfig cfg;
+  cfg.mpc = test::humanoid_mpc_config(rig.robot);
+  cfg.height = rig.robot.com.z();
+  // Nominal footholds: beside the CoM (a biped's CoM passes over its stance foot).
+  cfg.hip_H = {Eigen::Vector3d(0.0, rig.robot.hip_B[0].y(), 0.0),
+               Eigen::Vector3d(0.0, rig.robot.hip_B[1].y(), 0.0)};
+  cfg.foot_placement.height = rig.robot.com.z();
+  cfg.foot_placement.k_velocity = 0.0;
+  cfg.foot_placement.k_capture = 0.5;
+  cfg.foot_placement.k_centrifugal = 0.5;
+  cfg.foot_placement.max_reach = 0.25;
+  LocomotionMpc loco(cfg, GaitTable::biped_walk(0.3, 0.1));
+  if (model != InertiaModel::FixedNominal) loco.use_inertia_predictor(&predictor);
+
+  test::SrbdPlant plant(rig.robot.mass, [&](double t) {
+    return Eigen::Matrix3d(body.compute(Eigen::Vector3d::Zero(), rig.joints(t)));
+  });
+  plant.set_state(Eigen::Vector3d::Zero(), rig.robot.com, Eigen::Vector3d::Zero(),
+                  Eigen::Vector3d::Zero(), 0.0);
+  SwingConfig swing;
+  swing.apex_height = 0.05;
+  test::PlantFeet feet(rig.robot.foot, swing);
+  loco.reset(0.0);
+
+  const int N = cfg.mpc.horizon;
+  Eigen::MatrixXd plan(rig.nj, N + 1);
+  const auto command = [yaw_rate](double t) {
+    const double s = std::min(1.0, t / 0.5);
+    return VelocityCommand{0.3 * s, 0.0, yaw_rate * s};
+  };
+  test::ClosedLoop loop{
+      plant, feet, loco, command, [&](double t) -> const Eigen::MatrixXd* {
+        for (int k = 0; k <= N; ++k) {
+          plan.col(k) = rig.joints(model == InertiaModel::Variable ? t + k * cfg.mpc.dt : t);
+        }
+        return &plan;
+      }};
+  ViErrors e;
+  int samples = 0;
+  loop.run(0.0, 4.1, [&](double t) {
+    const Eigen::Vector3d rpy = plant.rpy(), w = plant.omega();
+    if (t < 1.1) return;  // after the ramp and the first arm half-swing
+    const VelocityCommand c = command(t);
+    const Eigen::Vector3d v_H = rotation_z(rpy.z()).transpose() * plant.v();
+    e.yaw_rate += std::pow(w.z() - c.yaw_rate, 2);
+    e.roll += rpy.x() * rpy.x();
+    e.pitch += rpy.y() * rpy.y();
+    e.height += std::pow(plant.p().z() - rig.robot.com.z(), 2);
+    e.velocity += std::pow(v_H.x() - c.vx, 2) + std::pow(v_H.y() - c.vy, 2);
+    e.mean_vx += v_H.x();
+    e.mean_vy += v_H.y();
+    e.mean_yaw_rate += w.z();
+    ++samples;
+  });
+  for (double* x : {&e.yaw_rate, &e.roll, &e.pitch, &e.height, &e.velocity}) {
+    *x = std::sqrt(*x / samples);
+  }
+  e.failed = loop.failed_solves;
+  e.mean_vx /= samples;
+  e.mean_vy /= samples;
+  e.mean_yaw_rate /= samples;
+  return e;
+}
+
+TEST(HumanoidWalking, WrenchMpcTracksVelocityAndYawRate) {
+  for (const double yaw_rate : {0.0, 0.6}) {
+    const ViErrors r = run_humanoid(InertiaModel::FixedNominal, yaw_rate, false);
+    std::printf(
+        "humanoid walk 0.3 m/s, %.1f rad/s: mean v_H (%.3f, %.3f) m/s, mean yaw rate %.3f "
+        "rad/s, RMS roll %.4f pitch %.4f rad\n",
+        yaw_rate, r.mean_vx, r.mean_vy, r.mean_yaw_rate, r.roll, r.pitch);
+    EXPECT_EQ(r.failed, 0);
+    EXPECT_NEAR(r.mean_vx, 0.3, 0.03);
+    EXPECT_NEAR(r.mean_vy, 0.0, 0.03);
+    EXPECT_NEAR(r.mean_yaw_rate, yaw_rate, 0.05);
+    EXPECT_LT(r.roll, 0.03);
+    EXPECT_LT(r.pitch, 0.03);
+  }
+}
+
+TEST(ViMpc, TracksBetterThanFixedInertiaWhenTheArmsSwingWhileTurning) {
+  const ViErrors nominal = run_humanoid(InertiaModel::FixedNominal);
+  const ViErrors current = run_humanoid(InertiaModel::FixedCurrent);
+  const ViErrors vi = run_humanoid(InertiaModel::Variable);
+  std::printf(
+      "| inertia model | RMS yaw-rate error [rad/s] | RMS roll [rad] | RMS pitch [rad] | RMS "
+      "height error [m] | RMS velocity error [m/s] | failed solves "
+      "|\n|---|---:|---:|---:|---:|---:|---:|\n");
+  const std::pair<const char*, const ViErrors*> rows[] = {
+      {"fixed, nominal (arms down)", &nominal},
+      {"fixed, current (held over the horizon)", &current},
+      {"VI-MPC (predicted arm configurations)", &vi}};
+  for (const auto& [name, r] : rows) {
+    std::printf("| %s | %.4f | %.4f | %.4f | %.4f | %.4f | %d |\n", name, r->yaw_rate, r->roll,
+                r->pitch, r->height, r->velocity, r->failed);
+  }
+  for (const auto& [name, r] : rows) EXPECT_EQ(r->failed, 0) << name;
+  EXPECT_LT(vi.yaw_rate, nominal.yaw_rate);
+  EXPECT_LT(vi.yaw_rate, current.yaw_rate);
+  EXPECT_LT(vi.roll, 0.05);
+  EXPECT_LT(vi.pitch, 0.05);
+}
+
+}  // namespace
+}  // namespace rpc::mpc
