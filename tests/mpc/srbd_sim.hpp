@@ -141,6 +141,7 @@ struct ClosedLoop {
   LocomotionMpc& loco;
   std::function<VelocityCommand(double)> command;
   std::function<const Eigen::MatrixXd*(double)> joint_plan = nullptr;
+  std::function<void(const LocomotionInput&)> on_mpc = nullptr;  ///< after every MPC update
   int failed_solves = 0;
   int mpc_ticks = 0;
 
@@ -166,6 +167,7 @@ struct ClosedLoop {
         in.command = command(t);
         in.joint_plan = joint_plan ? joint_plan(t) : nullptr;
         const MpcSolution& s = loco.update(in);
+        if (on_mpc) on_mpc(in);
         ++mpc_ticks;
         if (!s.ok()) ++failed_solves;
         for (int c = 0; c < nc; ++c) wrench.col(c) = s.wrench_at(0, c);

@@ -146,6 +146,9 @@ TEST(BlockRowQp, ReportsInfeasibleNotDefiniteAndInvalidInput) {
   Eigen::VectorXd bad = g;
   bad(1) = std::nan("");
   EXPECT_EQ(solver.solve(H, bad, rows).status, QpStatus::InvalidInput);
+  H = Eigen::MatrixXd::Identity(3, 3);
+  H(2, 0) = std::nan("");  // lower triangle
+  EXPECT_EQ(solver.solve(H, g, rows).status, QpStatus::NotPositiveDefinite);
   rows.offset(1) = 1;  // 1 + 3 > n
   H = Eigen::MatrixXd::Identity(3, 3);
   EXPECT_EQ(solver.solve(H, g, rows).status, QpStatus::InvalidInput);

@@ -38,10 +38,7 @@ bool BlockRowQpSolver::inputs_ok(const LowerRef& H, const Eigen::Ref<const Eigen
   const int n = static_cast<int>(H.rows());
   if (n < 1 || n > max_n_ || H.cols() != n || g.size() != n) return false;
   if (rows.count < 0 || rows.count > max_m_ || rows.count > rows.capacity()) return false;
-  if (!g.allFinite()) return false;
-  for (int j = 0; j < n; ++j) {
-    if (!H.col(j).tail(n - j).allFinite()) return false;
-  }
+  if (!g.allFinite()) return false;  // H: a NaN / Inf in its lower triangle reaches diag(L)
   for (int i = 0; i < rows.count; ++i) {
     const int o = rows.offset(i), w = rows.width(i);
     if (w < 1 || w > 6 || o < 0 || o + w > n) return false;
@@ -239,7 +236,8 @@ const BlockRowQpResult& BlockRowQpSolver::solve(Eigen::Ref<Eigen::MatrixXd> H,
   }
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(H);  // in place: H's lower triangle becomes L
   const auto diag = H.diagonal();
-  if (llt.info() != Eigen::Success || !(diag.minCoeff() > 1e-12 * diag.maxCoeff())) {
+  if (llt.info() != Eigen::Success || !diag.allFinite() ||
+      !(diag.minCoeff() > 1e-12 * diag.maxCoeff())) {
     return finish(QpStatus::NotPositiveDefinite, "Cholesky of H failed", H, g);
   }
   const auto L = H.triangularView<Eigen::Lower>();

@@ -24,7 +24,8 @@
 // from it and converges to the same (unique) optimum; a right guess needs one pass.
 //
 // Sizes: n <= max_variables, m <= max_rows, fixed at construction. solve() does not allocate
-// and throws nothing (bad input is reported as QpStatus::InvalidInput). Not thread-safe.
+// and throws nothing: bad sizes and non-finite g or rows are InvalidInput; a non-finite H
+// shows up in diag(L) and is reported NotPositiveDefinite. Not thread-safe.
 #pragma once
 
 #include <Eigen/Dense>

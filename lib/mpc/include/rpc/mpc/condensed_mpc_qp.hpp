@@ -44,6 +44,9 @@ class CondensedMpcQp {
   int num_rows() const { return rows_.count; }
   /// n x n, lower triangle valid after build() (the solver factorises it in place).
   Eigen::Map<Eigen::MatrixXd> hessian() { return Eigen::Map<Eigen::MatrixXd>(H_.data(), n_, n_); }
+  Eigen::Map<const Eigen::MatrixXd> hessian() const {
+    return Eigen::Map<const Eigen::MatrixXd>(H_.data(), n_, n_);
+  }
   Eigen::Map<const Eigen::VectorXd> gradient() const {
     return Eigen::Map<const Eigen::VectorXd>(g_.data(), n_);
   }
