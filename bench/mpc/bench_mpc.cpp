@@ -53,23 +53,14 @@ struct Recording {
 Recording record_quadruped(bool stressed) {
   Recording r;
   r.robot = test::quadruped();
-  r.cfg.mpc = test::quadruped_mpc_config(r.robot);
+  r.cfg = test::quadruped_locomotion_config(r.robot);
   if (stressed) {
     for (ContactSpec& c : r.cfg.mpc.contacts) c.mu = 0.3;
   }
-  r.cfg.height = r.robot.com.z();
-  r.cfg.hip_H = r.robot.hip_B;
-  r.cfg.foot_placement.height = r.robot.com.z();
   r.gait = std::make_unique<GaitTable>(GaitTable::trot(0.3));
-  LocomotionMpc loco(r.cfg, *r.gait);
-  const Eigen::Matrix3d I_B = r.robot.body_inertia;
-  test::SrbdPlant plant(r.robot.mass, [I_B](double) { return I_B; });
-  plant.set_state(Eigen::Vector3d::Zero(), r.robot.com, Eigen::Vector3d::Zero(),
-                  Eigen::Vector3d::Zero(), 0.0);
   SwingConfig swing;
   swing.apex_height = 0.06;
-  test::PlantFeet feet(r.robot.foot, swing);
-  loco.reset(0.0);
+  test::StandingRig rig(r.robot, r.cfg, *r.gait, swing);
   const auto command = [stressed](double t) {
     const double s = std::min(1.0, t);
     VelocityCommand c{0.5 * s, 0.0, 0.0};
@@ -78,11 +69,11 @@ Recording record_quadruped(bool stressed) {
     if (stressed) c = VelocityCommand{1.0 * s, 0.0, t > 4.0 ? 1.0 : 0.0};
     return c;
   };
-  test::ClosedLoop loop{plant, feet, loco, command};
+  test::ClosedLoop loop{rig.plant, rig.feet, rig.loco, command};
   loop.on_mpc = [&](const LocomotionInput& in) {
     if (in.time < 1.0) return;  // skip the start-up ramp
     r.inputs.push_back(in);
-    r.problems.push_back(loco.problem());
+    r.problems.push_back(rig.loco.problem());
   };
   loop.run(0.0, 10.0, nullptr);
   return r;
@@ -91,54 +82,31 @@ Recording record_quadruped(bool stressed) {
 Recording record_humanoid() {
   Recording r;
   r.robot = test::humanoid();
-  const rpc::model::Model& model = r.robot.rs->model();
-  r.cfg.mpc = test::humanoid_mpc_config(r.robot);
-  r.cfg.height = r.robot.com.z();
-  r.cfg.hip_H = {Eigen::Vector3d(0.0, r.robot.hip_B[0].y(), 0.0),
-                 Eigen::Vector3d(0.0, r.robot.hip_B[1].y(), 0.0)};
-  r.cfg.foot_placement.height = r.robot.com.z();
-  r.cfg.foot_placement.k_velocity = 0.0;
-  r.cfg.foot_placement.k_capture = 0.5;
-  r.cfg.foot_placement.max_reach = 0.25;
+  r.cfg = test::humanoid_locomotion_config(r.robot);
   r.gait = std::make_unique<GaitTable>(GaitTable::biped_walk(0.3, 0.1));
-  r.predictor = std::make_unique<InertiaPredictor>(model);
-  const int nj = model.nq() - 7, N = r.cfg.mpc.horizon;
-  const int l_roll = model.joints()[model.joint_index("l_shoulder_roll")].idx_q - 7;
-  const int r_roll = model.joints()[model.joint_index("r_shoulder_roll")].idx_q - 7;
-  const Eigen::VectorXd q0 = r.robot.q.tail(nj);
-  const auto joints = [=](double t) {
-    Eigen::VectorXd q = q0;
-    const double s = t < 0.5 ? 0.2 : 0.2 + 0.65 * (1.0 - std::cos(2.0 * M_PI * (t - 0.5) / 1.2));
-    q(l_roll) = s;
-    q(r_roll) = -s;
-    return q;
-  };
-  InertiaPredictor body(model);
-  LocomotionMpc loco(r.cfg, *r.gait);
-  loco.use_inertia_predictor(r.predictor.get());
-  test::SrbdPlant plant(r.robot.mass, [&](double t) {
-    return Eigen::Matrix3d(body.compute(Eigen::Vector3d::Zero(), joints(t)));
-  });
-  plant.set_state(Eigen::Vector3d::Zero(), r.robot.com, Eigen::Vector3d::Zero(),
-                  Eigen::Vector3d::Zero(), 0.0);
+  r.predictor = std::make_unique<InertiaPredictor>(r.robot.rs->model());
+  const test::ArmSwing arms(r.robot);
+  InertiaPredictor body(r.robot.rs->model());
   SwingConfig swing;
   swing.apex_height = 0.05;
-  test::PlantFeet feet(r.robot.foot, swing);
-  loco.reset(0.0);
-  Eigen::MatrixXd plan(nj, N + 1);
-  test::ClosedLoop loop{plant, feet, loco,
+  test::StandingRig rig(r.robot, r.cfg, *r.gait, swing, [&](double t) {
+    return Eigen::Matrix3d(body.compute(Eigen::Vector3d::Zero(), arms.joints(t)));
+  });
+  rig.loco.use_inertia_predictor(r.predictor.get());
+  Eigen::MatrixXd plan(arms.nj, r.cfg.mpc.horizon + 1);
+  test::ClosedLoop loop{rig.plant, rig.feet, rig.loco,
                         [](double t) {
                           const double s = std::min(1.0, t / 0.5);
                           return VelocityCommand{0.3 * s, 0.0, 0.6 * s};
                         },
                         [&](double t) -> const Eigen::MatrixXd* {
-                          for (int k = 0; k <= N; ++k) plan.col(k) = joints(t + k * r.cfg.mpc.dt);
+                          arms.plan(t, r.cfg.mpc.dt, plan);
                           return &plan;
                         }};
   loop.on_mpc = [&](const LocomotionInput& in) {
     if (in.time < 1.0) return;
-    r.vi_problems.push_back(loco.problem());
-    MpcProblem fixed = loco.problem();
+    r.vi_problems.push_back(rig.loco.problem());
+    MpcProblem fixed = rig.loco.problem();
     fill_fixed_inertia(r.cfg.mpc.body_inertia, fixed);
     r.problems.push_back(fixed);
     r.joint_plans.push_back(plan);

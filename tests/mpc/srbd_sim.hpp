@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "mpc_fixtures.hpp"
 #include "rpc/mpc/locomotion_mpc.hpp"
 #include "rpc/mpc/srbd.hpp"
 #include "rpc/mpc/swing_trajectory.hpp"
@@ -39,9 +40,7 @@ class SrbdPlant {
     };
     const auto f = [&](const D& x, double t) {
       const Eigen::Vector3d w = inertia_W(x.R, t).inverse() * x.L;
-      Eigen::Matrix3d S;
-      S << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
-      return D{S * x.R, x.v, F / m_ + g_, tau};
+      return D{skew(w) * x.R, x.v, F / m_ + g_, tau};
     };
     const auto add = [](const D& x, double h, const D& d) {
       return D{x.R + h * d.R, x.p + h * d.p, x.v + h * d.v, x.L + h * d.L};
@@ -130,6 +129,25 @@ class PlantFeet {
   std::vector<std::uint8_t> on_ground_, scheduled_;
   std::vector<SwingTrajectory> swing_;
   std::vector<double> ground_;
+};
+
+/// LocomotionMpc, plant and feet of a robot standing at rest on flat ground at t = 0; the
+/// plant's body inertia is the fixture's unless `inertia(t)` is given (base axes).
+struct StandingRig {
+  StandingRig(const RobotFixture& robot, const LocomotionMpcConfig& cfg, const GaitTable& gait,
+              const SwingConfig& swing, std::function<Eigen::Matrix3d(double)> inertia = nullptr)
+      : loco(cfg, gait),
+        plant(
+            robot.mass,
+            inertia ? std::move(inertia) : [I = robot.body_inertia](double) { return I; }),
+        feet(robot.foot, swing) {
+    plant.set_state(Eigen::Vector3d::Zero(), robot.com, Eigen::Vector3d::Zero(),
+                    Eigen::Vector3d::Zero(), 0.0);
+    loco.reset(0.0);
+  }
+  LocomotionMpc loco;
+  SrbdPlant plant;
+  PlantFeet feet;
 };
 
 /// Runs plant + feet + LocomotionMpc for `duration` seconds from t0 at 1 kHz; the MPC runs

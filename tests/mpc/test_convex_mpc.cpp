@@ -16,12 +16,6 @@ namespace {
 
 using rpc::qp::QpStatus;
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
-  Eigen::Matrix3d S;
-  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  return S;
-}
-
 // Places every contact at its standing position (world), x0 at rest at the standing height.
 void standing_problem(const test::RobotFixture& f, const MpcConfig& cfg, MpcProblem& p,
                       double yaw = 0.0) {

@@ -121,15 +121,6 @@ TEST(ContactEvent, EarlyAndLateTouchdowns) {
   EXPECT_STREQ(to_string(ContactState::LateTouchdown), "LateTouchdown");
 }
 
-LocomotionMpcConfig quadruped_locomotion(const test::RobotFixture& robot) {
-  LocomotionMpcConfig c;
-  c.mpc = test::quadruped_mpc_config(robot);
-  c.height = robot.com.z();
-  c.hip_H = robot.hip_B;
-  c.foot_placement.height = robot.com.z();
-  return c;
-}
-
 LocomotionInput standing_input(const test::RobotFixture& robot, double t) {
   LocomotionInput in(4);
   in.time = t;
@@ -140,7 +131,7 @@ LocomotionInput standing_input(const test::RobotFixture& robot, double t) {
 
 TEST(LocomotionMpcEvents, EarlyTouchdownCarriesForceAndLateTouchdownNone) {
   const test::RobotFixture robot = test::quadruped();
-  LocomotionMpc loco(quadruped_locomotion(robot), GaitTable::trot(0.3));
+  LocomotionMpc loco(test::quadruped_locomotion_config(robot), GaitTable::trot(0.3));
   // Trot: fr (1) and hl (2) swing during [0, 0.15) of every period.
   loco.reset(0.0);
   LocomotionInput in = standing_input(robot, 0.0);
@@ -189,20 +180,19 @@ struct UnevenRun {
 
 UnevenRun run_uneven(const ContactEventConfig& events) {
   const test::RobotFixture robot = test::quadruped();
-  LocomotionMpcConfig cfg = quadruped_locomotion(robot);
+  LocomotionMpcConfig cfg = test::quadruped_locomotion_config(robot);
   cfg.contact_events = events;
-  LocomotionMpc loco(cfg, GaitTable::trot(0.3));
-  const Eigen::Matrix3d I_B = robot.body_inertia;
-  test::SrbdPlant plant(robot.mass, [I_B](double) { return I_B; });
-  plant.set_state(Eigen::Vector3d::Zero(), robot.com, Eigen::Vector3d::Zero(),
-                  Eigen::Vector3d::Zero(), 0.0);
   SwingConfig swing;
   swing.apex_height = 0.08;
   swing.touchdown_speed = 0.2;
   swing.search_speed = 0.5;
-  test::PlantFeet feet(robot.foot, swing);
-  loco.reset(0.0);
-  test::ClosedLoop loop{plant, feet, loco, [](double) { return VelocityCommand{0.3, 0.0, 0.0}; }};
+  test::StandingRig rig(robot, cfg, GaitTable::trot(0.3), swing);
+  const LocomotionMpc& loco = rig.loco;
+  const test::SrbdPlant& plant = rig.plant;
+  test::PlantFeet& feet = rig.feet;
+  test::ClosedLoop loop{rig.plant, rig.feet, rig.loco, [](double) {
+                          return VelocityCommand{0.3, 0.0, 0.0};
+                        }};
   UnevenRun r;
   bool was_on_ground = true;
   int samples = 0;

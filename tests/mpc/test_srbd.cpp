@@ -13,12 +13,6 @@
 namespace rpc::mpc {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
-  Eigen::Matrix3d S;
-  S << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
-  return S;
-}
-
 // Nonlinear SRBD: Rdot = [w]x R, d/dt(I_W w) = tau (I_W = R I_B R'), pddot = F/m + g.
 struct Body {
   Eigen::Matrix3d R;

@@ -69,90 +69,46 @@ TEST(InertiaPredictor, FillsEveryStepOfTheHorizonAtItsReferenceOrientation) {
 // configuration of every step).
 enum class InertiaModel { FixedNominal, FixedCurrent, Variable };
 
-struct ViRig {
-  test::RobotFixture robot = test::humanoid();
-  int nj = robot.rs->model().nq() - 7;
-  int l_roll =
-      robot.rs->model().joints()[robot.rs->model().joint_index("l_shoulder_roll")].idx_q - 7;
-  int r_roll =
-      robot.rs->model().joints()[robot.rs->model().joint_index("r_shoulder_roll")].idx_q - 7;
-  Eigen::VectorXd q_nominal = robot.q.tail(nj);
-
-  bool arms_swing = true;
-
-  double shoulder(double t) const {
-    const double T = 1.2, t_start = 0.5;
-    if (t < t_start || !arms_swing) return 0.2;
-    return 0.2 + 0.65 * (1.0 - std::cos(2.0 * M_PI * (t - t_start) / T));
-  }
-  Eigen::VectorXd joints(double t) const {
-    Eigen::VectorXd q = q_nominal;
-    q(l_roll) = shoulder(t);
-    q(r_roll) = -shoulder(t);
-    return q;
-  }
-};
-
 struct ViErrors {
-  double yaw_rate = 0.0, roll = 0.0, pitch = 0.0, height = 0.0, velocity = 0.0;
+  double yaw_rate = 0.0, roll = 0.0, pitch = 0.0, height = 0.0, velocity = 0.0;  // RMS
   double mean_vx = 0.0, mean_vy = 0.0, mean_yaw_rate = 0.0;
   int failed = 0;
 };
 
 ViErrors run_humanoid(InertiaModel model, double yaw_rate = 0.6, bool arms_swing = true) {
-  ViRig rig;
-  rig.arms_swing = arms_swing;
-  const rpc::model::Model& m = rig.robot.rs->model();
-  InertiaPredictor body(m);  // plant inertia (base axes): rpy = 0
-  InertiaPredictor predictor(m);
-  LocomotionMpcConfig cfg;
-  cfg.mpc = test::humanoid_mpc_config(rig.robot);
-  cfg.height = rig.robot.com.z();
-  // Nominal footholds: beside the CoM (a biped's CoM passes over its stance foot).
-  cfg.hip_H = {Eigen::Vector3d(0.0, rig.robot.hip_B[0].y(), 0.0),
-               Eigen::Vector3d(0.0, rig.robot.hip_B[1].y(), 0.0)};
-  cfg.foot_placement.height = rig.robot.com.z();
-  cfg.foot_placement.k_velocity = 0.0;
-  cfg.foot_placement.k_capture = 0.5;
-  cfg.foot_placement.k_centrifugal = 0.5;
-  cfg.foot_placement.max_reach = 0.25;
-  LocomotionMpc loco(cfg, GaitTable::biped_walk(0.3, 0.1));
-  if (model != InertiaModel::FixedNominal) loco.use_inertia_predictor(&predictor);
-
-  test::SrbdPlant plant(rig.robot.mass, [&](double t) {
-    return Eigen::Matrix3d(body.compute(Eigen::Vector3d::Zero(), rig.joints(t)));
-  });
-  plant.set_state(Eigen::Vector3d::Zero(), rig.robot.com, Eigen::Vector3d::Zero(),
-                  Eigen::Vector3d::Zero(), 0.0);
+  const test::RobotFixture robot = test::humanoid();
+  const test::ArmSwing arms(robot, arms_swing);
+  const LocomotionMpcConfig cfg = test::humanoid_locomotion_config(robot);
+  InertiaPredictor body(robot.rs->model());  // the plant's inertia (base axes: rpy = 0)
+  InertiaPredictor predictor(robot.rs->model());
   SwingConfig swing;
   swing.apex_height = 0.05;
-  test::PlantFeet feet(rig.robot.foot, swing);
-  loco.reset(0.0);
-
-  const int N = cfg.mpc.horizon;
-  Eigen::MatrixXd plan(rig.nj, N + 1);
+  test::StandingRig rig(robot, cfg, GaitTable::biped_walk(0.3, 0.1), swing, [&](double t) {
+    return Eigen::Matrix3d(body.compute(Eigen::Vector3d::Zero(), arms.joints(t)));
+  });
+  if (model != InertiaModel::FixedNominal) rig.loco.use_inertia_predictor(&predictor);
+  Eigen::MatrixXd plan(arms.nj, cfg.mpc.horizon + 1);
   const auto command = [yaw_rate](double t) {
     const double s = std::min(1.0, t / 0.5);
     return VelocityCommand{0.3 * s, 0.0, yaw_rate * s};
   };
-  test::ClosedLoop loop{
-      plant, feet, loco, command, [&](double t) -> const Eigen::MatrixXd* {
-        for (int k = 0; k <= N; ++k) {
-          plan.col(k) = rig.joints(model == InertiaModel::Variable ? t + k * cfg.mpc.dt : t);
-        }
-        return &plan;
-      }};
+  test::ClosedLoop loop{rig.plant, rig.feet, rig.loco, command,
+                        [&](double t) -> const Eigen::MatrixXd* {
+                          // Variable: the arms' future; current: today's held over the horizon.
+                          arms.plan(t, model == InertiaModel::Variable ? cfg.mpc.dt : 0.0, plan);
+                          return &plan;
+                        }};
   ViErrors e;
   int samples = 0;
   loop.run(0.0, 4.1, [&](double t) {
-    const Eigen::Vector3d rpy = plant.rpy(), w = plant.omega();
+    const Eigen::Vector3d rpy = rig.plant.rpy(), w = rig.plant.omega();
     if (t < 1.1) return;  // after the ramp and the first arm half-swing
     const VelocityCommand c = command(t);
-    const Eigen::Vector3d v_H = rotation_z(rpy.z()).transpose() * plant.v();
+    const Eigen::Vector3d v_H = rotation_z(rpy.z()).transpose() * rig.plant.v();
     e.yaw_rate += std::pow(w.z() - c.yaw_rate, 2);
     e.roll += rpy.x() * rpy.x();
     e.pitch += rpy.y() * rpy.y();
-    e.height += std::pow(plant.p().z() - rig.robot.com.z(), 2);
+    e.height += std::pow(rig.plant.p().z() - robot.com.z(), 2);
     e.velocity += std::pow(v_H.x() - c.vx, 2) + std::pow(v_H.y() - c.vy, 2);
     e.mean_vx += v_H.x();
     e.mean_vy += v_H.y();
@@ -162,10 +118,8 @@ ViErrors run_humanoid(InertiaModel model, double yaw_rate = 0.6, bool arms_swing
   for (double* x : {&e.yaw_rate, &e.roll, &e.pitch, &e.height, &e.velocity}) {
     *x = std::sqrt(*x / samples);
   }
+  for (double* x : {&e.mean_vx, &e.mean_vy, &e.mean_yaw_rate}) *x /= samples;
   e.failed = loop.failed_solves;
-  e.mean_vx /= samples;
-  e.mean_vy /= samples;
-  e.mean_yaw_rate /= samples;
   return e;
 }
 

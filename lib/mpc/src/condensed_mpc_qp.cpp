@@ -2,16 +2,6 @@
 
 namespace rpc::mpc {
 
-namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
-  Eigen::Matrix3d S;
-  S << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
-  return S;
-}
-
-}  // namespace
-
 CondensedMpcQp::CondensedMpcQp(const MpcConfig& config)
     : N_(config.horizon),
       nc_(config.num_contacts()),

@@ -50,6 +50,8 @@ Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy);
 Eigen::Vector3d rpy_from_rotation(const Eigen::Matrix3d& R_WB);
 /// Rotation about world z.
 Eigen::Matrix3d rotation_z(double yaw);
+/// Cross-product matrix: skew(r) x = r x x.
+Eigen::Matrix3d skew(const Eigen::Vector3d& r);
 
 /// One step of the rotational part, s = [Theta; omega]: s_k+1 = A s_k + B tau_k.
 struct RotationalStep {
