@@ -270,6 +270,10 @@ TEST_F(QuadrupedMpc, SameOptimumAsTheUncondensedQpWithActiveConstraints) {
   problem = std::make_unique<MpcProblem>(cfg);
   cfg.state_weight = cfg.state_weight.cwiseMax(0.05);  // the dense solver needs G > 0
   fill_default_weights(cfg, *problem);
+  // Time-varying weights: every step and contact scaled differently.
+  for (int k = 0; k < cfg.horizon; ++k) problem->state_weight.col(k) *= 0.5 + 0.1 * k;
+  for (int i = 0; i < problem->input_weight.cols(); ++i)
+    problem->input_weight.col(i) *= 1.0 + (i % 7);
   for (const char* gait : {"stand", "trot", "walk", "bound"}) {
     standing_problem(robot, cfg, *problem, 0.4);
     problem->x0.segment<3>(kVel) << 0.3, -0.2, 0.1;

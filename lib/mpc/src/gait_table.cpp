@@ -1,5 +1,6 @@
 #include "rpc/mpc/gait_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -89,8 +90,9 @@ double GaitTable::next_touchdown(int foot, double t) const {
 
 void GaitTable::fill_schedule(double t0, MpcProblem& problem) const {
   const double dt = problem.dt();
+  const int feet = std::min(num_feet(), problem.num_contacts());
   for (int k = 0; k < problem.horizon(); ++k) {
-    for (int c = 0; c < problem.num_contacts(); ++c) {
+    for (int c = 0; c < feet; ++c) {
       problem.set_contact(k, c, in_stance(c, t0 + (k + 0.5) * dt));
     }
   }

@@ -30,14 +30,16 @@ const Eigen::Matrix3d& InertiaPredictor::compute(
   return I_W_;
 }
 
-void InertiaPredictor::fill(const Eigen::Ref<const Eigen::MatrixXd>& q_joints,
+bool InertiaPredictor::fill(const Eigen::Ref<const Eigen::MatrixXd>& q_joints,
                             MpcProblem& problem) {
+  if (q_joints.rows() != num_joints() || q_joints.cols() != problem.horizon() + 1) return false;
   for (int k = 0; k <= problem.horizon(); ++k) {
     const Eigen::Vector3d rpy = k == 0
                                     ? Eigen::Vector3d(problem.x0.segment<3>(kTheta))
                                     : Eigen::Vector3d(problem.x_ref.col(k - 1).segment<3>(kTheta));
     problem.inertia[static_cast<std::size_t>(k)] = compute(rpy, q_joints.col(k));
   }
+  return true;
 }
 
 }  // namespace rpc::mpc

@@ -158,14 +158,10 @@ const MpcSolution& LocomotionMpc::update(const LocomotionInput& in) {
   update_schedule(in);
   fill_velocity_reference(in.command, ground_z_ + config_.height, problem_);
   update_contact_points(in);
-  const int nj = predictor_ != nullptr ? predictor_->num_joints() : -1;
-  if (in.joint_plan != nullptr && in.joint_plan->rows() == nj &&
-      in.joint_plan->cols() == problem_.horizon() + 1) {
-    predictor_->fill(*in.joint_plan, problem_);
-    variable_inertia_ = true;
-  } else {
+  variable_inertia_ = predictor_ != nullptr && in.joint_plan != nullptr &&
+                      predictor_->fill(*in.joint_plan, problem_);
+  if (!variable_inertia_) {
     fill_fixed_inertia(config_.mpc.body_inertia, problem_);
-    variable_inertia_ = false;
   }
   if (config_.weight_sharing) {
     fill_weight_sharing(config_.mpc, problem_);

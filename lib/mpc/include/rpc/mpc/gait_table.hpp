@@ -51,8 +51,8 @@ class GaitTable {
   /// Time of the first touchdown after t (t itself when a swing ends exactly at t).
   double next_touchdown(int foot, double t) const;
 
-  /// problem.set_contact(k, c, in_stance(c, t0 + (k + 0.5) dt)) for every step and foot.
-  /// Precondition: num_feet() == problem.num_contacts().
+  /// problem.set_contact(k, c, in_stance(c, t0 + (k + 0.5) dt)) for every step and foot
+  /// (feet beyond min(num_feet(), problem.num_contacts()) are left alone).
   void fill_schedule(double t0, MpcProblem& problem) const;
 
  private:

@@ -33,8 +33,8 @@ class InertiaPredictor {
                                  const Eigen::Ref<const Eigen::VectorXd>& q_joints);
 
   /// problem.inertia[k] = compute(rpy(k), q_joints.col(k)) for k = 0..N, with rpy(N) from
-  /// x_ref's last column. q_joints: (nq - 7) x (N + 1).
-  void fill(const Eigen::Ref<const Eigen::MatrixXd>& q_joints, MpcProblem& problem);
+  /// x_ref's last column. q_joints: (nq - 7) x (N + 1); false (nothing written) otherwise.
+  bool fill(const Eigen::Ref<const Eigen::MatrixXd>& q_joints, MpcProblem& problem);
 
   const Eigen::Matrix3d& inertia() const { return I_W_; }
   const Eigen::Vector3d& com_B() const { return com_; }

@@ -79,6 +79,11 @@ class LocomotionMpc {
 
   const MpcSolution& update(const LocomotionInput& input);
 
+  /// Time-varying weights of the horizon (column k - 1: x_k; column k nc + c: u_kc), kept
+  /// across updates; initially config.mpc's (last step times terminal_weight_scale).
+  Eigen::Matrix<double, 12, Eigen::Dynamic>& state_weights() { return problem_.state_weight; }
+  Eigen::Matrix<double, 6, Eigen::Dynamic>& input_weights() { return problem_.input_weight; }
+
   const MpcSolution& solution() const { return mpc_.solution(); }
   const MpcProblem& problem() const { return problem_; }
   const GaitTable& gait() const { return gait_; }
