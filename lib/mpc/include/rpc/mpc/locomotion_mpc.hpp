@@ -11,9 +11,10 @@
 //     height, ground = mean z of the feet in contact (kept while none is);
 //  4. contact points: a foot in its current stance stays where it is measured; a stance that
 //     starts later in the horizon (touchdown at t_td) is placed by raibert_foothold() with the
-//     hip predicted on the reference at t_td, hip = p_ref(t_td) + Rz(yaw_ref(t_td)) hip_H, at
-//     the height of that foot's last contact (uneven ground shows up as early / late
-//     touchdowns, handled by the contact events);
+//     hip predicted at t_td, hip = p + D(t_td - t) + Rz(yaw + yaw_rate_cmd (t_td - t)) hip_H
+//     (D: heading_displacement of the measured heading-frame velocity turning at the
+//     commanded rate), at the height of that foot's last contact (uneven ground shows up as
+//     early / late touchdowns, handled by the contact events);
 //     surface contacts are yawed as measured (current stance) or as the reference at t_td;
 //  5. inertias: fixed (Di Carlo, config.mpc.body_inertia), or VI-MPC when an InertiaPredictor
 //     is attached and the input carries predicted joint positions;
