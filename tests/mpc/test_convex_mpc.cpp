@@ -41,32 +41,37 @@ struct Uncondensed {
   double objective;
 };
 
-// Independent formulation: z = [x_1 .. x_N, u_kc for every k, c], dense step matrices.
-Uncondensed solve_uncondensed(const MpcConfig& cfg, const MpcProblem& p, const CondensedMpcQp& qp) {
-  const int N = cfg.horizon, nc = cfg.num_contacts();
-  std::vector<int> uoff(static_cast<std::size_t>(N * nc));
-  int nu = 0;
-  for (int k = 0; k < N; ++k) {
-    for (int c = 0; c < nc; ++c) {
-      uoff[static_cast<std::size_t>(k * nc + c)] = 12 * N + nu;
-      nu += cfg.contacts[static_cast<std::size_t>(c)].dim();
+// Independent formulation: z = [x_1 .. x_N, u_kc for every k, c], dense step matrices,
+// swing wrenches pinned to zero by equalities, cone rows on the stance wrenches.
+struct DenseFormulation {
+  Eigen::MatrixXd G, CE, CI;
+  Eigen::VectorXd g0, ce0, ci0;
+  double constant = 0.0;  // J = 1/2 z'Gz + g0'z + constant
+  std::vector<int> uoff;  // first variable of u_kc
+  int eq = 0, in = 0;     // rows filled so far
+
+  DenseFormulation(const MpcConfig& cfg, const MpcProblem& p) {
+    const int N = cfg.horizon, nc = cfg.num_contacts();
+    int nz = 12 * N, m_eq = 12 * N, m_in = 0;
+    for (int k = 0; k < N; ++k) {
+      for (int c = 0; c < nc; ++c) {
+        const ContactSpec& s = cfg.contacts[static_cast<std::size_t>(c)];
+        uoff.push_back(nz);
+        nz += s.dim();
+        (p.contact(k, c) ? m_in : m_eq) += p.contact(k, c) ? s.num_rows() : s.dim();
+      }
     }
+    G = Eigen::MatrixXd::Zero(nz, nz);
+    CE = Eigen::MatrixXd::Zero(m_eq, nz);
+    CI = Eigen::MatrixXd::Zero(m_in, nz);
+    g0 = Eigen::VectorXd::Zero(nz);
+    ce0 = Eigen::VectorXd::Zero(m_eq);
+    ci0 = Eigen::VectorXd::Zero(m_in);
+    eq = 12 * N;
+    for (int k = 0; k < N; ++k) add_step(cfg, p, k);
   }
-  const int nz = 12 * N + nu;
-  int m_eq = 12 * N, m_in = 0;
-  for (int k = 0; k < N; ++k) {
-    for (int c = 0; c < nc; ++c) {
-      const ContactSpec& s = cfg.contacts[static_cast<std::size_t>(c)];
-      (p.contact(k, c) ? m_in : m_eq) += p.contact(k, c) ? s.num_rows() : s.dim();
-    }
-  }
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(nz, nz), CE = Eigen::MatrixXd::Zero(m_eq, nz),
-                  CI = Eigen::MatrixXd::Zero(m_in, nz);
-  Eigen::VectorXd g0 = Eigen::VectorXd::Zero(nz), ce0 = Eigen::VectorXd::Zero(m_eq),
-                  ci0 = Eigen::VectorXd::Zero(m_in);
-  double constant = 0.0;
-  int eq = 12 * N, in = 0;
-  for (int k = 0; k < N; ++k) {
+
+  void add_step(const MpcConfig& cfg, const MpcProblem& p, int k) {
     const Eigen::VectorXd q = p.state_weight.col(k);
     G.block(12 * k, 12 * k, 12, 12) = q.asDiagonal();
     g0.segment(12 * k, 12) = -q.cwiseProduct(p.x_ref.col(k));
@@ -74,7 +79,7 @@ Uncondensed solve_uncondensed(const MpcConfig& cfg, const MpcProblem& p, const C
     DenseStep st;
     dense_step(cfg.dt, cfg.mass, cfg.gravity, p.yaw(k), p.inertia[static_cast<std::size_t>(k)],
                p.inertia[static_cast<std::size_t>(k + 1)], st);
-    CE.block(12 * k, 12 * k, 12, 12).setIdentity();  // x_k+1
+    CE.block(12 * k, 12 * k, 12, 12).setIdentity();  // x_k+1 = A x_k + B w_k + c
     if (k > 0) {
       CE.block(12 * k, 12 * (k - 1), 12, 12) = -st.A;
       ce0.segment(12 * k, 12) = -st.c;
@@ -83,42 +88,52 @@ Uncondensed solve_uncondensed(const MpcConfig& cfg, const MpcProblem& p, const C
     }
     const Eigen::Vector3d p_com = k == 0 ? Eigen::Vector3d(p.x0.segment<3>(kPos))
                                          : Eigen::Vector3d(p.x_ref.col(k - 1).segment<3>(kPos));
-    for (int c = 0; c < nc; ++c) {
-      const ContactSpec& s = cfg.contacts[static_cast<std::size_t>(c)];
-      const int d = s.dim(), o = uoff[static_cast<std::size_t>(k * nc + c)];
+    for (int c = 0; c < cfg.num_contacts(); ++c) {
+      const int d = cfg.contacts[static_cast<std::size_t>(c)].dim();
+      const int o = uoff[static_cast<std::size_t>(p.idx(k, c))];
       Eigen::Matrix<double, 6, 6> Gk = Eigen::Matrix<double, 6, 6>::Identity();
       Gk.block<3, 3>(3, 0) = skew(p.contact_pos.col(p.idx(k, c)) - p_com);
       CE.block(12 * k, o, 12, d) = -st.B * Gk.leftCols(d);
-      const Eigen::VectorXd Rw = p.input_weight.col(p.idx(k, c)).head(d);
-      G.block(o, o, d, d) = Rw.asDiagonal();
-      if (!p.contact(k, c)) {
-        CE.block(eq, o, d, d).setIdentity();
-        eq += d;
-        continue;
-      }
-      const Eigen::VectorXd u_ref = p.input_ref.col(p.idx(k, c)).head(d);
-      g0.segment(o, d) = -Rw.cwiseProduct(u_ref);
-      constant += 0.5 * u_ref.dot(Rw.cwiseProduct(u_ref));
-      ConeMatrix A;
-      ConeVector b;
-      local_cone(s, A, b);
-      const Eigen::Matrix3d& R = p.contact_rot[static_cast<std::size_t>(p.idx(k, c))];
-      for (int r = 0; r < s.num_rows(); ++r) {
-        CI.block(in, o, 1, 3) = A.row(r).head<3>() * R.transpose();
-        if (d == 6) CI.block(in, o + 3, 1, 3) = A.row(r).segment<3>(3) * R.transpose();
-        ci0(in++) = -b(r);
-      }
+      G.block(o, o, d, d) = p.input_weight.col(p.idx(k, c)).head(d).asDiagonal();
+      add_contact(cfg.contacts[static_cast<std::size_t>(c)], p, k, c, o);
     }
   }
-  rpc::qp::QpSolver solver(nz, m_eq, m_in);
-  const rpc::qp::QpResult& r = solver.solve(G, g0, CE, ce0, CI, ci0);
-  Uncondensed out{r.status, Eigen::VectorXd::Zero(qp.num_variables()), r.objective + constant};
-  for (int k = 0; k < N; ++k) {
-    for (int c = 0; c < nc; ++c) {
+
+  void add_contact(const ContactSpec& s, const MpcProblem& p, int k, int c, int o) {
+    const int d = s.dim();
+    if (!p.contact(k, c)) {
+      CE.block(eq, o, d, d).setIdentity();
+      eq += d;
+      return;
+    }
+    const Eigen::VectorXd Rw = p.input_weight.col(p.idx(k, c)).head(d);
+    const Eigen::VectorXd u_ref = p.input_ref.col(p.idx(k, c)).head(d);
+    g0.segment(o, d) = -Rw.cwiseProduct(u_ref);
+    constant += 0.5 * u_ref.dot(Rw.cwiseProduct(u_ref));
+    ConeMatrix A;
+    ConeVector b;
+    local_cone(s, A, b);
+    const Eigen::Matrix3d& R = p.contact_rot[static_cast<std::size_t>(p.idx(k, c))];
+    for (int r = 0; r < s.num_rows(); ++r) {
+      CI.block(in, o, 1, 3) = A.row(r).head<3>() * R.transpose();
+      if (d == 6) CI.block(in, o + 3, 1, 3) = A.row(r).segment<3>(3) * R.transpose();
+      ci0(in++) = -b(r);
+    }
+  }
+};
+
+Uncondensed solve_uncondensed(const MpcConfig& cfg, const MpcProblem& p, const CondensedMpcQp& qp) {
+  const DenseFormulation f(cfg, p);
+  rpc::qp::QpSolver solver(static_cast<int>(f.G.rows()), static_cast<int>(f.CE.rows()),
+                           static_cast<int>(f.CI.rows()));
+  const rpc::qp::QpResult& r = solver.solve(f.G, f.g0, f.CE, f.ce0, f.CI, f.ci0);
+  Uncondensed out{r.status, Eigen::VectorXd::Zero(qp.num_variables()), r.objective + f.constant};
+  for (int k = 0; k < cfg.horizon; ++k) {
+    for (int c = 0; c < cfg.num_contacts(); ++c) {
       if (qp.offset(k, c) < 0) continue;
       const int d = cfg.contacts[static_cast<std::size_t>(c)].dim();
       out.u.segment(qp.offset(k, c), d) =
-          r.x.segment(uoff[static_cast<std::size_t>(k * nc + c)], d);
+          r.x.segment(f.uoff[static_cast<std::size_t>(p.idx(k, c))], d);
     }
   }
   return out;
@@ -153,8 +168,6 @@ void expect_same_optimum(const MpcConfig& cfg, const MpcProblem& p, ConvexMpc& m
     DenseStep st;
     dense_step(cfg.dt, cfg.mass, cfg.gravity, p.yaw(k), p.inertia[static_cast<std::size_t>(k)],
                p.inertia[static_cast<std::size_t>(k + 1)], st);
-    const Eigen::Vector3d p_com = x.segment<3>(kPos);
-    (void)p_com;
     Vector6d w = Vector6d::Zero();
     const Eigen::Vector3d p_ref = k == 0 ? Eigen::Vector3d(p.x0.segment<3>(kPos))
                                          : Eigen::Vector3d(p.x_ref.col(k - 1).segment<3>(kPos));
