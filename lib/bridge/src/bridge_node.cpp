@@ -101,7 +101,8 @@ void BridgeNode::write_digest() const {
                static_cast<unsigned long long>(commands_digest_), static_cast<long long>(policy_.accepted()),
                static_cast<long long>(lockstep_timeouts_));
   for (std::size_t k = 0; k < tick_digests_.size(); ++k) {
-    std::fprintf(f, "tick %zu: %016llx\n", k + 1, static_cast<unsigned long long>(tick_digests_[k]));
+    std::fprintf(f, "tick %zu: %016llx %016llx\n", k + 1, static_cast<unsigned long long>(tick_digests_[k].first),
+                 static_cast<unsigned long long>(tick_digests_[k].second));
   }
   std::fclose(f);
 }
@@ -146,12 +147,14 @@ void BridgeNode::read_and_publish(bool repeat) {
     const int n = sensors_msg_.getEncodedSize();
     const uint64_t h = fnv1a(1469598103934665603ull, bus().encode_buffer().data(), static_cast<std::size_t>(n));
     sensors_digest_ = fnv1a(sensors_digest_, reinterpret_cast<const uint8_t*>(&h), sizeof(h));
-    if (tick_digests_.size() < kDigestTicks) tick_digests_.push_back(h);
   }
   after_publish(repeat);
 }
 
 void BridgeNode::tick() {
+  if (!digest_path_.empty() && tick_digests_.size() < kDigestTicks) {
+    tick_digests_.emplace_back(sensors_digest_, commands_digest_);  // what tick seq_ saw
+  }
   const int64_t now = robot_now_us();
   const JointTargets& targets = policy_.decide(now, sensors_.q, device_->fault());
   before_step(utime_);

@@ -18,9 +18,10 @@
 // every mode change is logged once with its reason and robot time.
 // --digest FILE: the bridge fingerprints what crossed it — every SENSORS it published (one per
 // tick, repeats excluded) and every JOINT_COMMAND it accepted, FNV-1a over the encoded bytes in
-// order — and writes "ticks, sensors, commands, lockstep_timeouts, first ticks' hashes" to FILE at
-// stop. Two runs with equal digests saw byte-identical sequences; no observer (lcm-logger) that
-// might drop a datagram is involved.
+// order — and writes to FILE at stop, per tick k: "tick k: <SENSORS 1..k> <JOINT_COMMANDs accepted
+// before tick k stepped>" (both cumulative), plus totals. Two runs with the same line for tick k saw
+// byte-identical sequences up to k; no observer (lcm-logger) that might drop a datagram is
+// involved.
 #pragma once
 
 #include <memory>
@@ -110,7 +111,8 @@ class BridgeNode : public rpc::node::Node {
   int64_t accepted_seen_ = 0;
   uint64_t sensors_digest_ = 1469598103934665603ull;
   uint64_t commands_digest_ = 1469598103934665603ull;
-  std::vector<uint64_t> tick_digests_;  ///< per tick (preallocated when --digest is given)
+  /// Per tick: cumulative SENSORS and JOINT_COMMAND digests (preallocated when --digest is given).
+  std::vector<std::pair<uint64_t, uint64_t>> tick_digests_;
 };
 
 }  // namespace rpc::bridge
