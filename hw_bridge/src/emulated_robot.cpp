@@ -70,6 +70,7 @@ void EmulatedRobot::step() {
   ++seq_;
   utime_ = (seq_ - 1) * period_us_;
   ++rounds_;
+  if (after_step_) after_step_();
 }
 
 }  // namespace rpc::hw_bridge

@@ -47,6 +47,7 @@ MotorEmulatorNode::MotorEmulatorNode(rpc::node::NodeContext& ctx, const Emulator
       report_path_(ctx.args.get("report")),
       fingerprint_round_(std::stoll(ctx.args.get("fingerprint-round", "0"))) {
   build_emulators();
+  robot_.set_after_step([this] { after_round(); });
   const auto& robot = cfg.bridge.description;
   true_.resize(robot.num_joints(), robot.num_feet());
   truth_.resize(robot.num_feet());
@@ -102,8 +103,7 @@ int64_t MotorEmulatorNode::wakeup_us() const {
 void MotorEmulatorNode::poll(int64_t now) {
   for (auto& e : emulators_) e->processPending(0);
   status().stats().tick_begin();  // compute time = one physics servo tick
-  if (robot_.step_if_round_complete()) status().stats().tick_end();
-  if (robot_.rounds() != last_round_) after_round();
+  if (robot_.step_if_round_complete()) status().stats().tick_end();  // (after_round ran in the step)
   if (!cfg_.imu_channel.empty() && now - last_imu_us_ > static_cast<int64_t>(cfg_.imu_idle_period_s * 1e6)) {
     publish_imu();
   }
@@ -112,6 +112,9 @@ void MotorEmulatorNode::poll(int64_t now) {
 }
 
 void MotorEmulatorNode::stop() {
+  // Frames already in the sockets (the bridge's exit-motor-mode before it exited) count.
+  for (auto& e : emulators_) e->processPending(0);
+  watch_special_frames();
   write_report();
   Node::stop();
 }

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "rpc/can/joint_motor_map.hpp"
@@ -41,6 +42,9 @@ class EmulatedRobot {
   rpc::can::MotorPlantOutput on_frame(std::size_t m, const rpc::can::MotorPlantInput& in);
   /// Runs the physics tick if every motor has a frame for this round. Returns true if it did.
   bool step_if_round_complete();
+  /// Called after every physics tick, wherever it ran (a round closed by a frame of the next
+  /// round steps inside on_frame): per-round observers (ground truth, fingerprints) see each one.
+  void set_after_step(std::function<void()> f) { after_step_ = std::move(f); }
 
   rpc::sim::SimRobot& sim() { return sim_; }
   /// Tick of the current physics state (k = 1, 2, ...) and its robot time (k - 1) servo_dt.
@@ -67,6 +71,7 @@ class EmulatedRobot {
   rpc::interface::JointTargets targets_;
   std::uint8_t temperature_;
   int64_t rounds_ = 0;
+  std::function<void()> after_step_;
 };
 
 }  // namespace rpc::hw_bridge
