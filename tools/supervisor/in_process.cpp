@@ -9,6 +9,8 @@
 #include "rpc/controller/controller_node.hpp"
 #include "rpc/estimator/estimator_node.hpp"
 #include "rpc/node/in_process_host.hpp"
+#include "rpc/node/run_process.hpp"
+#include "rpc/runtime/log.hpp"
 #include "rpc/planner/planner_node.hpp"
 #include "rpc/runtime/process_args.hpp"
 #include "rpc/sim_bridge/sim_bridge_node.hpp"
@@ -31,6 +33,20 @@ Factory factory_of(const std::string& exec) {
   return nullptr;
 }
 
+// One thread runs every node: it takes the highest real-time priority of the launch's processes
+// and the CPUs of that process (the servo path's placement); none when the launch sets none.
+void apply_launch_realtime(const LaunchFile& launch) {
+  const ProcessSpec* top = nullptr;
+  for (const auto& p : launch.processes) {
+    if (p.rt_priority > 0 && (top == nullptr || p.rt_priority > top->rt_priority)) top = &p;
+  }
+  if (top == nullptr) return;
+  rpc::runtime::ProcessArgs args;
+  args.extra["rt-priority"] = std::to_string(top->rt_priority);
+  if (!top->cpus.empty()) args.extra["cpus"] = top->cpus;
+  rpc::node::apply_realtime(args, rpc::runtime::Logger("supervisor"));
+}
+
 }  // namespace
 
 bool in_process_capable(const LaunchFile& launch, std::string* why) {
@@ -46,8 +62,10 @@ bool in_process_capable(const LaunchFile& launch, std::string* why) {
   return true;
 }
 
-int run_in_process(const LaunchFile& launch, const std::string& mirror_url, double duration_s) {
+int run_in_process(const LaunchFile& launch, const std::string& mirror_url, double duration_s,
+                   const std::function<void(const ProcessMonitor&)>& report) {
   rpc::node::InProcessHost host(mirror_url);
+  ProcessMonitor monitor(host.bus());
   std::vector<bool> scenario;
   for (const auto& p : launch.processes) {
     std::vector<std::string> argv_s{p.exec};
@@ -65,7 +83,9 @@ int run_in_process(const LaunchFile& launch, const std::string& mirror_url, doub
   std::printf("supervisor: all %zu nodes in one process%s%s; Ctrl-C stops them\n", launch.processes.size(),
               mirror_url.empty() ? "" : ", mirrored on ", mirror_url.c_str());
   std::fflush(stdout);
+  apply_launch_realtime(launch);
   const int code = host.run(duration_s);
+  report(monitor);
   for (std::size_t i = 0; i < host.nodes().size(); ++i) {
     const auto& n = host.nodes()[i];
     if (!n->exit_code()) continue;

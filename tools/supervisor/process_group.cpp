@@ -127,7 +127,7 @@ bool ProcessGroup::stop_one(Child& c) {
       std::printf("supervisor: stopped %-16s (%s)\n", c.spec.name.c_str(), describe_exit(status).c_str());
       return true;
     }
-    ::usleep(5000);
+    bus_.handle(5000);  // the stopping processes' last PROCESS_STATUS
   }
   std::fprintf(stderr, "supervisor: '%s' ignored SIGTERM for %.1f s; sending SIGKILL\n", c.spec.name.c_str(),
                stop_timeout_s_);

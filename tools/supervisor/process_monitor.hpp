@@ -1,21 +1,44 @@
 // ProcessMonitor: the supervisor's view of its processes, from their PROCESS_STATUS heartbeats
 // (the supervisor-side status node). Knows, per process name, when it last spoke (CLOCK_MONOTONIC),
-// its state, pid, tick and last error; readiness = its first PROCESS_STATUS.
+// its state, pid, tick and last error; readiness = its first PROCESS_STATUS. It also keeps each
+// process's run record (robot time against wall time between its first and last running status,
+// the windowed compute percentiles) for the run summary the supervisor prints at the end.
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "rpc/bus/bus.hpp"
 #include "rpc/process_status_t.hpp"
 
 namespace rpc::supervisor {
 
+/// One process over a run, from its statuses in state RUNNING with ticks.
+struct RunRecord {
+  int64_t ticks0 = -1, utime0 = 0, wall0 = 0, misses0 = 0;  ///< first running status
+  int64_t ticks1 = 0, utime1 = 0, wall1 = 0, misses1 = 0;   ///< newest running status
+  std::vector<double> p50_us, p99_us;          ///< one per status (its window)
+  double max_us = 0.0;
+
+  double robot_s() const { return static_cast<double>(utime1 - utime0) * 1e-6; }
+  double wall_s() const { return static_cast<double>(wall1 - wall0) * 1e-6; }
+  /// Robot time over wall time between the first and newest running status (0: too short).
+  double real_time_factor() const;
+  /// Ticks per wall second over the same span.
+  double tick_rate_hz() const;
+  int64_t deadline_misses() const { return misses1 - misses0; }
+  double median_p50_us() const;
+  double median_p99_us() const;
+};
+
 struct ProcessView {
   int64_t last_heard_us = -1;  ///< CLOCK_MONOTONIC of the newest PROCESS_STATUS
   int64_t count = 0;
   rpc::process_status_t last{};
+  RunRecord run;
 };
 
 class ProcessMonitor {
@@ -26,6 +49,11 @@ class ProcessMonitor {
   const ProcessView* find(const std::string& name) const;
   /// Feeds one status (what the subscription does; tests call it directly).
   void on_status(const rpc::process_status_t& m, int64_t now_mono_us);
+  const std::map<std::string, ProcessView>& views() const { return views_; }
+  /// The run summary: per process ticks, robot and wall seconds, real-time factor, median of the
+  /// windowed compute p50 / p99. As a table for people, or as YAML (`--summary FILE`).
+  void print_summary(std::FILE* out) const;
+  void write_summary_yaml(std::FILE* out, const std::string& launch, const std::string& mode) const;
 
  private:
   std::map<std::string, ProcessView> views_;

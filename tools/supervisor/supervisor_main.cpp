@@ -3,10 +3,12 @@
 //
 //   rpc_supervisor up LAUNCH [--log FILE] [--lcm URL] [--duration S]
 //                  [--launch-dir DIR] [--bin-dir DIR] [--stop-timeout S]
-//                  [--in-process [--mirror]]
+//                  [--in-process [--mirror]] [--summary FILE]
 // --in-process: the launch's nodes in this one process over the in-memory bus (sim launches);
 // --mirror (implied by --log): every message also published on LCM (lcm-logger, lcm-spy, the
 // console see everything, and the console's commands come in).
+// At the end it prints the run summary (per process: ticks, robot vs wall time, real-time factor,
+// tick compute p50 / p99 from PROCESS_STATUS); --summary FILE also writes it as YAML.
 //   rpc_supervisor list [--launch-dir DIR]
 //   rpc_supervisor check-lcm [--lcm URL]
 //
@@ -44,6 +46,7 @@ struct Options {
   std::string command;
   std::string launch;
   std::string log_file;
+  std::string summary_file;
   std::string lcm_url;
   std::string launch_dir = std::string(RPC_SOURCE_DIR) + "/config/launch";
   std::string bin_dir = std::string(RPC_BINARY_DIR) + "/bin";
@@ -55,7 +58,7 @@ struct Options {
 
 void usage() {
   std::fprintf(stderr,
-               "usage: rpc up LAUNCH [--log FILE] [--lcm URL] [--duration S] [--launch-dir DIR] [--in-process [--mirror]]\n"
+               "usage: rpc up LAUNCH [--log FILE] [--lcm URL] [--duration S] [--launch-dir DIR] [--in-process [--mirror]] [--summary FILE]\n"
                "       rpc list\n"
                "       rpc check-lcm [--lcm URL]\n");
 }
@@ -82,6 +85,7 @@ bool parse(int argc, char** argv, Options& o) {
     if (i + 1 >= argc) return false;
     const std::string v = argv[++i];
     if (a == "--log") o.log_file = v;
+    else if (a == "--summary") o.summary_file = v;
     else if (a == "--lcm") o.lcm_url = v;
     else if (a == "--duration") o.duration_s = std::atof(v.c_str());
     else if (a == "--launch-dir") o.launch_dir = v;
@@ -119,6 +123,18 @@ bool check_lcm(const std::string& url) {
   return false;
 }
 
+void report(const Options& o, const LaunchFile& launch, const ProcessMonitor& monitor) {
+  monitor.print_summary(stdout);
+  if (o.summary_file.empty()) return;
+  std::FILE* f = std::fopen(o.summary_file.c_str(), "w");
+  if (f == nullptr) {
+    std::fprintf(stderr, "supervisor: cannot write --summary %s\n", o.summary_file.c_str());
+    return;
+  }
+  monitor.write_summary_yaml(f, launch.name, o.in_process ? "in-process" : "multi-process");
+  std::fclose(f);
+}
+
 int run_up(const Options& o) {
   LaunchFile launch;
   try {
@@ -148,16 +164,21 @@ int run_up(const Options& o) {
   if (!o.log_file.empty()) {
     rpc::supervisor::ProcessSpec logger;
     logger.name = "lcm-logger";
-    logger.resolved = "/usr/bin/lcm-logger";
+    // The observer must not be the one that falls behind: a lockstep run goes as fast as the
+    // host allows, and a starved logger overflows its socket (loss in the log, not in the loop).
+    // So it runs at nice -10, every thread of it (without the privilege nice says so and runs it
+    // at the normal priority).
+    logger.resolved = "/usr/bin/nice";
     // A 4 MiB socket buffer (liblcm's default 208 kB drops datagrams when the host is busy).
-    logger.args = {"-q", "-f", "--lcm-url=" + url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304",
+    logger.args = {"-n", "-10", "/usr/bin/lcm-logger", "-q", "-f", "--lcm-url=" + url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304",
                    o.log_file};
     logger.wait_ready = false;
     if (!group.start(logger)) return group.stop_all(1);
     std::printf("supervisor: logging every channel to %s\n", o.log_file.c_str());
   }
   if (o.in_process) {
-    const int code = run_in_process(launch, use_lcm ? url : std::string(), o.duration_s);
+    const int code = run_in_process(launch, use_lcm ? url : std::string(), o.duration_s,
+                                    [&](const ProcessMonitor& m) { report(o, launch, m); });
     return group.stop_all(code);
   }
   for (const auto& spec : launch.processes) {
@@ -166,7 +187,9 @@ int run_up(const Options& o) {
   }
   std::printf("supervisor: all %zu processes running; Ctrl-C stops them\n", launch.processes.size());
   std::fflush(stdout);
-  return group.stop_all(group.watch(o.duration_s));
+  const int code = group.stop_all(group.watch(o.duration_s));
+  report(o, launch, monitor);
+  return code;
 }
 
 }  // namespace
