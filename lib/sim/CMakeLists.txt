@@ -14,9 +14,16 @@ endforeach()
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mj_inc_ok}"
                       IMPORTED_GLOBAL TRUE)
 
+# rpc_sim_mesh: URDF mesh paths (package://) and STL/OBJ/DAE triangles, for both engines.
+find_library(RPC_TINYXML_LIB tinyxml REQUIRED)
+add_library(rpc_sim_mesh STATIC src/urdf_mesh.cpp)
+target_include_directories(rpc_sim_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rpc_sim_mesh PUBLIC Eigen3::Eigen PRIVATE ${RPC_TINYXML_LIB})
+
 add_library(rpc_sim_mujoco_model STATIC src/mujoco_model.cpp src/mujoco_precision.cpp)
 target_include_directories(rpc_sim_mujoco_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rpc_sim_mujoco_model PUBLIC rpc_model mujoco::mujoco PRIVATE urdfdom::urdfdom_model)
+target_link_libraries(rpc_sim_mujoco_model PUBLIC rpc_model mujoco::mujoco
+                      PRIVATE rpc_sim_mesh urdfdom::urdfdom_model ${RPC_TINYXML_LIB})
 
 # rpc_sim_ode: the ODE 0.16 backend (its own target: ODE's headers stay private to it).
 include(${CMAKE_CURRENT_SOURCE_DIR}/ode.cmake)

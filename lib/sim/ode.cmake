@@ -14,4 +14,4 @@ add_library(rpc_sim_ode STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ode_backend.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ode_backend_build.cpp)
 target_include_directories(rpc_sim_ode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rpc_sim_ode PUBLIC rpc_model Eigen3::Eigen PRIVATE PkgConfig::ODE urdfdom::urdfdom_model)
+target_link_libraries(rpc_sim_ode PUBLIC rpc_model Eigen3::Eigen PRIVATE PkgConfig::ODE urdfdom::urdfdom_model rpc_sim_mesh)

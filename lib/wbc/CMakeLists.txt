@@ -14,7 +14,7 @@ add_library(rpc_wbc STATIC
   src/point_contact.cpp
   src/surface_contact.cpp
   src/internal_constraint.cpp
-  src/rolling_joint_constraint.cpp
+  src/coupled_joint_constraint.cpp
   src/tci_container.cpp
   src/contact_stack.cpp
   src/internal_force_projection.cpp

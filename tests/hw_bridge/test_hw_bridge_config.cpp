@@ -78,7 +78,7 @@ TEST(HwBridgeConfig, JointOrderIsSimBridgeOrder) {
   spec.urdf_path = c.urdf;
   spec.floating_base = true;
   spec.foot_frames = {"l_foot_contact", "r_foot_contact"};
-  spec.coupled = c.coupled;
+  for (const auto& [passive, driver] : c.coupled) spec.coupled.emplace_back(passive, driver);
   rpc::sim::MujocoBackend sim(spec);
   EXPECT_EQ(sim.joint_names(), L.joint_names);
   // passive rolling-knee joints are no motors; they read their driver

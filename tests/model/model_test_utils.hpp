@@ -29,6 +29,18 @@ inline std::vector<RobotCase> robot_cases() {
           {"arm", dir + "arm/arm.urdf", BaseType::kFixed}};
 }
 
+/// The URDFs written for the URDF-support tests (tests/model/urdf, gen_urdfs.py):
+/// mimic couplings, massless links, fixed-child mass, continuous joints, meshes
+/// and a 60-DoF tree.
+inline std::vector<RobotCase> test_urdf_cases() {
+  const std::string dir = std::string(RPC_SOURCE_DIR) + "/tests/model/urdf/";
+  return {{"mimic_gripper", dir + "mimic_gripper.urdf", BaseType::kFixed},
+          {"prismatic_mimic_gripper", dir + "prismatic_mimic_gripper.urdf", BaseType::kFixed},
+          {"massless_links", dir + "massless_links.urdf", BaseType::kFloating},
+          {"meshes", dir + "meshes.urdf", BaseType::kFixed},
+          {"tree60", dir + "tree60.urdf", BaseType::kFloating}};
+}
+
 /// Random configuration: joints uniform within their limits (continuous joints
 /// in [-pi, pi]), base position in [-1, 1]^3, uniformly random base orientation.
 inline Eigen::VectorXd random_q(const Model& model, std::mt19937& rng) {

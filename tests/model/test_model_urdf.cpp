@@ -1,7 +1,9 @@
-// URDF parsing errors and sanity of the project's three robots.
-//   * mimic joint, missing <inertial> on a moving link, floating joint below the
-//     root, closed loop, missing file, unknown lookup names: std::runtime_error naming the
-//     file and the element;
+// URDF parsing, errors and sanity of the project's three robots.
+//   * <mimic> -> JointCoupling (and its errors), fixed-child mass merged, massless
+//     middle links, massless moving leaf / bad inertia / negative mass with the fix,
+//     the fixed-base CoM convention, floating joint below the root, closed loop,
+//     missing file, unknown lookup names: std::runtime_error naming the file and
+//     the element;
 //   * every <inertial>: positive mass, positive-definite inertia satisfying the
 //     triangle inequality on the principal moments;
 //   * masses, joint counts, limits, named frames; humanoid standing CoM height
@@ -17,6 +19,7 @@
 #include "model_test_utils.hpp"
 #include "rpc/model/centroidal.hpp"
 #include "rpc/model/kinematics.hpp"
+#include "rpc/model/data.hpp"
 
 namespace rpc::model::test {
 namespace {
@@ -44,20 +47,128 @@ void expect_error(const std::string& path, const std::vector<std::string>& needl
   }
 }
 
-TEST(ModelUrdfErrors, MimicJointNamesTheJoint) {
+const char* kLinkC =
+    R"(<link name="c"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>)";
+const char* kJ1 =
+    R"(<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)";
+
+TEST(ModelUrdf, MimicBecomesACoupling) {
   const std::string path = write_temp(
       "mimic.urdf",
-      std::string(kLinkA) + kLinkB +
-          R"(<link name="c"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
-      <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-      <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="j1"/></joint>)");
-  expect_error(path, {path, "joint 'j2'", "mimic"});
+      std::string(kLinkA) + kLinkB + kLinkC + kJ1 +
+          R"(<joint name="j2" type="continuous"><parent link="a"/><child link="c"/><axis xyz="0 1 0"/><limit effort="1" velocity="1"/><mimic joint="j1" multiplier="-2.5" offset="0.25"/></joint>)");
+  const Model model = Model::from_urdf(path, BaseType::kFixed);
+  ASSERT_EQ(model.couplings().size(), 1u);
+  EXPECT_EQ(model.couplings()[0], JointCoupling("j2", "j1", -2.5, 0.25));
+  EXPECT_EQ(model.nv(), 2);  // the slave stays a dof
+  const Joint& j2 = model.joints()[model.joint_index("j2")];
+  EXPECT_TRUE(std::isinf(j2.lower) && std::isinf(j2.upper)) << "continuous: no limits";
+  // merge_couplings: the URDF's first, then new ones; a contradicting one throws.
+  const auto merged = merge_couplings(model, {{"j2", "j1", -2.5, 0.25}});
+  EXPECT_EQ(merged.size(), 1u);
+  try {
+    merge_couplings(model, {{"j2", "j1", 1.0, 0.0}});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("already coupled to 'j1' (ratio -2.5"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(merge_couplings(model, {{"j2", "nope"}}), std::runtime_error);
 }
 
-TEST(ModelUrdfErrors, MissingInertialOnMovingLinkNamesTheLink) {
-  const std::string path = write_temp("noinertial.urdf", std::string(kLinkA) + R"(<link name="b"/>
-      <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)");
-  expect_error(path, {path, "link 'b'", "inertial"});
+TEST(ModelUrdfErrors, MimicOfUnknownOrChainedJointNamesTheFix) {
+  const std::string unknown = write_temp(
+      "mimic_unknown.urdf",
+      std::string(kLinkA) + kLinkB +
+          R"(<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="jx"/></joint>)");
+  expect_error(unknown, {unknown, "joint 'j1'", "<mimic joint=\"jx\">", "no such joint"});
+  const std::string chained = write_temp(
+      "mimic_chain.urdf",
+      std::string(kLinkA) + kLinkB + kLinkC + R"(<link name="d"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>)" +
+          kJ1 +
+          R"(<joint name="j2" type="revolute"><parent link="a"/><child link="c"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="j1" multiplier="2" offset="0.5"/></joint>
+      <joint name="j3" type="revolute"><parent link="a"/><child link="d"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="j2" multiplier="3" offset="1"/></joint>)");
+  // j3 = 3 (2 j1 + 0.5) + 1 = 6 j1 + 2.5
+  expect_error(chained, {chained, "joint 'j3'", "mimic 'j1' directly (multiplier 6, offset 2.5)"});
+}
+
+TEST(ModelUrdfErrors, MasslessMovingLeafGivesTheFix) {
+  const std::string path = write_temp("noinertial.urdf", std::string(kLinkA) + R"(<link name="finger_left"/>
+      <joint name="finger_joint" type="prismatic"><parent link="a"/><child link="finger_left"/><axis xyz="0 0 1"/><limit lower="0" upper="0.04" effort="1" velocity="1"/></joint>)");
+  expect_error(path, {path, "link 'finger_left' (joint 'finger_joint', prismatic) has no <inertial>",
+                      "give it a mass (e.g. <inertial><mass value=\"0.01\"/>", "or make its joint fixed"});
+  const std::string zero = write_temp("zeromass.urdf", std::string(kLinkA) + R"(<link name="b"><inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>)" + kJ1);
+  expect_error(zero, {zero, "link 'b' (joint 'j1', revolute) has zero mass", "make its joint fixed"});
+}
+
+TEST(ModelUrdf, FixedChildMassAndMasslessMiddleLinksAreMerged) {
+  // Root 'a' without inertial, its mass in the fixed child 'am'; 'b' massless
+  // between j1 and j2; 'c' has its mass in the fixed child 'cm' only.
+  const std::string path = write_temp(
+      "merge.urdf",
+      R"(<link name="a"/><link name="am"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+      <joint name="aw" type="fixed"><parent link="a"/><child link="am"/><origin xyz="0 0 0.1"/></joint>
+      <link name="b"/><link name="c"/><link name="cm"><inertial><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>)" +
+          std::string(R"(<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="cw" type="fixed"><parent link="c"/><child link="cm"/><origin xyz="0.2 0 0"/></joint>)"));
+  for (const BaseType base : {BaseType::kFloating, BaseType::kFixed}) {
+    const Model model = Model::from_urdf(path, base);
+    EXPECT_DOUBLE_EQ(model.total_mass(), 2.5);
+    EXPECT_DOUBLE_EQ(model.bodies()[0].mass, 2.0);
+    EXPECT_NEAR(model.bodies()[0].com_B.z(), 0.1, 1e-15);
+    EXPECT_EQ(model.bodies()[model.body_index("b")].mass, 0.0);
+    EXPECT_DOUBLE_EQ(model.bodies()[model.body_index("c")].mass, 0.5);
+    EXPECT_NEAR(model.bodies()[model.body_index("c")].com_B.x(), 0.2, 1e-15);
+  }
+}
+
+TEST(ModelUrdfErrors, BadInertiaNamesFileLinkAndValues) {
+  const auto link = [](const std::string& mass, const std::string& inertia) {
+    return R"(<link name="b"><inertial><mass value=")" + mass + R"("/><inertia )" + inertia +
+           R"(/></inertial></link>)";
+  };
+  const std::string tri = write_temp(
+      "triangle.urdf",
+      std::string(kLinkA) + link("1", R"(ixx="1" iyy="1" izz="3" ixy="0" ixz="0" iyz="0")") + kJ1);
+  expect_error(tri, {tri, "link 'b'", "triangle inequality", "ixx 1, iyy 1, izz 3",
+                     "1 + 1 < 3", "MuJoCo refuses"});
+  const std::string npd = write_temp(
+      "notpd.urdf",
+      std::string(kLinkA) + link("1", R"(ixx="0.1" iyy="0.1" izz="0.1" ixy="0.2" ixz="0" iyz="0")") + kJ1);
+  expect_error(npd, {npd, "link 'b'", "not positive definite", "ixy 0.2"});
+  const std::string neg = write_temp(
+      "negmass.urdf",
+      std::string(kLinkA) + link("-1", R"(ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0")") + kJ1);
+  expect_error(neg, {neg, "link 'b'", "negative", "mass -1"});
+  // A fixed child's bad inertia is found too (it is merged, not ignored).
+  const std::string fixed_child = write_temp(
+      "fixedbad.urdf", std::string(kLinkA) + link("1", R"(ixx="1" iyy="1" izz="3" ixy="0" ixz="0" iyz="0")") +
+                           R"(<joint name="w" type="fixed"><parent link="a"/><child link="b"/></joint>)");
+  expect_error(fixed_child, {fixed_child, "link 'b'", "triangle inequality"});
+}
+
+TEST(ModelUrdf, FixedBaseComIncludesTheWeldedRoot) {
+  // Convention (model.hpp): com_W and J_com are those of the whole robot, the
+  // welded root's mass included (its Jacobian columns do not exist: it never moves).
+  const std::string path = write_temp(
+      "fixedcom.urdf",
+      R"(<link name="a"><inertial><origin xyz="0 0 1"/><mass value="3"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+      <link name="b"><inertial><origin xyz="1 0 0"/><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>)" +
+          std::string(kJ1));
+  const Model model = Model::from_urdf(path, BaseType::kFixed);
+  Data data(model);
+  Eigen::VectorXd q(1);
+  q << 0.3;
+  jacobian_center_of_mass(model, data, q);
+  EXPECT_DOUBLE_EQ(data.mass, 4.0);
+  const Eigen::Vector3d expected = (3.0 * Eigen::Vector3d(0, 0, 1) +
+                                    1.0 * Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0)) /
+                                   4.0;
+  EXPECT_LT((data.com_W - expected).norm(), 1e-15);
+  // d com / d q = (1/4) d(c_b)/dq
+  EXPECT_LT((data.J_com.col(0) - Eigen::Vector3d(-std::sin(0.3), std::cos(0.3), 0) / 4.0).norm(),
+            1e-15);
 }
 
 TEST(ModelUrdfErrors, FloatingJointBelowRootNamesTheJoint) {

@@ -182,7 +182,8 @@ TEST_P(VsMujoco, CenterOfMassAndJacobianMatchSubtreeCom) {
     worst =
         std::max(worst, rel_err(jacobian_center_of_mass(*model_, *data_, q), from_mj_rows(jacp)));
     worst = std::max(worst, rel_err(data_->com_W, com_mj));
-    EXPECT_NEAR(data_->mass, m_->body_subtreemass[root], 1e-12);
+    // 1e-9: MuJoCo carries 1e-12 kg on each massless moving link (mujoco_model.hpp).
+    EXPECT_NEAR(data_->mass, m_->body_subtreemass[root], 1e-9 * data_->mass);
   }
   EXPECT_LE(worst, kTol) << GetParam().name;
   std::printf("[%s] worst relative error %.3g\n", GetParam().name.c_str(), worst);
@@ -217,6 +218,8 @@ TEST_P(VsMujoco, IntegrateMatchesMjIntegratePos) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, VsMujoco, ::testing::ValuesIn(robot_cases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(TestUrdfs, VsMujoco, ::testing::ValuesIn(test_urdf_cases()),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -30,8 +30,8 @@ TEST(OdeBackend, SetStateRoundTripHumanoid) {
   q[b.model().joint_index("neck_pitch")] = -0.4;
   q[b.model().joint_index("r_shoulder_pitch")] = 1.1;
   Eigen::VectorXd qd = Eigen::VectorXd::LinSpaced(b.num_joints(), -1.0, 1.0);
-  for (const auto& [p, d] : humanoid_spec().coupled)
-    qd[b.model().joint_index(p)] = qd[b.model().joint_index(d)];
+  for (const auto& c : humanoid_spec().coupled)
+    qd[b.model().joint_index(c.slave)] = qd[b.model().joint_index(c.master)];
   BaseState base;
   base.pos_W = Eigen::Vector3d(0.3, -0.2, 1.5);
   base.quat_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));

@@ -23,9 +23,9 @@ class StandingHumanoid {
     base.pos_W.z() = base_height_for(backend_, q_des_, {"l_foot_contact", "r_foot_contact"}, 0.0);
     backend_.set_state(base, q_des_, Eigen::VectorXd::Zero(backend_.num_joints()));
     bounded_pd_gains(backend_, base, q_des_, kKpMax, kKdMax, kp_, kd_);
-    for (const auto& [p, d] : spec().coupled) {  // passive joints get no torque
-      kp_[backend_.model().joint_index(p)] = 0.0;
-      kd_[backend_.model().joint_index(p)] = 0.0;
+    for (const auto& c : spec().coupled) {  // passive joints get no torque
+      kp_[backend_.model().joint_index(c.slave)] = 0.0;
+      kd_[backend_.model().joint_index(c.slave)] = 0.0;
     }
     tau_ = Eigen::VectorXd::Zero(backend_.num_joints());
   }

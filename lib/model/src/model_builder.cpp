@@ -1,6 +1,8 @@
 // URDF -> rpc::model::Model (urdfdom parsing, fixed-joint merging, checks).
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -9,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rpc/model/model.hpp"
 
@@ -47,6 +50,32 @@ std::map<std::string, int> joint_file_order(const std::string& text) {
   return order;
 }
 
+const char* joint_kind(const urdf::Joint& joint) {
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    default:
+      return "unknown";
+  }
+}
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(9);
+  os << x;
+  return os.str();
+}
+
 }  // namespace
 
 /// Builds a Model; a friend of Model so it can fill the private members.
@@ -72,6 +101,8 @@ class ModelBuilder {
     model_.floating_ = base_ == BaseType::kFloating;
     add_root(root);
     visit_children(root, 0, SE3());
+    check_masses();
+    resolve_couplings();
     finish();
     return std::move(model_);
   }
@@ -90,26 +121,58 @@ class ModelBuilder {
       body.nv = 6;
       nq_ = 7;
       nv_ = 6;
-      require_inertial(root, "floating-base root link");
     } else {
       body.joint_type = JointType::kWeld;
     }
     model_.bodies_.push_back(body);
+    body_joint_.push_back(nullptr);
+    body_has_inertial_.push_back(false);
     add_link_inertia(root, 0, SE3());
     add_frame(root->name, 0, SE3());
   }
 
-  void require_inertial(const urdf::LinkConstSharedPtr& link, const std::string& what) const {
-    if (!link->inertial || !(link->inertial->mass > 0.0)) {
-      throw std::runtime_error("rpc::model: " + where("link", link->name) + " (" + what +
-                               ") has no <inertial> with positive mass; every moving link "
-                               "needs one");
+  /// Positive definite and a + b >= c for the principal moments (relative
+  /// tolerance 1e-9: MuJoCo refuses what fails the exact test).
+  void check_inertia(const urdf::Link& link) const {
+    const urdf::Inertial& in = *link.inertial;
+    const std::string values = "mass " + num(in.mass) + ", ixx " + num(in.ixx) + ", iyy " +
+                               num(in.iyy) + ", izz " + num(in.izz) + ", ixy " + num(in.ixy) +
+                               ", ixz " + num(in.ixz) + ", iyz " + num(in.iyz);
+    if (!std::isfinite(in.mass) || in.mass < 0.0) {
+      throw std::runtime_error("rpc::model: " + where("link", link.name) +
+                               ": <inertial> has a negative or non-finite mass (" + values + ")");
+    }
+    if (in.mass == 0.0) return;  // massless link: its inertia is ignored
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (!I.allFinite()) {
+      throw std::runtime_error("rpc::model: " + where("link", link.name) +
+                               ": <inertia> has a non-finite entry (" + values + ")");
+    }
+    const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+    const std::string moments =
+        "principal moments " + num(e[0]) + ", " + num(e[1]) + ", " + num(e[2]);
+    if (!(e[0] > 0.0)) {
+      throw std::runtime_error("rpc::model: " + where("link", link.name) +
+                               ": <inertia> is not positive definite (" + values + "; " +
+                               moments + "); every moment about a principal axis must be > 0");
+    }
+    if (e[0] + e[1] < e[2] * (1.0 - 1e-9)) {
+      throw std::runtime_error(
+          "rpc::model: " + where("link", link.name) +
+          ": <inertia> violates the triangle inequality (" + values + "; " + moments + ": " +
+          num(e[0]) + " + " + num(e[1]) + " < " + num(e[2]) +
+          "); no rigid body has it (MuJoCo refuses it): fix the URDF values, e.g. from the "
+          "link's geometry");
     }
   }
 
   /// Adds the link's inertia (link frame placed at X_BL in body b) to body b.
   void add_link_inertia(const urdf::LinkConstSharedPtr& link, int b, const SE3& X_BL) {
-    if (!link->inertial || link->inertial->mass <= 0.0) return;
+    if (!link->inertial) return;
+    check_inertia(*link);
+    body_has_inertial_[b] = true;
+    if (link->inertial->mass <= 0.0) return;
     const urdf::Inertial& in = *link->inertial;
     Eigen::Matrix3d I_c;
     I_c << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
@@ -170,7 +233,6 @@ class ModelBuilder {
   int add_moving_joint(const urdf::Joint& joint, const urdf::LinkConstSharedPtr& child, int parent,
                        const SE3& X_PJ) {
     check_joint(joint);
-    require_inertial(child, "child of moving joint '" + joint.name + "'");
     Body body;
     body.name = child->name;
     body.parent = parent;
@@ -187,7 +249,10 @@ class ModelBuilder {
     body.nv = 1;
     body.joint = static_cast<int>(model_.joints_.size());
     model_.bodies_.push_back(body);
+    body_joint_.push_back(&joint);
+    body_has_inertial_.push_back(false);
     const int b = static_cast<int>(model_.bodies_.size()) - 1;
+    if (joint.mimic) mimics_.push_back(&joint);
 
     Joint j;
     j.name = joint.name;
@@ -215,11 +280,6 @@ class ModelBuilder {
   }
 
   void check_joint(const urdf::Joint& joint) const {
-    if (joint.mimic) {
-      throw std::runtime_error("rpc::model: " + where("joint", joint.name) +
-                               " uses <mimic>, which is not supported (model the coupling as a "
-                               "constraint in the controller)");
-    }
     if (joint.type == urdf::Joint::FLOATING || joint.type == urdf::Joint::PLANAR) {
       throw std::runtime_error(
           "rpc::model: " + where("joint", joint.name) +
@@ -229,6 +289,65 @@ class ModelBuilder {
         joint.type != urdf::Joint::PRISMATIC) {
       throw std::runtime_error("rpc::model: " + where("joint", joint.name) +
                                " has an unsupported joint type");
+    }
+  }
+
+  /// After every fixed link is merged: each moving body needs mass itself or in
+  /// a descendant body; the whole robot needs mass.
+  void check_masses() const {
+    const auto& bodies = model_.bodies_;
+    std::vector<double> subtree(bodies.size(), 0.0);
+    for (int b = static_cast<int>(bodies.size()) - 1; b >= 0; --b) {
+      subtree[b] += bodies[b].mass;
+      if (bodies[b].parent >= 0) subtree[bodies[b].parent] += subtree[b];
+    }
+    for (std::size_t b = 1; b < bodies.size(); ++b) {
+      if (subtree[b] > 0.0) continue;
+      const urdf::Joint& j = *body_joint_[b];
+      throw std::runtime_error(
+          "rpc::model: " + where("link", bodies[b].name) + " (joint '" + j.name + "', " +
+          joint_kind(j) + ") " +
+          (body_has_inertial_[b] ? "has zero mass" : "has no <inertial>") +
+          " and carries no link with mass: give it a mass (e.g. <inertial><mass "
+          "value=\"0.01\"/><inertia ixx=\"1e-6\" iyy=\"1e-6\" izz=\"1e-6\" ixy=\"0\" "
+          "ixz=\"0\" iyz=\"0\"/></inertial>) or make its joint fixed");
+    }
+    if (!(subtree[0] > 0.0)) {
+      throw std::runtime_error("rpc::model: URDF '" + path_ +
+                               "' has no link with positive mass (no <inertial> anywhere)");
+    }
+  }
+
+  /// <mimic> -> JointCoupling. The master must be a moving joint that does not
+  /// mimic another one itself (compose the two instead).
+  void resolve_couplings() {
+    for (const urdf::Joint* j : mimics_) {
+      const urdf::JointMimic& mimic = *j->mimic;
+      const auto is_joint = [&](const Joint& mj) { return mj.name == mimic.joint_name; };
+      const auto& joints = model_.joints_;
+      if (std::none_of(joints.begin(), joints.end(), is_joint)) {
+        const auto master = urdf_->getJoint(mimic.joint_name);
+        throw std::runtime_error(
+            "rpc::model: " + where("joint", j->name) + " has <mimic joint=\"" +
+            mimic.joint_name + "\">, but " +
+            (master ? "that joint is fixed: remove the <mimic> or make '" + j->name + "' fixed"
+                    : std::string("there is no such joint")));
+      }
+      const auto chained = std::find_if(mimics_.begin(), mimics_.end(), [&](const urdf::Joint* o) {
+        return o->name == mimic.joint_name;
+      });
+      if (chained != mimics_.end()) {
+        const urdf::JointMimic& m2 = *(*chained)->mimic;
+        throw std::runtime_error(
+            "rpc::model: " + where("joint", j->name) + " mimics '" + mimic.joint_name +
+            "', which mimics '" + m2.joint_name + "' itself: make '" + j->name + "' mimic '" +
+            m2.joint_name + "' directly (multiplier " + num(mimic.multiplier * m2.multiplier) +
+            ", offset " + num(mimic.multiplier * m2.offset + mimic.offset) + ")");
+      }
+      if (mimic.joint_name == j->name) {
+        throw std::runtime_error("rpc::model: " + where("joint", j->name) + " mimics itself");
+      }
+      model_.couplings_.emplace_back(j->name, mimic.joint_name, mimic.multiplier, mimic.offset);
     }
   }
 
@@ -250,6 +369,9 @@ class ModelBuilder {
   urdf::ModelInterfaceSharedPtr urdf_;
   std::map<std::string, int> order_;
   std::map<std::string, std::string> reached_by_;  ///< link -> joint that reached it
+  std::vector<const urdf::Joint*> body_joint_;      ///< per body: its URDF joint (root: null)
+  std::vector<bool> body_has_inertial_;             ///< per body: a merged link has <inertial>
+  std::vector<const urdf::Joint*> mimics_;          ///< moving joints with <mimic>
   Model model_;
   int nq_ = 0;
   int nv_ = 0;
@@ -285,6 +407,41 @@ Model Model::with_gravity(const Eigen::Vector3d& gravity_W) const {
   Model copy = *this;
   copy.gravity_W_ = gravity_W;
   return copy;
+}
+
+}  // namespace rpc::model
+
+namespace rpc::model {
+
+std::vector<JointCoupling> merge_couplings(const Model& model,
+                                           const std::vector<JointCoupling>& extra) {
+  std::vector<JointCoupling> out = model.couplings();
+  const auto fail = [&](const JointCoupling& c, const std::string& what) {
+    return std::runtime_error("rpc::model: URDF '" + model.urdf_path() + "', coupling (slave '" +
+                              c.slave + "', master '" + c.master + "'): " + what);
+  };
+  for (const JointCoupling& c : extra) {
+    for (const std::string* name : {&c.slave, &c.master}) {
+      model.joint_index(*name);  // throws naming the joint and the URDF
+    }
+    if (c.slave == c.master) throw fail(c, "a joint cannot be coupled to itself");
+    const auto same_slave = std::find_if(out.begin(), out.end(),
+                                         [&](const JointCoupling& o) { return o.slave == c.slave; });
+    if (same_slave != out.end()) {
+      if (!(*same_slave == c)) {
+        throw fail(c, "the slave is already coupled to '" + same_slave->master + "' (ratio " +
+                          num(same_slave->ratio) + ", offset " + num(same_slave->offset) + ")");
+      }
+      continue;
+    }
+    out.push_back(c);
+  }
+  for (const JointCoupling& c : out) {
+    for (const JointCoupling& o : out) {
+      if (o.master == c.slave) throw fail(c, "the slave is also the master of '" + o.slave + "'");
+    }
+  }
+  return out;
 }
 
 }  // namespace rpc::model

@@ -31,7 +31,8 @@ void add_imu_site(std::string& xml, const std::string& body) {
   }
 }
 
-std::string extension_xml(const rpc::model::Model& model, const SimRobotSpec& spec) {
+std::string extension_xml(const rpc::model::Model& model, const SimRobotSpec& spec,
+                          const std::vector<rpc::model::JointCoupling>& couplings) {
   std::ostringstream x;
   x.precision(17);
   x << "  <actuator>\n";
@@ -41,14 +42,7 @@ std::string extension_xml(const rpc::model::Model& model, const SimRobotSpec& sp
       << -j.effort_limit << " " << j.effort_limit << "\"/>\n";
   }
   x << "  </actuator>\n";
-  if (!spec.coupled.empty()) {
-    x << "  <equality>\n";
-    for (const auto& c : spec.coupled) {
-      x << "    <joint joint1=\"" << c.first << "\" joint2=\"" << c.second << "\" polycoef=\"0 1 0 0 0\" solref=\"" << 2.0 * spec.timestep
-        << " 1\" solimp=\"0.99 0.999 0.0001\"/>\n";
-    }
-    x << "  </equality>\n";
-  }
+  x << rpc::sim::joint_equalities_xml(couplings, 2.0 * spec.timestep);
   x << "  <sensor>\n"
     << "    <accelerometer name=\"rpc_accel\" site=\"rpc_imu\"/>\n"
     << "    <gyro name=\"rpc_gyro\" site=\"rpc_imu\"/>\n"
@@ -86,6 +80,7 @@ void MujocoBackend::build_model() {
   opt.fuse_static_bodies = false;
   opt.add_ground = true;
   opt.timestep = spec_.timestep;
+  opt.mimic_equalities = false;  // all couplings are added below, with this step's solref
   rpc::sim::MjModelPtr base = rpc::sim::load_mujoco_model(spec_.urdf_path, opt);
 
   char tmpl[] = "/tmp/rpc_sim_XXXXXX.xml";
@@ -101,7 +96,7 @@ void MujocoBackend::build_model() {
   std::string xml = read_file(path);
   add_imu_site(xml, spec_.imu_frame);
   const std::size_t end = xml.rfind("</mujoco>");
-  xml.insert(end, extension_xml(model_, spec_));
+  xml.insert(end, extension_xml(model_, spec_, rpc::model::merge_couplings(model_, spec_.coupled)));
   {
     std::ofstream out(path);
     out << xml;

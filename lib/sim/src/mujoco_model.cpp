@@ -1,13 +1,18 @@
 #include "rpc/sim/mujoco_model.hpp"
 
+#include <sys/stat.h>
+#include <tinyxml.h>
 #include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
+
+#include "rpc/sim/urdf_mesh.hpp"
 
 namespace rpc::sim {
 
@@ -56,6 +61,67 @@ std::string world_link(const MujocoModelOptions& options) {
   return s + "  </link>\n";
 }
 
+/// The URDF edits MuJoCo needs (see the header): tiny inertials on massless
+/// moving links, <visual> removed (discarded anyway), collision mesh files
+/// resolved to absolute paths (DAE converted to OBJ).
+/// MuJoCo's URDF importer keeps only the file name of a mesh and looks for it
+/// in <compiler meshdir>: every collision mesh is copied into one folder per
+/// URDF as <link>_<k>.<ext> (unique names), which becomes the meshdir.
+std::string copy_mesh_into(const std::string& dir, const std::string& link, int k,
+                           const std::string& source) {
+  const std::string ext = source.substr(source.find_last_of('.'));
+  const std::string name = link + "_" + std::to_string(k) + ext;
+  std::ifstream in(source, std::ios::binary);
+  std::ofstream out(dir + "/" + name, std::ios::binary);
+  out << in.rdbuf();
+  if (!in || !out) throw std::runtime_error("rpc::sim: cannot copy mesh '" + source + "' to " + dir);
+  return name;
+}
+
+std::string prepare_urdf_for_mujoco(const std::string& urdf_path, const std::string& text,
+                                    const urdf::ModelInterface& urdf, std::string& meshdir) {
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  TiXmlElement* robot = doc.RootElement();
+  if (doc.Error() || robot == nullptr) {
+    throw std::runtime_error("rpc::sim: URDF '" + urdf_path + "' is not valid XML");
+  }
+  for (TiXmlElement* link = robot->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link")) {
+    const char* name = link->Attribute("name");
+    const urdf::LinkConstSharedPtr l = urdf.getLink(name ? name : "");
+    if (!l) continue;
+    while (TiXmlElement* vis = link->FirstChildElement("visual")) link->RemoveChild(vis);
+    const bool moving = l->parent_joint && l->parent_joint->type != urdf::Joint::FIXED;
+    if (moving && (!l->inertial || !(l->inertial->mass > 0.0))) {
+      if (TiXmlElement* old = link->FirstChildElement("inertial")) link->RemoveChild(old);
+      TiXmlDocument tiny;
+      tiny.Parse(
+          "<inertial><mass value=\"1e-12\"/><inertia ixx=\"1e-12\" iyy=\"1e-12\" "
+          "izz=\"1e-12\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>");
+      link->InsertEndChild(*tiny.RootElement());
+    }
+    int k = 0;
+    for (TiXmlElement* col = link->FirstChildElement("collision"); col;
+         col = col->NextSiblingElement("collision")) {
+      TiXmlElement* geom = col->FirstChildElement("geometry");
+      TiXmlElement* mesh = geom ? geom->FirstChildElement("mesh") : nullptr;
+      if (mesh == nullptr || mesh->Attribute("filename") == nullptr) continue;
+      const std::string resolved = resolve_mesh_path(urdf_path, name, mesh->Attribute("filename"));
+      if (meshdir.empty()) {
+        const char* tmp = std::getenv("TMPDIR");
+        meshdir = std::string(tmp && *tmp ? tmp : "/tmp") + "/rpc_mujoco_meshes_" +
+                  std::to_string(std::hash<std::string>{}(urdf_path));
+        ::mkdir(meshdir.c_str(), 0755);
+      }
+      mesh->SetAttribute("filename", copy_mesh_into(meshdir, name, k++, mujoco_loadable_mesh(resolved)));
+    }
+  }
+  TiXmlPrinter printer;
+  doc.Accept(&printer);
+  return printer.CStr();
+}
+
 /// The MJCF stage: save, insert `extra` before </mujoco>, reload, restore precision.
 MjModelPtr with_mjcf_extra(const std::string& urdf_path, const mjModel& m_urdf,
                            const std::string& extra) {
@@ -82,12 +148,29 @@ MjModelPtr with_mjcf_extra(const std::string& urdf_path, const mjModel& m_urdf,
 
 }  // namespace
 
+std::string joint_equalities_xml(const std::vector<rpc::model::JointCoupling>& couplings,
+                                 double solref_time) {
+  if (couplings.empty()) return "";
+  std::ostringstream x;
+  x.precision(17);
+  x << "  <equality>\n";
+  for (const auto& c : couplings) {
+    x << "    <joint joint1=\"" << c.slave << "\" joint2=\"" << c.master << "\" polycoef=\""
+      << c.offset << " " << c.ratio << " 0 0 0\" solref=\"" << solref_time
+      << " 1\" solimp=\"0.99 0.999 0.0001\"/>\n";
+  }
+  x << "  </equality>\n";
+  return x.str();
+}
+
 std::string make_mujoco_urdf(const std::string& urdf_path, const MujocoModelOptions& options) {
-  std::string text = read_text(urdf_path);
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(text);
+  const std::string raw = read_text(urdf_path);
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(raw);
   if (!urdf || !urdf->getRoot()) {
     throw std::runtime_error("rpc::sim: urdfdom cannot parse URDF '" + urdf_path + "'");
   }
+  std::string meshdir;
+  std::string text = prepare_urdf_for_mujoco(urdf_path, raw, *urdf, meshdir);
   if (text.find("<mujoco") != std::string::npos) {
     throw std::runtime_error("rpc::sim: URDF '" + urdf_path +
                              "' has its own <mujoco> element; MuJoCo options belong in "
@@ -99,7 +182,9 @@ std::string make_mujoco_urdf(const std::string& urdf_path, const MujocoModelOpti
   }
   std::string extra = "  <mujoco>\n    <compiler fusestatic=\"";
   extra += options.fuse_static_bodies ? "true" : "false";
-  extra += "\" discardvisual=\"true\"/>\n  </mujoco>\n";
+  extra += "\" discardvisual=\"true\"";
+  if (!meshdir.empty()) extra += " meshdir=\"" + meshdir + "/\"";
+  extra += "/>\n  </mujoco>\n";
   if (options.floating_base || options.add_ground) {
     extra += world_link(options);
     extra += "  <joint name=\"" +
@@ -123,7 +208,19 @@ MjModelPtr load_mujoco_model(const std::string& urdf_path, const MujocoModelOpti
   if (!m) {
     throw std::runtime_error("rpc::sim: MuJoCo cannot load URDF '" + urdf_path + "': " + error);
   }
-  if (!options.mjcf_extra.empty()) m = with_mjcf_extra(urdf_path, *m, options.mjcf_extra);
+  std::string extra = options.mjcf_extra;
+  if (options.mimic_equalities) {
+    std::vector<rpc::model::JointCoupling> mimics;
+    const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_path);
+    for (const auto& [name, joint] : urdf->joints_) {
+      if (joint->mimic && joint->type != urdf::Joint::FIXED) {
+        mimics.emplace_back(name, joint->mimic->joint_name, joint->mimic->multiplier,
+                            joint->mimic->offset);
+      }
+    }
+    extra += joint_equalities_xml(mimics, 2.0 * options.timestep);
+  }
+  if (!extra.empty()) m = with_mjcf_extra(urdf_path, *m, extra);
   m->opt.timestep = options.timestep;
   return m;
 }

@@ -8,6 +8,7 @@
 
 #include "ode_backend_detail.hpp"
 #include "rpc/model/kinematics.hpp"
+#include "rpc/sim/urdf_mesh.hpp"
 
 namespace rpc::sim {
 
@@ -26,9 +27,10 @@ SE3 to_se3(const urdf::Pose& pose) {
           Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z)};
 }
 
-/// ODE geom for one urdfdom primitive (not yet attached to a body).
+/// ODE geom for one urdfdom primitive (not yet attached to a body). Meshes
+/// become trimeshes whose vertex/index arrays `mesh` keeps alive.
 dGeomID create_primitive(const SimRobotSpec& spec, const std::string& link,
-                         const urdf::Geometry& g) {
+                         const urdf::Geometry& g, OdeBackend::MeshData& mesh) {
   switch (g.type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(g);
@@ -40,9 +42,21 @@ dGeomID create_primitive(const SimRobotSpec& spec, const std::string& link,
     }
     case urdf::Geometry::SPHERE:
       return dCreateSphere(nullptr, static_cast<const urdf::Sphere&>(g).radius);
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(g);
+      const TriangleMesh tri =
+          load_mesh(resolve_mesh_path(spec.urdf_path, link, m.filename),
+                    Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z));
+      for (const Eigen::Vector3d& v : tri.vertices) mesh.vertices.insert(mesh.vertices.end(), {v.x(), v.y(), v.z()});
+      for (const auto& t : tri.triangles) mesh.indices.insert(mesh.indices.end(), {t[0], t[1], t[2]});
+      mesh.data = dGeomTriMeshDataCreate();
+      dGeomTriMeshDataBuildDouble(mesh.data, mesh.vertices.data(), 3 * sizeof(double),
+                                  static_cast<int>(tri.vertices.size()), mesh.indices.data(),
+                                  static_cast<int>(mesh.indices.size()), 3 * sizeof(dTriIndex));
+      return dCreateTriMesh(nullptr, mesh.data, nullptr, nullptr, nullptr);
+    }
     default:
-      throw build_error(spec,
-                        "link '" + link + "': only box/cylinder/sphere <collision> are supported");
+      throw build_error(spec, "link '" + link + "': unsupported <collision> geometry");
   }
 }
 
@@ -100,6 +114,7 @@ OdeBackend::OdeBackend(const SimRobotSpec& spec)
   ext_active_.assign(model_.num_bodies(), 0);
   try {
     build_bodies();
+    plan_couplings();
     build_joints();
     build_geoms();
     setup_feet_and_imu();
@@ -115,6 +130,9 @@ OdeBackend::OdeBackend(const SimRobotSpec& spec)
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(num_joints());
   Eigen::VectorXd q0(num_joints());
   for (int j = 0; j < num_joints(); ++j) q0[j] = q_model_[model_.joints()[j].idx_q];
+  for (const rpc::model::JointCoupling& c : rpc::model::merge_couplings(model_, spec_.coupled)) {
+    q0[model_.joint_index(c.slave)] = c.ratio * q0[model_.joint_index(c.master)] + c.offset;
+  }
   set_state(BaseState{}, q0, zero);
 }
 
@@ -146,11 +164,18 @@ void OdeBackend::build_bodies() {
     slot.com_B = mb.com_B;
     slot.mass = mb.mass;
     if (mb.joint_type == rpc::model::JointType::kWeld) continue;  // welded root: the world
-    if (!(mb.mass > 0.0)) throw build_error(spec_, "body '" + mb.name + "' has no mass");
     slot.id = dBodyCreate(world_);
     dMass m;
-    const Eigen::Matrix3d& I = mb.I_com_B;
-    dMassSetParameters(&m, mb.mass, 0.0, 0.0, 0.0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
+    Eigen::Matrix3d I = mb.I_com_B;
+    double mass = mb.mass;
+    if (!(mass > 0.0)) {
+      // A massless link between two joints (rpc::model allows it when a
+      // descendant has mass); ODE needs a positive mass: see kMasslessBodyMass.
+      mass = kMasslessBodyMass * model_.total_mass();
+      I = mass * 1e-4 * Eigen::Matrix3d::Identity();  // radius of gyration 1 cm
+      slot.mass = mass;
+    }
+    dMassSetParameters(&m, mass, 0.0, 0.0, 0.0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
                        I(1, 2));
     if (dMassCheck(&m) == 0)
       throw build_error(spec_, "body '" + mb.name + "' has an invalid inertia");
@@ -167,7 +192,7 @@ void OdeBackend::build_bodies() {
 void OdeBackend::build_joints() {
   // Precondition: bodies at q = 0 and data_ holds their kinematics (build_bodies).
   std::vector<bool> passive(model_.joints().size(), false);
-  for (const auto& [p, d] : spec_.coupled) passive[model_.joint_index(p)] = true;
+  for (const CouplingSlot& c : coupling_slots_) passive[c.slave] = true;
   joints_.resize(model_.joints().size());
   for (std::size_t j = 0; j < model_.joints().size(); ++j) {
     const rpc::model::Joint& mj = model_.joints()[j];
@@ -239,7 +264,8 @@ void OdeBackend::build_geoms() {
       if (body.id == nullptr) continue;  // welded root: part of the static world
       const SE3 X_BG = frame.X_BF * to_se3(col->origin);
       GeomSlot slot;
-      slot.id = create_primitive(spec_, link->name, *col->geometry);
+      slot.mesh = std::make_shared<MeshData>();
+      slot.id = create_primitive(spec_, link->name, *col->geometry, *slot.mesh);
       slot.body = frame.body;
       geoms_.push_back(slot);
       dGeomSetBody(slot.id, body.id);
@@ -276,47 +302,101 @@ void OdeBackend::setup_feet_and_imu() {
   }
 }
 
+namespace {
+/// +1 / -1: orientation of a joint axis relative to the world axis u.
+double sense(const dVector3 axis, const Eigen::Vector3d& u) {
+  return ode_detail::to_eigen(axis).dot(u) > 0.0 ? 1.0 : -1.0;
+}
+}  // namespace
+
+void OdeBackend::plan_couplings() {
+  // One transmission joint per coupling, between the two bodies whose relative
+  // rotation contains exactly the two joints: siblings (same parent body): the
+  // two child bodies; consecutive (slave's child is the master's parent, the
+  // rolling knee): the slave's parent and the master's child (and vice versa).
+  for (const rpc::model::JointCoupling& c : rpc::model::merge_couplings(model_, spec_.coupled)) {
+    CouplingSlot slot;
+    slot.slave = model_.joint_index(c.slave);
+    slot.master = model_.joint_index(c.master);
+    slot.ratio = c.ratio;
+    const auto& js = model_.joints()[slot.slave];
+    const auto& jm = model_.joints()[slot.master];
+    const int ps = model_.bodies()[js.body].parent, pm = model_.bodies()[jm.body].parent;
+    const std::string what = "coupling (slave '" + c.slave + "', master '" + c.master +
+                             "', ratio " + std::to_string(c.ratio) + "): ";
+    const char* supported =
+        "ODE couples two revolute joints with parallel axes whose bodies are siblings or "
+        "consecutive in the tree (transmission joint); simulate this robot in MuJoCo, or "
+        "restructure the URDF";
+    if (js.type != rpc::model::JointType::kRevolute || jm.type != rpc::model::JointType::kRevolute) {
+      throw build_error(spec_, what + "a prismatic joint; " + supported);
+    }
+    if (c.ratio == 0.0) throw build_error(spec_, what + "ratio 0: make the slave joint fixed");
+    if (ps == pm) {
+      slot.mode = CouplingSlot::kSiblings;
+      slot.body1 = js.body;
+      slot.body2 = jm.body;
+    } else if (pm == js.body) {
+      slot.mode = CouplingSlot::kConsecutive;
+      slot.body1 = ps;
+      slot.body2 = jm.body;
+    } else if (ps == jm.body) {
+      slot.mode = CouplingSlot::kConsecutive;
+      slot.body1 = js.body;
+      slot.body2 = pm;
+    } else {
+      throw build_error(spec_, what + "the joints are neither siblings nor consecutive; " +
+                                   supported);
+    }
+    if (slot.body1 < 0 || slot.body2 < 0 || bodies_[slot.body1].id == nullptr ||
+        bodies_[slot.body2].id == nullptr) {
+      throw build_error(spec_, what + "one of the coupled bodies is the welded root; " + supported);
+    }
+    coupling_slots_.push_back(slot);
+  }
+}
+
 void OdeBackend::build_couplings() {
   // Needs the hinges of both joints; anchors and axes are read back from ODE so
-  // this works at any configuration (construction and set_state).
-  if (coupled_joints_.empty()) {
-    for (const auto& [passive_name, driver_name] : spec_.coupled) {
-      const int p = model_.joint_index(passive_name);
-      const int d = model_.joint_index(driver_name);
-      const auto& jp = model_.joints()[p];
-      const auto& jd = model_.joints()[d];
-      const int mid = jp.body;
-      if (jp.type != rpc::model::JointType::kRevolute ||
-          jd.type != rpc::model::JointType::kRevolute || model_.bodies()[jd.body].parent != mid) {
-        throw build_error(spec_,
-                          "coupled pair (" + passive_name + ", " + driver_name +
-                              "): needs two revolute joints, the passive one's child being the "
-                              "driver's parent (rolling knee)");
-      }
-      coupled_joints_.emplace_back(p, d);
+  // this works at any configuration (construction and set_state). The
+  // transmission keeps its phase from creation, so q_slave = ratio q_master +
+  // offset must hold when it is built (set_state's precondition).
+  for (const CouplingSlot& c : coupling_slots_) {
+    const dJointID hs = joints_[c.slave].id, hm = joints_[c.master].id;
+    dVector3 as, am, axis_s, axis_m;
+    dJointGetHingeAnchor(hs, as);
+    dJointGetHingeAnchor(hm, am);
+    dJointGetHingeAxis(hs, axis_s);
+    dJointGetHingeAxis(hm, axis_m);
+    const Eigen::Vector3d u = ode_detail::to_eigen(axis_s);
+    const Eigen::Vector3d d = ode_detail::to_eigen(am) - ode_detail::to_eigen(as);
+    if (std::abs(u.dot(ode_detail::to_eigen(axis_m))) < 1.0 - 1e-9 || d.cross(u).norm() < 1e-6) {
+      throw build_error(spec_, "coupling (" + joint_names_[c.slave] + ", " +
+                                   joint_names_[c.master] +
+                                   "): the hinge axes must be parallel and apart (ODE "
+                                   "transmission joint)");
     }
-  }
-  for (const auto& [p, d] : coupled_joints_) {
-    dVector3 a1, a2, axis_p, axis_d;
-    dJointGetHingeAnchor(joints_[p].id, a1);
-    dJointGetHingeAnchor(joints_[d].id, a2);
-    dJointGetHingeAxis(joints_[p].id, axis_p);
-    dJointGetHingeAxis(joints_[d].id, axis_d);
-    if (ode_detail::to_eigen(axis_p).dot(ode_detail::to_eigen(axis_d)) < 1.0 - 1e-9 ||
-        (ode_detail::to_eigen(a2) - ode_detail::to_eigen(a1)).norm() < 1e-6) {
-      throw build_error(spec_, "coupled pair (" + joint_names_[p] + ", " + joint_names_[d] +
-                                   "): axes must be parallel, equally oriented and apart");
-    }
-    const int thigh = model_.bodies()[model_.joints()[p].body].parent;
-    dBodyID b1 = thigh >= 0 ? bodies_[thigh].id : nullptr;
-    dBodyID b2 = bodies_[model_.joints()[d].body].id;
+    // Rates about u of the two gears relative to the carrier body: siblings
+    // (sigma_s qd_s, sigma_m qd_m), consecutive (-sigma_s qd_s, sigma_m qd_m).
+    // Meshing gears (contact between the anchors) turn the other way round:
+    // w1 r1 = -w2 r2; a chain drive the same way: w1 r1 = w2 r2.
+    const double sigma = sense(axis_s, u) * sense(axis_m, u);
+    const double same_way = (c.mode == CouplingSlot::kSiblings ? 1.0 : -1.0) * sigma * c.ratio;
+    // qd_s / qd_m = ratio  <=>  r_master / r_slave = |ratio| (gear 1 at the slave's axis).
     dJointID t = dJointCreateTransmission(world_, nullptr);
-    dJointAttach(t, b1, b2);
-    dJointSetTransmissionMode(t, dTransmissionParallelAxes);
-    dJointSetTransmissionRatio(t, 1.0);
-    dJointSetTransmissionAnchor1(t, a1[0], a1[1], a1[2]);
-    dJointSetTransmissionAnchor2(t, a2[0], a2[1], a2[2]);
-    dJointSetTransmissionAxis(t, axis_p[0], axis_p[1], axis_p[2]);
+    dJointAttach(t, bodies_[c.body1].id, bodies_[c.body2].id);
+    const bool chain = same_way > 0.0;
+    dJointSetTransmissionMode(t, chain ? dTransmissionChainDrive : dTransmissionParallelAxes);
+    if (chain) {
+      const double r1 = 0.25 * d.norm();
+      dJointSetTransmissionRadius1(t, r1);
+      dJointSetTransmissionRadius2(t, r1 * std::abs(c.ratio));
+    } else {
+      dJointSetTransmissionRatio(t, 1.0 / std::abs(c.ratio));  // ODE: r1 / r2
+    }
+    dJointSetTransmissionAnchor1(t, as[0], as[1], as[2]);
+    dJointSetTransmissionAnchor2(t, am[0], am[1], am[2]);
+    dJointSetTransmissionAxis(t, u.x(), u.y(), u.z());
     dJointSetTransmissionBacklash(t, 0.0);
     couplings_.push_back(t);
   }

@@ -4,6 +4,7 @@
 
 #include <ode/ode.h>
 
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -89,9 +90,32 @@ struct OdeBackend::JointSlot {
 /// reached in practice.
 constexpr double kPassiveRowMaxEffort = 1.0e4;
 
+/// Triangles of a mesh geom; ODE keeps pointers into the arrays.
+struct OdeBackend::MeshData {
+  std::vector<double> vertices;
+  std::vector<dTriIndex> indices;
+  dTriMeshDataID data = nullptr;
+  MeshData() = default;
+  MeshData(const MeshData&) = delete;
+  MeshData& operator=(const MeshData&) = delete;
+  ~MeshData() {
+    if (data != nullptr) dGeomTriMeshDataDestroy(data);
+  }
+};
+
 struct OdeBackend::GeomSlot {
   dGeomID id = nullptr;
-  int body = -1;  ///< rpc::model body index
+  int body = -1;                      ///< rpc::model body index
+  std::shared_ptr<MeshData> mesh;     ///< trimesh geoms only (else empty)
+};
+
+/// One coupling q_slave = ratio q_master + offset (a transmission joint).
+struct OdeBackend::CouplingSlot {
+  enum Mode { kSiblings, kConsecutive };
+  int slave = -1, master = -1;  ///< joint indices
+  double ratio = 1.0;
+  Mode mode = kSiblings;
+  int body1 = -1, body2 = -1;  ///< rpc::model bodies the transmission connects
 };
 
 struct OdeBackend::FootSlot {

@@ -7,7 +7,9 @@ Actuation::Actuation(const rpc::model::Model& model)
   const auto& joints = model.joints();
   for (int j = 0; j < static_cast<int>(joints.size()); ++j) {
     const auto& jt = joints[j];
-    if (jt.effort_limit > 0.0) {
+    bool slave = false;
+    for (const auto& c : model.couplings()) slave = slave || c.slave == jt.name;
+    if (jt.effort_limit > 0.0 && !slave) {
       act_v_.push_back(jt.idx_v);
       act_q_.push_back(jt.idx_q);
       act_joint_.push_back(j);

@@ -20,6 +20,19 @@
 // their inertia is added to it and they are kept as named frames with a constant
 // placement X_BF. Every URDF link (merged or not) is a frame with its own name.
 //
+// Couplings: a URDF <mimic> makes its joint the slave of a JointCoupling
+// (joint_coupling.hpp). The slave stays a degree of freedom here (M, nle and the
+// Jacobians are those of the open tree, as MuJoCo's); couplings() lists them for
+// the simulators and the controllers, which impose q_slave = ratio q_master + offset.
+//
+// Mass: a body's mass is that of its link plus every link merged into it by
+// fixed joints (checked after merging). A moving body may be massless when some
+// descendant body has mass (e.g. the middle link of a 2-DoF joint); a massless
+// moving leaf is an error. For a fixed base the welded root is a body too: its
+// mass counts in total_mass(), com_W and J_com (the whole robot's CoM; the root's
+// Jacobian columns are zero since it never moves). This is MuJoCo's subtree_com of
+// the root body and Pinocchio's com with the root inertia on the universe.
+//
 // Units SI. Gravity defaults to (0, 0, -9.81) m/s^2 in the world frame.
 // Thread safety: a Model is immutable after construction and may be shared
 // between threads; each thread owns its own Data.
@@ -28,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "rpc/model/joint_coupling.hpp"
 #include "rpc/model/spatial.hpp"
 
 namespace rpc::model {
@@ -81,9 +95,12 @@ struct Frame {
 class Model {
  public:
   /// Parses `urdf_path` with urdfdom. Throws std::runtime_error naming the file
-  /// and the offending element for: unreadable/invalid file, mimic joints,
-  /// floating/planar joints, moving links without <inertial> (or zero mass),
-  /// and non-tree structures (urdfdom rejects links with two parents).
+  /// and the offending element (and the fix where there is one) for: unreadable
+  /// or invalid file, floating/planar joints below the root, a moving leaf link
+  /// without mass (after merging its fixed children), a negative mass, an inertia
+  /// that is not positive definite or violates the triangle inequality
+  /// (principal moments a + b >= c, relative tolerance 1e-9), a <mimic> naming an
+  /// unknown, fixed or itself mimicking joint, zero axes, and non-tree structures.
   static Model from_urdf(const std::string& urdf_path, BaseType base);
 
   const std::string& name() const { return name_; }
@@ -94,6 +111,8 @@ class Model {
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<Joint>& joints() const { return joints_; }
   const std::vector<Frame>& frames() const { return frames_; }
+  /// Couplings declared by <mimic> in the URDF (model joint order of the slaves).
+  const std::vector<JointCoupling>& couplings() const { return couplings_; }
   int num_bodies() const { return static_cast<int>(bodies_.size()); }
   int num_frames() const { return static_cast<int>(frames_.size()); }
   /// Body owning each velocity coordinate (size nv).
@@ -121,9 +140,22 @@ class Model {
   std::vector<Body> bodies_;
   std::vector<Joint> joints_;
   std::vector<Frame> frames_;
+  std::vector<JointCoupling> couplings_;
   std::vector<int> dof_body_;
   Eigen::Vector3d gravity_W_ = Eigen::Vector3d(0.0, 0.0, -9.81);
   double total_mass_ = 0.0;
 };
+
+}  // namespace rpc::model
+
+namespace rpc::model {
+
+/// The URDF couplings of `model` followed by those of `extra` (e.g. a
+/// simulator's rolling knees) that the URDF does not declare. Throws
+/// std::runtime_error naming the URDF and the joint when a name is not a 1-DoF
+/// joint of the model, a joint is coupled to itself, a slave is also a master, or
+/// one slave is given twice with different master/ratio/offset.
+std::vector<JointCoupling> merge_couplings(const Model& model,
+                                           const std::vector<JointCoupling>& extra);
 
 }  // namespace rpc::model

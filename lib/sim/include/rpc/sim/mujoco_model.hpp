@@ -13,6 +13,10 @@
 //     soles, hands, imu, ee) stays a MuJoCo body that can be looked up by name.
 //   * optional ground: a 100 x 100 x 0.1 m box on the world body, top face at z = 0
 //     (URDF has no plane primitive).
+//   * massless moving links (allowed by rpc::model when a descendant has mass;
+//     MuJoCo refuses them) get a 1e-12 kg, 1e-12 kg m^2 inertial, which changes
+//     M by ~1e-12 relative;
+//   * <mimic> couplings become joint equalities (options.mimic_equalities).
 // The URDF must not contain its own <mujoco> element (options live here).
 //
 // MJCF stage (options.mjcf_extra non-empty), for what URDF cannot express
@@ -48,7 +52,16 @@ struct MujocoModelOptions {
   bool add_ground = false;               ///< ground box, top at z = 0
   double timestep = 0.001;               ///< mjOption.timestep [s]
   std::string mjcf_extra;                ///< MJCF elements appended inside <mujoco> (see above)
+  /// One <equality><joint> per URDF <mimic> (q_slave = ratio q_master + offset,
+  /// solref 2 timesteps), added in the MJCF stage. MuJoCo 2.2.2 ignores <mimic>.
+  bool mimic_equalities = true;
 };
+
+/// <equality> block with one joint equality per coupling (joint1 = slave,
+/// polycoef = "offset ratio 0 0 0"), solref "solref_time 1", stiff solimp;
+/// empty string for no couplings.
+std::string joint_equalities_xml(const std::vector<rpc::model::JointCoupling>& couplings,
+                                 double solref_time);
 
 struct MjModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }

@@ -3,9 +3,12 @@
 // Construction (allocates; throws std::runtime_error naming the URDF and the
 // element on any problem):
 //  - Kinematic tree, masses, inertias, joint frames and axes from rpc::model
-//    (Model::from_urdf); collision primitives (<collision> box / cylinder /
-//    sphere, meshes are rejected) from urdfdom. Links merged by fixed joints
-//    bring their geoms to their parent body.
+//    (Model::from_urdf); collision geometry from the URDF's <collision>
+//    elements (urdfdom; <visual> is never used): box / cylinder / sphere
+//    primitives, and <mesh> (STL, OBJ, DAE, path resolution in urdf_mesh.hpp)
+//    as an ODE trimesh. Links merged by fixed joints bring their geoms to their
+//    parent body. A massless body (a link between two joints, allowed by
+//    rpc::model) gets kMasslessBodyMass * total mass, radius of gyration 1 cm.
 //  - One ODE body per rpc::model body. The ODE body frame sits at the body's
 //    CoM with the LINK's axes (so the URDF inertia about the CoM is used as-is);
 //    the link origin is p_link = p_com - R_WB com_B.
@@ -28,13 +31,18 @@
 //    static (target 0, CFM 1/d). Every joint, passive ones included. The row
 //    is off while the joint is at a stop (ODE would apply its full FMax
 //    explicitly there); the stop row holds the joint.
-//  - Rolling knee (spec.coupled = (passive, driver)): an ODE transmission
-//    joint (parallel axes, ratio 1) between the passive joint's parent body
-//    and the driver's child body, i.e. the exact no-slip rolling contact of
-//    two equal circles centred on the two joint axes. It makes
-//    qd_passive = qd_driver a hard velocity constraint solved with the other
-//    constraints. Precondition: the passive joint's child is the driver's
-//    parent and both axes are parallel and equally oriented (checked).
+//  - Couplings q_slave = ratio q_master + offset (URDF <mimic> and
+//    spec.coupled, see physics_backend.hpp): one ODE transmission joint each,
+//    a hard velocity constraint solved with the other constraints, with ODE's
+//    phase-error correction holding the position relation it was built at.
+//    Two revolute joints with parallel axes are supported when their bodies
+//    are siblings (the transmission joins the two child bodies) or consecutive
+//    (the rolling knee: the slave's parent and the master's child): meshing
+//    gears centred on the two axes with radii r_master / r_slave = |ratio| when
+//    the gears turn opposite ways, a chain drive when they turn the same way.
+//    Anything else (prismatic joints, skew axes, joints apart in the tree) is
+//    refused at construction with the reason: ODE's joints connect two bodies,
+//    and e.g. two parallel prismatic fingers need three.
 //  - Ground: plane z = 0. Robot geoms collide only with the ground (no
 //    self-collision), dCollide with up to kMaxContactsPerGeom points per geom.
 //    Contacts: friction pyramid (dContactApprox1), mu = spec.ground_friction,
@@ -114,7 +122,7 @@ class OdeBackend final : public PhysicsBackend {
   double timestep() const override { return spec_.timestep; }
   double time() const override { return time_; }
 
-  /// Precondition: q of each coupled passive joint equals its driver's q.
+  /// Precondition: q_slave = ratio q_master + offset for every coupling.
   void set_state(const BaseState& base, const Eigen::VectorXd& q,
                  const Eigen::VectorXd& qd) override;
   void step(const Eigen::VectorXd& tau) override;
@@ -142,11 +150,20 @@ class OdeBackend final : public PhysicsBackend {
   struct GeomSlot;     // one collision primitive
   struct FootSlot;     // one sole frame
   struct ContactPool;  // preallocated contacts and their feedback
+  struct CouplingSlot;  // one coupling (transmission joint)
+
+ public:
+  struct MeshData;  // trimesh arrays (private to the implementation)
+  /// Mass of a massless body, relative to the robot's total mass.
+  static constexpr double kMasslessBodyMass = 1e-3;
+
+ private:
 
   void release();
   void build_bodies();
   void build_joints();
   void build_geoms();
+  void plan_couplings();
   void build_couplings();
   void destroy_couplings();
   void setup_feet_and_imu();
@@ -172,7 +189,7 @@ class OdeBackend final : public PhysicsBackend {
   std::vector<GeomSlot> geoms_;
   std::vector<FootSlot> feet_;
   std::vector<dxJoint*> couplings_;
-  std::vector<std::pair<int, int>> coupled_joints_;  ///< (passive, driver) joint indices
+  std::vector<CouplingSlot> coupling_slots_;
   std::unique_ptr<ContactPool> contacts_;
 
   // external wrenches per rpc::model body (world frame, at the link origin)

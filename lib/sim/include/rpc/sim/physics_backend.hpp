@@ -18,8 +18,11 @@
 //    the sole frame, about the sole frame origin: (fx fy fz tx ty tz).
 //  - IMU at `spec.imu_frame`: orientation in world, gyro in the IMU frame,
 //    accelerometer = R_WI^T (a_W - g_W) (specific force; +9.81 up at rest).
-//  - Coupled joints (`spec.coupled`): q_first = q_second enforced by the engine
-//    (MuJoCo: joint equality constraint; ODE: see ode_backend.hpp).
+//  - Coupled joints: q_slave = ratio q_master + offset (rpc::model::JointCoupling)
+//    for every <mimic> of the URDF and every entry of `spec.coupled` (e.g. the
+//    rolling knee, which URDF cannot state), merged by rpc::model::merge_couplings;
+//    enforced by the engine (MuJoCo: joint equality with polycoef; ODE: see
+//    ode_backend.hpp). Slaves are in the joint list; the bridge sends them zero torque.
 // Real-time safety: step() and the read_*() functions do not allocate.
 #pragma once
 
@@ -29,6 +32,8 @@
 #include <utility>
 #include <vector>
 
+#include "rpc/model/joint_coupling.hpp"
+
 namespace rpc::sim {
 
 struct SimRobotSpec {
@@ -36,7 +41,9 @@ struct SimRobotSpec {
   bool floating_base = true;
   std::vector<std::string> foot_frames;  ///< sole frames, e.g. l_foot_contact
   std::string imu_frame = "imu";
-  std::vector<std::pair<std::string, std::string>> coupled;  ///< (passive, driver) joint names
+  /// Couplings beyond the URDF's <mimic> ones: {slave (passive), master (driver),
+  /// ratio, offset}; {"l_knee_proximal", "l_knee_distal"} is the 1:1 rolling knee.
+  std::vector<rpc::model::JointCoupling> coupled;
   double timestep = 0.001;               ///< physics step [s]
   double ground_friction = 1.0;          ///< Coulomb coefficient foot/ground
   double joint_damping = 0.0;            ///< passive viscous damping on every joint [N m s/rad]

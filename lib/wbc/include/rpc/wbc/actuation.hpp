@@ -2,7 +2,9 @@
 //
 // Built from a Model: the 6 floating-base velocities (floating models only) are
 // unactuated; a joint with effort limit 0 in the URDF is passive (e.g. the
-// proximal rolling-knee joint of the humanoid); every other joint is actuated.
+// proximal rolling-knee joint of the humanoid), and so is the slave of every
+// coupling of the model (a URDF <mimic> joint: its master's motor drives it);
+// every other joint is actuated.
 // Actuated joints keep model joint order (Model::joints(), depth-first URDF
 // order), which is the order of every per-actuated-joint vector the WBCs output
 // (q_des, qd_des, tau_ff).
