@@ -4,7 +4,11 @@
 // the same quantity from qpos/qvel (listed per benchmark). MuJoCo models are
 // loaded with fusestatic (its URDF default), so it has no extra frame bodies.
 #include <benchmark/benchmark.h>
+#include <valgrind/callgrind.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -91,13 +95,18 @@ std::vector<Robot> robots() {
           {"arm", BaseType::kFixed}};
 }
 
+/// Every case as (name, one call), for the instruction-count mode.
+using Cases = std::vector<std::pair<std::string, std::function<void()>>>;
+
 /// Registers one named benchmark that runs `fn` on a shared fixture.
 struct Registrar {
   std::string robot;
   std::shared_ptr<Fixture> fx;
+  Cases* cases;
   template <typename Fn>
   void operator()(const std::string& what, Fn fn) const {
     auto fixture = fx;
+    cases->emplace_back(robot + "/" + what, [fixture, fn]() { fn(*fixture); });
     benchmark::RegisterBenchmark((robot + "/" + what).c_str(), [fixture, fn](benchmark::State& st) {
       for (auto _ : st) {
         fn(*fixture);
@@ -176,9 +185,9 @@ void register_update(const Registrar& reg) {
   });
 }
 
-void register_all() {
+void register_all(Cases& cases) {
   for (const Robot& r : robots()) {
-    const Registrar reg{r.name, std::make_shared<Fixture>(r)};
+    const Registrar reg{r.name, std::make_shared<Fixture>(r), &cases};
     register_kinematics(reg);
     register_dynamics(reg);
     register_update(reg);
@@ -187,8 +196,30 @@ void register_all() {
 
 }  // namespace
 
+/// --instructions=N: under `valgrind --tool=callgrind --collect-atstart=no`,
+/// each case runs N times with collection on and its counts are dumped as a
+/// part named after the case (bench/model/callgrind_counts.sh makes the table).
+/// Instruction counts are repeatable on a loaded machine, where times are not.
+void count_instructions(const Cases& cases, int n) {
+  for (const auto& [name, fn] : cases) {
+    fn();  // warm
+    CALLGRIND_TOGGLE_COLLECT;
+    for (int i = 0; i < n; ++i) fn();
+    CALLGRIND_TOGGLE_COLLECT;
+    CALLGRIND_DUMP_STATS_AT(name.c_str());
+  }
+}
+
 int main(int argc, char** argv) {
-  register_all();
+  Cases cases;
+  register_all(cases);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--instructions=", 0) == 0) {
+      count_instructions(cases, std::atoi(a.c_str() + 15));
+      return 0;
+    }
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

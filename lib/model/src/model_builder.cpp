@@ -189,7 +189,7 @@ class ModelBuilder {
   }
 
   void add_frame(const std::string& name, int b, const SE3& X_BF) {
-    model_.frames_.push_back(Frame{name, b, X_BF});
+    model_.frames_.push_back(Frame{name, b, X_BF, X_BF.R == Eigen::Matrix3d::Identity()});
   }
 
   std::vector<urdf::JointSharedPtr> ordered_children(const urdf::LinkConstSharedPtr& link) const {
@@ -244,6 +244,13 @@ class ModelBuilder {
       throw std::runtime_error("rpc::model: " + where("joint", joint.name) + " has a zero axis");
     }
     body.axis = axis.normalized();
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(std::abs(body.axis[k]) - 1.0) == 0.0) {
+        body.axis_index = k;
+        body.axis_sign = body.axis[k] > 0.0 ? 1.0 : -1.0;
+      }
+    }
+    body.joint_rotation_identity = X_PJ.R == Eigen::Matrix3d::Identity();
     body.idx_q = nq_;
     body.idx_v = nv_;
     body.nv = 1;
@@ -355,13 +362,26 @@ class ModelBuilder {
     model_.nq_ = nq_;
     model_.nv_ = nv_;
     model_.dof_body_.assign(nv_, 0);
+    model_.dof_parent_.assign(nv_, -1);
     double mass = 0.0;
+    std::vector<int> last_dof(model_.bodies_.size(), -1);  // deepest dof on the path to b
     for (int b = 0; b < static_cast<int>(model_.bodies_.size()); ++b) {
       const Body& body = model_.bodies_[b];
-      for (int k = 0; k < body.nv; ++k) model_.dof_body_[body.idx_v + k] = b;
+      int prev = body.parent >= 0 ? last_dof[body.parent] : -1;
+      for (int k = 0; k < body.nv; ++k) {
+        model_.dof_body_[body.idx_v + k] = b;
+        model_.dof_parent_[body.idx_v + k] = prev;
+        prev = body.idx_v + k;
+      }
+      last_dof[b] = prev;
       mass += body.mass;
     }
     model_.total_mass_ = mass;
+    for (Body& body : model_.bodies_) {
+      const Eigen::Matrix3d& I = body.I_com_B;
+      body.inertia_diagonal = I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 2) == 0.0 &&
+                              I(1, 0) == 0.0 && I(2, 0) == 0.0 && I(2, 1) == 0.0;
+    }
   }
 
   std::string path_;

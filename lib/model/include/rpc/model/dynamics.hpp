@@ -44,9 +44,10 @@ void compute_all_terms(const Model& model, Data& data, const Eigen::Ref<const Ei
                        const Eigen::Ref<const Eigen::VectorXd>& v);
 
 namespace detail {
-/// Y_W from data.X_WB. Precondition: kinematics.
+/// Y_W (and Ycrb_W = Y_W, the start of composite_inertias) from data.X_WB.
+/// Precondition: kinematics.
 void world_inertias(const Model& model, Data& data);
-/// Ycrb_W from Y_W. Precondition: world_inertias.
+/// Ycrb_W: subtree sums. Precondition: world_inertias (just before; it seeds Ycrb_W).
 void composite_inertias(const Model& model, Data& data);
 /// data.F_W and data.M from Ycrb_W and S_W.
 void mass_matrix_from_composite(const Model& model, Data& data);

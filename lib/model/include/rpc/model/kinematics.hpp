@@ -60,6 +60,9 @@ void integrate(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q,
 Eigen::VectorXd neutral_configuration(const Model& model);
 
 namespace detail {
+/// s = sin(x), c = cos(x) within ~1 ulp of the C library (Cody-Waite reduction
+/// and Taylor polynomials; |x| >= 1e5 and NaN go to std::sin/cos).
+void sin_cos(double x, double& s, double& c);
 /// Poses (and S_W); with `v` non-null also twists and bias accelerations.
 void kinematics_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                      const Eigen::Ref<const Eigen::VectorXd>* v);

@@ -70,6 +70,11 @@ struct Body {
   double mass = 0.0;                                  ///< mass including merged fixed links [kg]
   Eigen::Vector3d com_B = Eigen::Vector3d::Zero();    ///< CoM in body frame [m]
   Eigen::Matrix3d I_com_B = Eigen::Matrix3d::Zero();  ///< inertia about CoM, body axes
+  // Derived at build time for the algorithms (not URDF data):
+  int axis_index = -1;  ///< 0/1/2 when axis = axis_sign * unit x/y/z, else -1
+  double axis_sign = 1.0;
+  bool joint_rotation_identity = false;  ///< X_PJ.R == identity (exactly)
+  bool inertia_diagonal = false;         ///< I_com_B is diagonal (exactly)
 };
 
 /// One actuated/passive 1-DoF joint (the free joint is not listed here).
@@ -90,6 +95,7 @@ struct Frame {
   std::string name;
   int body = -1;
   SE3 X_BF;  ///< frame placement in its body frame
+  bool rotation_identity = false;  ///< derived: X_BF.R == identity (exactly)
 };
 
 class Model {
@@ -117,6 +123,11 @@ class Model {
   int num_frames() const { return static_cast<int>(frames_.size()); }
   /// Body owning each velocity coordinate (size nv).
   const std::vector<int>& dof_body() const { return dof_body_; }
+  /// Per velocity coordinate: the previous coordinate on its path to the root
+  /// (the dof before it in the same joint, else the last dof of the nearest
+  /// ancestor body with dofs), -1 at the root. Ancestor dofs of i: i,
+  /// dof_parent()[i], dof_parent()[dof_parent()[i]], ...
+  const std::vector<int>& dof_parent() const { return dof_parent_; }
   const Eigen::Vector3d& gravity() const { return gravity_W_; }
   double total_mass() const { return total_mass_; }
 
@@ -142,6 +153,7 @@ class Model {
   std::vector<Frame> frames_;
   std::vector<JointCoupling> couplings_;
   std::vector<int> dof_body_;
+  std::vector<int> dof_parent_;
   Eigen::Vector3d gravity_W_ = Eigen::Vector3d(0.0, 0.0, -9.81);
   double total_mass_ = 0.0;
 };
