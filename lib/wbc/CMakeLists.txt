@@ -15,6 +15,7 @@ add_library(rpc_wbc STATIC
   src/surface_contact.cpp
   src/internal_constraint.cpp
   src/coupled_joint_constraint.cpp
+  src/weighted_gram.cpp
   src/tci_container.cpp
   src/contact_stack.cpp
   src/internal_force_projection.cpp

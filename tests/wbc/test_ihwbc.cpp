@@ -176,3 +176,45 @@ TEST(IhwbcArm, LinkPosTaskAccelerationIsProduced) {
 
 }  // namespace
 }  // namespace rpc::wbc
+
+namespace rpc::wbc {
+namespace {
+
+// The condensed QP over F (default) and the full QP over [qddot; F] (taken with
+// torque limits) have the same optimum when no limit is active: compare both
+// on a moving humanoid state with one foot lifted off (an inactive contact).
+TEST(IhwbcCondensed, SameOptimumAsTheFullQp) {
+  auto rs = test::load_robot("humanoid", true);
+  Eigen::VectorXd q = test::humanoid_standing_q(*rs);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd v = Eigen::VectorXd::NullaryExpr(rs->nv(), [&] { return 0.3 * u(rng); });
+  TCIContainer tci;
+  test::build_humanoid_tci(*rs, tci);
+  test::hold_current(tci, *rs, q, v);
+  IhwbcConfig full_cfg;
+  full_cfg.torque_limits = true;
+  Ihwbc condensed(*rs, tci), full(*rs, tci, full_cfg);
+  for (int k = 0; k < 3; ++k) {
+    if (k == 2) tci.contact("r_foot").set_active(false);
+    for (int i = 7; i < q.size(); ++i) q(i) += 0.01 * u(rng);
+    rs->update(q, v);
+    tci.update_all(*rs, q, v);
+    ASSERT_TRUE(condensed.solve(*rs, tci, q, v));
+    ASSERT_TRUE(full.solve(*rs, tci, q, v));
+    // no torque limit active in the full QP (else the optima may differ)
+    ASSERT_LT((full.torques().cwiseAbs().array() /
+               Eigen::Map<const Eigen::ArrayXd>(full.actuation().effort_limits().data(),
+                                                 full.actuation().num_actuated()))
+                  .maxCoeff(),
+              1.0);
+    EXPECT_LT((condensed.qddot() - full.qddot()).cwiseAbs().maxCoeff(),
+              1e-7 * std::max(1.0, full.qddot().cwiseAbs().maxCoeff()));
+    EXPECT_LT((condensed.reaction_forces() - full.reaction_forces()).cwiseAbs().maxCoeff(),
+              1e-7 * std::max(1.0, full.reaction_forces().cwiseAbs().maxCoeff()));
+    EXPECT_LT((condensed.torques() - full.torques()).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace rpc::wbc

@@ -34,13 +34,36 @@ Ihwbc::Ihwbc(const RobotSystem& robot, const TCIContainer& tci, const IhwbcConfi
       n_(nv_ + nf_),
       m_eq_(nfb_ + ni_ + nf_),
       m_in_(cs_.num_cone_rows() + (config.torque_limits ? 2 * act_.num_actuated() : 0)),
-      qp_(n_, m_eq_, m_in_),
+      qp_(config.torque_limits ? n_ : 1, config.torque_limits ? m_eq_ : 0,
+          config.torque_limits ? m_in_ : 0),
+      qp_red_(std::max(nf_, 1), nf_, nf_ > 0 ? cs_.num_cone_rows() : 0),
+      gram_(std::max(max_task_dim(tci), std::max(nf_, 1)), nv_),
+      ne_(nfb_ + ni_),
+      llt_H_(nv_),
+      llt_S_(nfb_ + ni_),
       integ_(act_.num_actuated(), config.integrator, actuated_limits(act_, robot.model(), 0),
              actuated_limits(act_, robot.model(), 1), actuated_limits(act_, robot.model(), 2)) {
+  const auto Z = [](int r, int c) { return Eigen::MatrixXd::Zero(r, c); };
+  Eq_ = Z(ne_, nv_);
+  EF_ = Z(ne_, nf_);
+  Y_ = Z(nv_, ne_);
+  S_ = Z(ne_, ne_);
+  SinvEF_ = Z(ne_, nf_);
+  Gred_ = Z(std::max(nf_, 1), std::max(nf_, 1));
+  CEred_ = Z(nf_, std::max(nf_, 1));
+  CIred_ = Z(nf_ > 0 ? cs_.num_cone_rows() : 0, std::max(nf_, 1));
+  e_ = Eigen::VectorXd::Zero(ne_);
+  u_ = Eigen::VectorXd::Zero(nv_);
+  w0_ = Eigen::VectorXd::Zero(ne_);
+  mu_ = Eigen::VectorXd::Zero(ne_);
+  gred_ = Eigen::VectorXd::Zero(std::max(nf_, 1));
+  ce0red_ = Eigen::VectorXd::Zero(nf_);
+  ci0red_ = Eigen::VectorXd::Zero(CIred_.rows());
+  warm_red_ = Eigen::VectorXi::Zero(CIred_.rows());
+  ones_nf_ = Eigen::VectorXd::Ones(nf_);
   G_ = Eigen::MatrixXd::Zero(n_, n_);
   CE_ = Eigen::MatrixXd::Zero(m_eq_, n_);
   CI_ = Eigen::MatrixXd::Zero(m_in_, n_);
-  WJ_ = Eigen::MatrixXd::Zero(max_task_dim(tci), nv_);
   T_ = Eigen::MatrixXd::Zero(na_, nv_);
   TA_ = Eigen::MatrixXd::Zero(na_, n_);
   g0_ = Eigen::VectorXd::Zero(n_);
@@ -62,31 +85,29 @@ Ihwbc::Ihwbc(const RobotSystem& robot, const TCIContainer& tci, const IhwbcConfi
 }
 
 void Ihwbc::build_cost(const TCIContainer& tci) {
-  G_.setZero();
+  G_.topLeftCorner(nv_, nv_).setZero();
   g0_.setZero();
   auto Gqq = G_.topLeftCorner(nv_, nv_);
   auto gq = g0_.head(nv_);
   for (const auto& t : tci.tasks()) {
     if (!t->enabled()) continue;
     const int d = t->dim();
-    auto WJ = WJ_.topRows(d);
     auto r = res_.head(d);
-    WJ.noalias() = t->weight().asDiagonal() * t->jacobian();
     r = t->jdot_v() - t->xddot_cmd();
-    Gqq.noalias() += t->jacobian().transpose() * WJ;
-    gq.noalias() += WJ.transpose() * r;
+    gram_.add(t->jacobian(), t->weight(), r, Gqq, gq);
   }
   if (nf_ > 0) {
-    Gqq.noalias() += config_.w_contact * (cs_.Jc_active.transpose() * cs_.Jc_active);
-    gq.noalias() += config_.w_contact * (cs_.Jc_active.transpose() * cs_.Jc_dot_v_active);
+    // Soft contact: w_contact ||Jc_active qddot + Jcdot_active v||^2 (inactive rows are 0).
+    ones_nf_.setOnes();
+    gram_.add(cs_.Jc_active, ones_nf_, cs_.Jc_dot_v_active, Gqq, gq, config_.w_contact);
   }
   Gqq.diagonal().array() += config_.lambda_qddot;
+  // Symmetrize against round-off of the products above.
+  for (int i = 0; i < nv_; ++i) {
+    for (int j = i + 1; j < nv_; ++j) Gqq(j, i) = Gqq(i, j) = 0.5 * (Gqq(i, j) + Gqq(j, i));
+  }
   G_.bottomRightCorner(nf_, nf_).diagonal().setConstant(config_.lambda_rf);
   g0_.tail(nf_) = -config_.lambda_rf * cs_.F_des;
-  // Symmetrize against round-off of the products above.
-  for (int i = 0; i < n_; ++i) {
-    for (int j = i + 1; j < n_; ++j) G_(j, i) = G_(i, j) = 0.5 * (G_(i, j) + G_(j, i));
-  }
 }
 
 void Ihwbc::build_equalities(const RobotSystem& robot) {
@@ -125,6 +146,13 @@ bool Ihwbc::solve(const RobotSystem& robot, const TCIContainer& tci, const VecRe
                   const VecRef& v) {
   cs_.assemble(tci);
   build_cost(tci);
+  const bool ok = config_.torque_limits ? solve_full(robot) : solve_condensed(robot);
+  if (!ok) return false;
+  finish(robot, q, v);
+  return true;
+}
+
+bool Ihwbc::solve_full(const RobotSystem& robot) {
   build_equalities(robot);
   build_inequalities(robot);
   if (qp_.set_hessian(G_) != rpc::qp::QpStatus::Optimal) return false;
@@ -136,7 +164,70 @@ bool Ihwbc::solve(const RobotSystem& robot, const TCIContainer& tci, const VecRe
   warm_ = res.active_in;
   qddot_ = res.x.head(nv_);
   F_ = res.x.tail(nf_);
-  finish(robot, q, v);
+  return true;
+}
+
+bool Ihwbc::solve_condensed(const RobotSystem& robot) {
+  // H = Gqq (PD: lambda_qddot > 0), u = H^-1 g_q.
+  llt_H_.compute(G_.topLeftCorner(nv_, nv_));
+  if (llt_H_.info() != Eigen::Success) return false;
+  u_ = g0_.head(nv_);
+  llt_H_.solveInPlace(u_);
+  if (ne_ > 0) {
+    if (nfb_ > 0) {
+      Eq_.topRows(nfb_) = robot.mass_matrix().topRows(nfb_);
+      EF_.topRows(nfb_) = -cs_.Jc.leftCols(nfb_).transpose();
+      e_.head(nfb_) = -robot.nonlinear_effects().head(nfb_);
+    }
+    if (ni_ > 0) {
+      Eq_.bottomRows(ni_) = cs_.J_int;
+      EF_.bottomRows(ni_).setZero();
+      e_.tail(ni_) = -cs_.J_int_dot_v;
+    }
+    Y_ = Eq_.transpose();  // Y = H^-1 E_q^T
+    llt_H_.solveInPlace(Y_);
+    S_.noalias() = Eq_ * Y_;
+    llt_S_.compute(S_);
+    if (llt_S_.info() != Eigen::Success) return false;
+    w0_ = e_;
+    w0_.noalias() += Eq_ * u_;
+  }
+  if (nf_ > 0) {
+    // Reduced QP over F: G = E_F' S^-1 E_F + lambda_rf I, g = g_F - E_F' S^-1 w0.
+    Gred_.setZero();
+    gred_ = g0_.tail(nf_);
+    if (ne_ > 0) {
+      SinvEF_ = EF_;
+      llt_S_.solveInPlace(SinvEF_);
+      Gred_.noalias() = EF_.transpose() * SinvEF_;
+      gred_.noalias() -= SinvEF_.transpose() * w0_;
+      for (int i = 0; i < nf_; ++i) {
+        for (int j = i + 1; j < nf_; ++j) {
+          Gred_(j, i) = Gred_(i, j) = 0.5 * (Gred_(i, j) + Gred_(j, i));
+        }
+      }
+    }
+    Gred_.diagonal().array() += config_.lambda_rf;
+    for (int i = 0; i < nf_; ++i) CEred_(i, i) = cs_.active(i) > 0.5 ? 0.0 : 1.0;
+    CIred_ = cs_.U;
+    ci0red_ = -cs_.lower;
+    if (qp_red_.set_hessian(Gred_) != rpc::qp::QpStatus::Optimal) return false;
+    const auto& res = qp_red_.solve(gred_, CEred_, ce0red_, CIred_, ci0red_, warm_red_);
+    if (!res.optimal()) {
+      warm_red_.setZero();
+      return false;
+    }
+    warm_red_ = res.active_in;
+    F_ = res.x.head(nf_);
+  }
+  // qddot = -u - H^-1 E_q^T mu,  mu = -S^-1 (w0 - E_F F).
+  qddot_ = -u_;
+  if (ne_ > 0) {
+    mu_ = w0_;
+    if (nf_ > 0) mu_.noalias() -= EF_ * F_;
+    llt_S_.solveInPlace(mu_);
+    qddot_.noalias() += Y_ * mu_;  // -Y (-S^-1 (...))
+  }
   return true;
 }
 

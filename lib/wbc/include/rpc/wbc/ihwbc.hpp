@@ -19,11 +19,24 @@
 // Joint commands: q_des, qd_des from the leaky JointIntegrator applied to the
 // actuated rows of qddot; tau_ff = tau_a. Fixed-base models have no floating rows.
 //
+// Solution (same optimum, two ways):
+//  * without torque limits (default): the QP is condensed onto the forces. Only
+//    the cones involve F and nothing else involves qddot, so for any F the best
+//    qddot solves the equality-constrained least squares in closed form. With
+//    H = Gqq (tasks + contact cost + lambda_qddot I, block-sparse assembly, see
+//    WeightedGram), the equalities E_q qddot + E_F F = e (E_q = [S_f M; J_int],
+//    E_F = [-S_f Jc^T; 0], e = -[S_f nle; Jdot_int v]), u = H^-1 g_q,
+//    S = E_q H^-1 E_q^T and w0 = e + E_q u:
+//        min_F 1/2 F' (E_F' S^-1 E_F + lambda_rf I) F + (g_F - E_F' S^-1 w0)' F
+//        s.t.  F_k = 0 (inactive),  U F >= lower                  (n = nf)
+//    then mu = -S^-1 (w0 - E_F F), qddot = -u - H^-1 E_q^T mu (exact, not an
+//    approximation: the reduced cost is the full one minimised over qddot);
+//  * with torque limits (rows in qddot and F) the full QP over [qddot; F].
 // Sizes are fixed at construction from the model and the container (inactive
-// contacts are kept with F = 0, never resized): n = nv + nf, m_eq = 6 + ni + nf,
-// m_in = cone rows (+ 2 na with torque limits). Real-time safety: solve() never
-// allocates. On a QP failure solve() returns false and leaves the previous
-// qddot / F_r / command untouched (status() says why).
+// contacts are kept with F = 0, never resized): condensed n = nf, m_eq = nf,
+// m_in = cone rows; full n = nv + nf, m_eq = 6 + ni + nf, m_in = cone rows + 2 na.
+// Real-time safety: solve() never allocates. On a QP failure solve() returns
+// false and leaves the previous qddot / F_r / command untouched (status() says why).
 #pragma once
 
 #include "rpc/qp/qp_solver.hpp"
@@ -33,6 +46,7 @@
 #include "rpc/wbc/joint_command.hpp"
 #include "rpc/wbc/joint_integrator.hpp"
 #include "rpc/wbc/tci_container.hpp"
+#include "rpc/wbc/weighted_gram.hpp"
 
 namespace rpc::wbc {
 
@@ -61,8 +75,11 @@ class Ihwbc {
   const Eigen::VectorXd& reaction_forces() const { return F_; }       ///< nf
   const Eigen::VectorXd& internal_forces() const { return lambda_; }  ///< ni
   const Eigen::VectorXd& torques() const { return tau_a_; }           ///< na
-  rpc::qp::QpStatus status() const { return qp_.result().status; }
-  const rpc::qp::QpResult& qp_result() const { return qp_.result(); }
+  rpc::qp::QpStatus status() const { return qp_result().status; }
+  /// The last solve of the QP in use (condensed, or full with torque limits).
+  const rpc::qp::QpResult& qp_result() const {
+    return config_.torque_limits || nf_ == 0 ? qp_.result() : qp_red_.result();
+  }
   const Actuation& actuation() const { return act_; }
   JointIntegrator& integrator() { return integ_; }
 
@@ -75,6 +92,8 @@ class Ihwbc {
   void build_cost(const TCIContainer& tci);
   void build_equalities(const RobotSystem& robot);
   void build_inequalities(const RobotSystem& robot);
+  bool solve_full(const RobotSystem& robot);
+  bool solve_condensed(const RobotSystem& robot);
   void finish(const RobotSystem& robot, const VecRef& q, const VecRef& v);
 
   IhwbcConfig config_;
@@ -82,8 +101,15 @@ class Ihwbc {
   InternalForceProjection proj_;
   ContactStack cs_;
   int nv_, nf_, ni_, na_, nfb_, n_, m_eq_, m_in_;
-  rpc::qp::QpSolver qp_;
-  Eigen::MatrixXd G_, CE_, CI_, WJ_, T_, TA_;
+  rpc::qp::QpSolver qp_;      // full QP (torque limits)
+  rpc::qp::QpSolver qp_red_;  // condensed QP over F
+  WeightedGram gram_;
+  int ne_;  // nfb + ni equalities in qddot
+  Eigen::LLT<Eigen::MatrixXd> llt_H_, llt_S_;
+  Eigen::MatrixXd Eq_, EF_, Y_, S_, SinvEF_, Gred_, CEred_, CIred_;
+  Eigen::VectorXd e_, u_, w0_, mu_, gred_, ce0red_, ci0red_, ones_nf_;
+  Eigen::VectorXi warm_red_;
+  Eigen::MatrixXd G_, CE_, CI_, T_, TA_;
   Eigen::VectorXd g0_, ce0_, ci0_, res_, tau_lim_, Tb_;
   Eigen::VectorXi warm_;
   Eigen::VectorXd qddot_, F_, lambda_, tau_full_, tau_a_, qa_, va_, qdda_;
