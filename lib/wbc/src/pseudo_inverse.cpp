@@ -1,13 +1,19 @@
 #include "rpc/wbc/pseudo_inverse.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rpc::wbc {
 
-PseudoInverse::PseudoInverse(int n, double relative_tol, double absolute_tol)
+PseudoInverse::PseudoInverse(int n, double relative_tol, double absolute_tol, Method method)
     : n_(n),
       tol_(relative_tol),
       abs_tol_(absolute_tol),
+      method_(method),
+      W_(Eigen::MatrixXd::Zero(n, n)),
+      C_(Eigen::MatrixXd::Zero(n, n)),
+      Z_(Eigen::MatrixXd::Zero(n, n)),
+      perm_(n),
       V_(Eigen::MatrixXd::Zero(n, n)),
       VS_(Eigen::MatrixXd::Zero(n, n)),
       s_(Eigen::VectorXd::Zero(n)),
@@ -21,8 +27,59 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
   if (n_ == 1) {
     s_(0) = A(0, 0);
     A_pinv(0, 0) = s_(0) > abs_tol_ ? 1.0 / s_(0) : 0.0;
+    rank_ = s_(0) > abs_tol_ ? 1 : 0;
     return true;
   }
+  if (method_ == Method::kEigen) return compute_eigen(A, A_pinv);
+  compute_cholesky(A, A_pinv);
+  return true;
+}
+
+void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
+  const int n = n_;
+  W_ = A.selfadjointView<Eigen::Lower>();
+  for (int i = 0; i < n; ++i) perm_[i] = i;
+  const double thr = std::max(tol_ * W_.diagonal().maxCoeff(), abs_tol_);
+  int r = 0;
+  for (; r < n; ++r) {
+    int p = r;
+    for (int i = r + 1; i < n; ++i) {
+      if (W_(i, i) > W_(p, p)) p = i;
+    }
+    if (!(W_(p, p) > thr)) break;
+    if (p != r) {  // symmetric swap of rows/columns r and p
+      W_.row(r).swap(W_.row(p));
+      W_.col(r).swap(W_.col(p));
+      std::swap(perm_[r], perm_[p]);
+    }
+    const double g = std::sqrt(W_(r, r));
+    W_(r, r) = g;
+    W_.col(r).tail(n - r - 1) /= g;
+    // Schur complement update of the whole trailing block (kept symmetric, so the
+    // next pivot swap reads current values in either triangle).
+    const int m = n - r - 1;
+    W_.bottomRightCorner(m, m).noalias() -= W_.col(r).tail(m) * W_.col(r).tail(m).transpose();
+  }
+  rank_ = r;
+  A_pinv.setZero();
+  if (r == 0) return;
+  // G = lower-trapezoidal first r columns (rows in pivot order).
+  auto G = W_.leftCols(r);
+  G.triangularView<Eigen::StrictlyUpper>().setZero();
+  auto C = C_.topLeftCorner(r, r);
+  C.noalias() = G.transpose() * G;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(C);  // in place, no allocation
+  auto Z = Z_.leftCols(r);
+  Z = G;
+  llt.solveInPlace(Z.transpose());  // Z' = C^-1 G'
+  auto ZZt = C_.topLeftCorner(n, n);  // reuse as n x n workspace
+  ZZt.noalias() = Z * Z.transpose();
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) A_pinv(perm_[i], perm_[j]) = ZZt(i, j);
+  }
+}
+
+bool PseudoInverse::compute_eigen(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
   // Scale to [-1, 1] (as SelfAdjointEigenSolver does) to avoid over/underflow.
   V_ = A.triangularView<Eigen::Lower>();
   double scale = V_.cwiseAbs().maxCoeff();
@@ -43,7 +100,11 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
   s_ *= scale;
   const double smax = s_.cwiseAbs().maxCoeff();
   const double thr = std::max(tol_ * smax, abs_tol_);
-  for (int i = 0; i < n_; ++i) inv_s_(i) = s_(i) > thr ? 1.0 / s_(i) : 0.0;
+  rank_ = 0;
+  for (int i = 0; i < n_; ++i) {
+    inv_s_(i) = s_(i) > thr ? 1.0 / s_(i) : 0.0;
+    rank_ += s_(i) > thr ? 1 : 0;
+  }
   VS_.noalias() = V_ * inv_s_.asDiagonal();
   A_pinv.noalias() = VS_ * V_.transpose();
   return true;

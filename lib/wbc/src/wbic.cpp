@@ -1,5 +1,7 @@
 #include "rpc/wbc/wbic.hpp"
 
+#include <algorithm>
+
 namespace rpc::wbc {
 
 Wbic::TaskWorkspace::TaskWorkspace(int d, int nv)
@@ -28,7 +30,6 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
       pinv_c_(nc_),
       qp_(n_qp_ > 0 ? n_qp_ : 1, n_qp_ > 0 ? nfb_ + nf_ : 0, n_qp_ > 0 ? cs_.num_cone_rows() : 0) {
   const auto Z = [](int r, int c) { return Eigen::MatrixXd::Zero(r, c); };
-  Minv_ = Z(nv_, nv_);
   Jc_ = Z(nc_, nv_);
   Lc_ = Z(nc_, nc_);
   Lc_pinv_ = Z(nc_, nc_);
@@ -40,6 +41,12 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   N_kin_ = Z(nv_, nv_);
   N_dyn_ = Z(nv_, nv_);
   Jc_dot_v_ = Eigen::VectorXd::Zero(nc_);
+  int max_d = 1;
+  for (const auto& t : tci.tasks()) max_d = std::max(max_d, t->dim());
+  Jc_ws_ = Z(max_d, nv_);
+  Nr_ws_ = Z(nv_, nv_);
+  cols_.assign(nv_, 0);
+  row_col_.assign(max_d, -1);
   ws_.reserve(tci.tasks().size());
   for (const auto& t : tci.tasks()) ws_.emplace_back(t->dim(), nv_);
   G_ = Z(n_qp_, n_qp_);
@@ -59,9 +66,7 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
 }
 
 void Wbic::constraint_projection(const RobotSystem& robot) {
-  llt_.compute(robot.mass_matrix());
-  Minv_.setIdentity();
-  llt_.solveInPlace(Minv_);
+  llt_.compute(robot.mass_matrix());  // M^-1 X is applied as solves, never formed
   Jc_.topRows(nf_) = cs_.Jc_active;
   Jc_.bottomRows(ni_) = cs_.J_int;
   Jc_dot_v_.head(nf_) = cs_.Jc_dot_v_active;
@@ -78,7 +83,8 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   Jc_pinv_.noalias() = Jc_.transpose() * JJt_pinv_;
   N_kin_.noalias() -= Jc_pinv_ * Jc_;
   // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+
-  MinvJcT_.noalias() = Minv_ * Jc_.transpose();
+  MinvJcT_ = Jc_.transpose();
+  llt_.solveInPlace(MinvJcT_);
   Lc_.noalias() = Jc_ * MinvJcT_;
   pinv_c_.compute(Lc_, Lc_pinv_);
   Jc_bar_.noalias() = MinvJcT_ * Lc_pinv_;
@@ -86,10 +92,51 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   qddot_cmd_.noalias() -= Jc_bar_ * Jc_dot_v_;  // qddot_cmd_ is zero here
 }
 
+void Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
+                          Eigen::MatrixXd& out) {
+  // out = J N over the non-zero columns of J only (task Jacobians are sparse: a
+  // joint task has one entry per row, a foot task the base and one leg).
+  const int d = static_cast<int>(J.rows());
+  int k = 0;
+  bool selection = true;  // at most one non-zero per row
+  for (int i = 0; i < d; ++i) row_col_[i] = -1;
+  for (int c = 0; c < nv_; ++c) {
+    bool nz = false;
+    for (int i = 0; i < d; ++i) {
+      if (J(i, c) == 0.0) continue;
+      nz = true;
+      selection = selection && row_col_[i] == -1;
+      row_col_[i] = c;
+    }
+    if (nz) cols_[k++] = c;
+  }
+  if (selection) {
+    for (int i = 0; i < d; ++i) {
+      if (row_col_[i] < 0) {
+        out.row(i).setZero();
+      } else {
+        out.row(i) = J(i, row_col_[i]) * N.row(row_col_[i]);
+      }
+    }
+    return;
+  }
+  if (2 * k > nv_) {
+    out.noalias() = J * N;
+    return;
+  }
+  auto Jc = Jc_ws_.topLeftCorner(d, k);
+  auto Nr = Nr_ws_.topRows(k);
+  for (int a = 0; a < k; ++a) {
+    Jc.col(a) = J.col(cols_[a]);
+    Nr.row(a) = N.row(cols_[a]);
+  }
+  out.noalias() = Jc * Nr;
+}
+
 void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   const Eigen::MatrixXd& J = t.jacobian();
   // Kinematic level: position and velocity commands.
-  w.Jpre.noalias() = J * N_kin_;
+  sparse_product(J, N_kin_, w.Jpre);
   w.L.noalias() = w.Jpre * w.Jpre.transpose();
   w.pinv.compute(w.L, w.L_pinv);
   w.Jpre_pinv.noalias() = w.Jpre.transpose() * w.L_pinv;
@@ -101,8 +148,9 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   qdot_cmd_.noalias() += w.Jpre_pinv * w.r;
   if (update_null_space) N_kin_.noalias() -= w.Jpre_pinv * w.Jpre;
   // Acceleration level: dynamically consistent pseudo-inverse.
-  w.Jpre.noalias() = J * N_dyn_;
-  w.MinvJT.noalias() = Minv_ * w.Jpre.transpose();
+  sparse_product(J, N_dyn_, w.Jpre);
+  w.MinvJT = w.Jpre.transpose();
+  llt_.solveInPlace(w.MinvJT);
   w.L.noalias() = w.Jpre * w.MinvJT;
   w.pinv.compute(w.L, w.L_pinv);
   w.Jbar.noalias() = w.MinvJT * w.L_pinv;

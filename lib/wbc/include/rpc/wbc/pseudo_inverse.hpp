@@ -5,29 +5,50 @@
 // The absolute floor matters for projected Jacobians that vanish analytically
 // (e.g. a stance-foot task projected into the contact null space) and are pure
 // round-off (~1e-32) numerically.
-// Implementation: the steps of Eigen 3.4's SelfAdjointEigenSolver::compute
-// (Householder tridiagonalization + implicit symmetric QR), called with a
-// preallocated Householder workspace, because SelfAdjointEigenSolver allocates
-// that workspace on every compute(). compute() is allocation-free.
+// Two methods (same A^+ whenever the spectrum has a gap around the threshold,
+// which is the WBIC case: projected Jacobians are either well conditioned or
+// vanish analytically; tested on random rank-deficient matrices):
+//  * kPivotedCholesky (default): diagonally pivoted Cholesky P' A P = G G'
+//    stopped when the largest remaining pivot is <= max(relative_tol * max diag(A),
+//    absolute_tol), G d x r (r the rank found); then A^+ = P Z Z' P' with
+//    Z = G (G'G)^-1, exact for A = (P G)(P G)'. O(d r^2 + d^2 r): a 25 x 25
+//    matrix of rank 10 (WBIC's joint task) costs ~15 k flops instead of ~150 k.
+//  * kEigen: the eigen decomposition above; the steps of Eigen 3.4's
+//    SelfAdjointEigenSolver::compute (Householder tridiagonalization + implicit
+//    symmetric QR) with a preallocated workspace (SelfAdjointEigenSolver
+//    allocates it on every compute()).
+// compute() is allocation-free.
 #pragma once
 
 #include <Eigen/Dense>
+#include <vector>
 
 namespace rpc::wbc {
 
 class PseudoInverse {
  public:
-  explicit PseudoInverse(int n, double relative_tol = 1e-9, double absolute_tol = 1e-10);
+  enum class Method { kPivotedCholesky, kEigen };
+  explicit PseudoInverse(int n, double relative_tol = 1e-9, double absolute_tol = 1e-10,
+                         Method method = Method::kPivotedCholesky);
   /// A: n x n symmetric (only the lower triangle is read). A_pinv: n x n.
   /// Returns false if the QR iteration did not converge (A_pinv then zero).
   bool compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv);
   int size() const { return n_; }
-  /// Eigenvalues of the last compute() (ascending), size n.
+  /// kEigen: eigenvalues of the last compute() (ascending), size n.
   const Eigen::VectorXd& eigenvalues() const { return s_; }
+  /// Rank found by the last compute().
+  int rank() const { return rank_; }
 
  private:
+  bool compute_eigen(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv);
+  void compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv);
+
   int n_;
   double tol_, abs_tol_;
+  Method method_;
+  int rank_ = 0;
+  Eigen::MatrixXd W_, C_, Z_;
+  std::vector<int> perm_;
   Eigen::MatrixXd V_, VS_;
   Eigen::VectorXd s_, subdiag_, hcoeffs_, work_, inv_s_;
 };

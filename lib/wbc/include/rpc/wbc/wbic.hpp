@@ -12,8 +12,10 @@
 //      qdot_i   = qdot_{i-1}  + J_pre^+ (xdot_des_i - J_i qdot_{i-1})    pseudo-inverse)
 //      qddot_i  = qddot_{i-1} + Jbar_pre (xddot_cmd_i - Jdot_i v - J_i qddot_{i-1})
 //      N_i = N_{i-1} - J_pre^+ J_pre (kin.),  N_i = N_{i-1} - Jbar_pre J_pre (dyn.),
-//    J^+ = J^T (J J^T)^+ and Jbar = M^-1 J^T (J M^-1 J^T)^+ (PseudoInverse, eigen
-//    thresholded). e_i is the task position error (x_des - x, rotation vector).
+//    J^+ = J^T (J J^T)^+ and Jbar = M^-1 J^T (J M^-1 J^T)^+ (PseudoInverse:
+//    rank-revealing pivoted Cholesky, thresholded). e_i is the task position error
+//    (x_des - x, rotation vector). Speed: M^-1 is applied by Cholesky solves (never
+//    formed) and J N is summed over the non-zero columns of J only.
 // 3. QP over x = [delta_f (6, floating base only); F_r (nf)]:
 //      min  w_floating ||delta_f||^2 + w_rf ||F_r - F_r_des||^2
 //      s.t. S_f (M (qddot_cmd + S_f^T delta_f) + nle - Jc^T F_r) = 0,
@@ -79,6 +81,7 @@ class Wbic {
   void constraint_projection(const RobotSystem& robot);
   void prioritize(const TCIContainer& tci);
   void task_step(const Task& t, TaskWorkspace& w, bool update_null_space);
+  void sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::MatrixXd& out);
   bool solve_qp(const RobotSystem& robot);
   void finish(const RobotSystem& robot, const VecRef& q);
 
@@ -88,8 +91,9 @@ class Wbic {
   ContactStack cs_;
   int nv_, nf_, ni_, nc_, na_, nfb_, n_qp_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::MatrixXd Minv_, Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
-  Eigen::MatrixXd N_kin_, N_dyn_;
+  Eigen::MatrixXd Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
+  Eigen::MatrixXd N_kin_, N_dyn_, Jc_ws_, Nr_ws_;
+  std::vector<int> cols_, row_col_;
   Eigen::VectorXd Jc_dot_v_;
   PseudoInverse pinv_c_;
   std::vector<TaskWorkspace> ws_;
