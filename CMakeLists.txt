@@ -105,7 +105,7 @@ add_subdirectory(lcmtypes)
 foreach(dir
     lib/runtime lib/model lib/qp lib/interp lib/planning lib/wbc lib/estimation lib/can
     lib/sim
-    sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor tools/pd_hold tools/scenario
+    sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor tools/pd_hold tools/scenario tools/robot_check
     tests bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     rpc_selected(${dir} _sel)
