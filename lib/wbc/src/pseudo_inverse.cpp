@@ -66,6 +66,17 @@ void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& 
   // G = lower-trapezoidal first r columns (rows in pivot order).
   auto G = W_.leftCols(r);
   G.triangularView<Eigen::StrictlyUpper>().setZero();
+  if (r == n) {  // full rank: A^-1 = P G^-T G^-1 P'
+    auto Ginv = Z_.topLeftCorner(n, n);
+    Ginv.setIdentity();
+    G.triangularView<Eigen::Lower>().solveInPlace(Ginv);
+    auto inv = C_.topLeftCorner(n, n);
+    inv.noalias() = Ginv.transpose() * Ginv;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) A_pinv(perm_[i], perm_[j]) = inv(i, j);
+    }
+    return;
+  }
   auto C = C_.topLeftCorner(r, r);
   C.noalias() = G.transpose() * G;
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(C);  // in place, no allocation

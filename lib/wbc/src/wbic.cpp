@@ -12,7 +12,9 @@ Wbic::TaskWorkspace::TaskWorkspace(int d, int nv)
       MinvJT(Eigen::MatrixXd::Zero(nv, d)),
       Jbar(Eigen::MatrixXd::Zero(nv, d)),
       r(Eigen::VectorXd::Zero(d)),
-      pinv(d) {}
+      r2(Eigen::VectorXd::Zero(d)),
+      s(Eigen::VectorXd::Zero(d)),
+      pinv(d, 1e-9, kPinvAbsoluteTol) {}
 
 Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& config)
     : config_(config),
@@ -27,7 +29,7 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
       nfb_(act_.num_floating()),
       n_qp_(nfb_ + nf_),
       llt_(nv_),
-      pinv_c_(nc_),
+      pinv_c_(nc_, 1e-9, kPinvAbsoluteTol),
       qp_(n_qp_ > 0 ? n_qp_ : 1, n_qp_ > 0 ? nfb_ + nf_ : 0, n_qp_ > 0 ? cs_.num_cone_rows() : 0) {
   const auto Z = [](int r, int c) { return Eigen::MatrixXd::Zero(r, c); };
   Jc_ = Z(nc_, nv_);
@@ -44,6 +46,13 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   int max_d = 1;
   for (const auto& t : tci.tasks()) max_d = std::max(max_d, t->dim());
   Jc_ws_ = Z(max_d, nv_);
+  Minv_ = Z(nv_, nv_);
+  Linv_ = Z(nv_, nv_);
+  stack_cols_.assign(nv_, 0);
+  Jcs_ = Z(nc_, nv_);
+  Pcs_ = Z(nv_, nc_);
+  NPcs_ = Z(nv_, nv_);
+  JbJcs_ = Z(nv_, nv_);
   Nr_ws_ = Z(nv_, nv_);
   cols_.assign(nv_, 0);
   row_col_.assign(max_d, -1);
@@ -66,7 +75,9 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
 }
 
 void Wbic::constraint_projection(const RobotSystem& robot) {
-  llt_.compute(robot.mass_matrix());  // M^-1 X is applied as solves, never formed
+  llt_.compute(robot.mass_matrix());
+  inverse_from_cholesky();
+  trace_Minv_ = Minv_.trace();
   Jc_.topRows(nf_) = cs_.Jc_active;
   Jc_.bottomRows(ni_) = cs_.J_int;
   Jc_dot_v_.head(nf_) = cs_.Jc_dot_v_active;
@@ -77,19 +88,57 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   qdot_cmd_.setZero();
   qddot_cmd_.setZero();
   if (nc_ == 0) return;
-  // kinematic: Jc^+ = Jc^T (Jc Jc^T)^+
-  JJt_.noalias() = Jc_ * Jc_.transpose();
+  // The stack's non-zero columns (feet: base and legs): every product with Jc
+  // runs over those only (gathered into Jcs_, Jc = Jcs_ on those columns).
+  int k = 0;
+  for (int c = 0; c < nv_; ++c) {
+    if (Jc_.col(c).cwiseAbs().maxCoeff() > 0.0) stack_cols_[k++] = c;
+  }
+  auto Jcs = Jcs_.leftCols(k);
+  for (int a = 0; a < k; ++a) Jcs.col(a) = Jc_.col(stack_cols_[a]);
+  // kinematic: Jc^+ = Jc^T (Jc Jc^T)^+,  N_kin = I - Jc^+ Jc
+  JJt_.noalias() = Jcs * Jcs.transpose();
   pinv_c_.compute(JJt_, JJt_pinv_);
-  Jc_pinv_.noalias() = Jc_.transpose() * JJt_pinv_;
-  N_kin_.noalias() -= Jc_pinv_ * Jc_;
-  // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+
-  MinvJcT_ = Jc_.transpose();
-  llt_.solveInPlace(MinvJcT_);
+  auto P = Pcs_.topRows(k);  // rows of Jc^+ on the stack columns (Jc^+ is 0 elsewhere)
+  P.noalias() = Jcs.transpose() * JJt_pinv_;
+  auto NP = NPcs_.topLeftCorner(k, k);
+  NP.noalias() = P * Jcs;
+  for (int b = 0; b < k; ++b)
+    for (int a = 0; a < k; ++a) N_kin_(stack_cols_[a], stack_cols_[b]) -= NP(a, b);
+  // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+,  N_dyn = I - Jbar_c Jc
+  MinvJcT_.setZero();
+  for (int a = 0; a < k; ++a) MinvJcT_.noalias() += Minv_.col(stack_cols_[a]) * Jcs.col(a).transpose();
   Lc_.noalias() = Jc_ * MinvJcT_;
   pinv_c_.compute(Lc_, Lc_pinv_);
   Jc_bar_.noalias() = MinvJcT_ * Lc_pinv_;
-  N_dyn_.noalias() -= Jc_bar_ * Jc_;
+  auto JbJ = JbJcs_.leftCols(k);
+  JbJ.noalias() = Jc_bar_ * Jcs;
+  for (int a = 0; a < k; ++a) N_dyn_.col(stack_cols_[a]) -= JbJ.col(a);
   qddot_cmd_.noalias() -= Jc_bar_ * Jc_dot_v_;  // qddot_cmd_ is zero here
+}
+
+void Wbic::inverse_from_cholesky() {
+  // M = L L'  ->  M^-1 = L^-T L^-1: the triangular inverse (n^3/6 flops) and the
+  // symmetric product (n^3/6), a third of solving M X = I (n^3).
+  const Eigen::MatrixXd& L = llt_.matrixLLT();  // lower triangle holds L
+  const int n = nv_;
+  double* Li = Linv_.data();  // column-major, lower triangle used
+  for (int j = 0; j < n; ++j) {
+    Li[j + n * j] = 1.0 / L(j, j);
+    for (int i = j + 1; i < n; ++i) {
+      double acc = 0.0;
+      for (int k = j; k < i; ++k) acc += L(i, k) * Li[k + n * j];
+      Li[i + n * j] = -acc / L(i, i);
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      double acc = 0.0;  // sum_k Linv(k, i) Linv(k, j), k >= j
+      for (int k = j; k < n; ++k) acc += Li[k + n * i] * Li[k + n * j];
+      Minv_(i, j) = acc;
+      Minv_(j, i) = acc;
+    }
+  }
 }
 
 void Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
@@ -134,30 +183,52 @@ void Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
 }
 
 void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
+  // Two shortcuts, both exact:
+  //  * a projected Jacobian with ||J_pre||_F^2 (times tr M^-1 at the dynamic level)
+  //    <= absolute_tol has every eigenvalue of J_pre J_pre' (J_pre M^-1 J_pre')
+  //    below the pseudo-inverse's absolute threshold, so its pseudo-inverse is 0
+  //    and the task changes nothing (a stance foot's task in the contact null space);
+  //  * the last task needs no null-space update, so J_pre^+ r is applied as
+  //    J_pre' (L^+ r) without forming J_pre^+.
   const Eigen::MatrixXd& J = t.jacobian();
+  const double tol = kPinvAbsoluteTol;
   // Kinematic level: position and velocity commands.
   sparse_product(J, N_kin_, w.Jpre);
-  w.L.noalias() = w.Jpre * w.Jpre.transpose();
-  w.pinv.compute(w.L, w.L_pinv);
-  w.Jpre_pinv.noalias() = w.Jpre.transpose() * w.L_pinv;
-  w.r = t.pos_err();
-  w.r.noalias() -= J * dq_;
-  dq_.noalias() += w.Jpre_pinv * w.r;
-  w.r = t.desired_vel();
-  w.r.noalias() -= J * qdot_cmd_;
-  qdot_cmd_.noalias() += w.Jpre_pinv * w.r;
-  if (update_null_space) N_kin_.noalias() -= w.Jpre_pinv * w.Jpre;
+  if (w.Jpre.squaredNorm() > tol) {
+    w.L.noalias() = w.Jpre * w.Jpre.transpose();
+    w.pinv.compute(w.L, w.L_pinv);
+    w.r = t.pos_err();
+    w.r.noalias() -= J * dq_;
+    w.r2 = t.desired_vel();
+    w.r2.noalias() -= J * qdot_cmd_;
+    if (update_null_space) {
+      w.Jpre_pinv.noalias() = w.Jpre.transpose() * w.L_pinv;
+      dq_.noalias() += w.Jpre_pinv * w.r;
+      qdot_cmd_.noalias() += w.Jpre_pinv * w.r2;
+      N_kin_.noalias() -= w.Jpre_pinv * w.Jpre;
+    } else {
+      w.s.noalias() = w.L_pinv * w.r;
+      dq_.noalias() += w.Jpre.transpose() * w.s;
+      w.s.noalias() = w.L_pinv * w.r2;
+      qdot_cmd_.noalias() += w.Jpre.transpose() * w.s;
+    }
+  }
   // Acceleration level: dynamically consistent pseudo-inverse.
   sparse_product(J, N_dyn_, w.Jpre);
-  w.MinvJT = w.Jpre.transpose();
-  llt_.solveInPlace(w.MinvJT);
+  if (w.Jpre.squaredNorm() * trace_Minv_ <= tol) return;
+  w.MinvJT.noalias() = Minv_ * w.Jpre.transpose();
   w.L.noalias() = w.Jpre * w.MinvJT;
   w.pinv.compute(w.L, w.L_pinv);
-  w.Jbar.noalias() = w.MinvJT * w.L_pinv;
   w.r = t.xddot_cmd() - t.jdot_v();
   w.r.noalias() -= J * qddot_cmd_;
-  qddot_cmd_.noalias() += w.Jbar * w.r;
-  if (update_null_space) N_dyn_.noalias() -= w.Jbar * w.Jpre;
+  if (update_null_space) {
+    w.Jbar.noalias() = w.MinvJT * w.L_pinv;
+    qddot_cmd_.noalias() += w.Jbar * w.r;
+    N_dyn_.noalias() -= w.Jbar * w.Jpre;
+  } else {
+    w.s.noalias() = w.L_pinv * w.r;
+    qddot_cmd_.noalias() += w.MinvJT * w.s;
+  }
 }
 
 void Wbic::prioritize(const TCIContainer& tci) {

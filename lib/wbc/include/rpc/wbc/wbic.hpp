@@ -14,8 +14,11 @@
 //      N_i = N_{i-1} - J_pre^+ J_pre (kin.),  N_i = N_{i-1} - Jbar_pre J_pre (dyn.),
 //    J^+ = J^T (J J^T)^+ and Jbar = M^-1 J^T (J M^-1 J^T)^+ (PseudoInverse:
 //    rank-revealing pivoted Cholesky, thresholded). e_i is the task position error
-//    (x_des - x, rotation vector). Speed: M^-1 is applied by Cholesky solves (never
-//    formed) and J N is summed over the non-zero columns of J only.
+//    (x_des - x, rotation vector). Speed (all exact): J N is summed over the
+//    non-zero columns of J only; a task whose projected Jacobian is below the
+//    pseudo-inverse threshold (a stance foot in the contact null space) is
+//    skipped, since its pseudo-inverse is exactly 0; the last task applies its
+//    pseudo-inverses to vectors (no null-space update, no matrix J_pre^+).
 // 3. QP over x = [delta_f (6, floating base only); F_r (nf)]:
 //      min  w_floating ||delta_f||^2 + w_rf ||F_r - F_r_des||^2
 //      s.t. S_f (M (qddot_cmd + S_f^T delta_f) + nle - Jc^T F_r) = 0,
@@ -74,13 +77,14 @@ class Wbic {
   struct TaskWorkspace {
     TaskWorkspace(int d, int nv);
     Eigen::MatrixXd Jpre, Jpre_pinv, L, L_pinv, MinvJT, Jbar;
-    Eigen::VectorXd r;
+    Eigen::VectorXd r, r2, s;
     PseudoInverse pinv;
   };
 
   void constraint_projection(const RobotSystem& robot);
   void prioritize(const TCIContainer& tci);
   void task_step(const Task& t, TaskWorkspace& w, bool update_null_space);
+  void inverse_from_cholesky();
   void sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::MatrixXd& out);
   bool solve_qp(const RobotSystem& robot);
   void finish(const RobotSystem& robot, const VecRef& q);
@@ -91,9 +95,11 @@ class Wbic {
   ContactStack cs_;
   int nv_, nf_, ni_, nc_, na_, nfb_, n_qp_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::MatrixXd Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
-  Eigen::MatrixXd N_kin_, N_dyn_, Jc_ws_, Nr_ws_;
-  std::vector<int> cols_, row_col_;
+  static constexpr double kPinvAbsoluteTol = 1e-10;  ///< PseudoInverse absolute threshold
+  double trace_Minv_ = 0.0;
+  Eigen::MatrixXd Minv_, Linv_, Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
+  Eigen::MatrixXd N_kin_, N_dyn_, Jc_ws_, Nr_ws_, Jcs_, Pcs_, NPcs_, JbJcs_;
+  std::vector<int> cols_, row_col_, stack_cols_;
   Eigen::VectorXd Jc_dot_v_;
   PseudoInverse pinv_c_;
   std::vector<TaskWorkspace> ws_;
