@@ -141,7 +141,7 @@ void Wbic::inverse_from_cholesky() {
   }
 }
 
-void Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
+bool Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
                           Eigen::MatrixXd& out) {
   // out = J N over the non-zero columns of J only (task Jacobians are sparse: a
   // joint task has one entry per row, a foot task the base and one leg).
@@ -160,18 +160,21 @@ void Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
     if (nz) cols_[k++] = c;
   }
   if (selection) {
+    bool unit = true;  // rows of the identity: J = S, a joint selection
     for (int i = 0; i < d; ++i) {
       if (row_col_[i] < 0) {
         out.row(i).setZero();
+        unit = false;
       } else {
         out.row(i) = J(i, row_col_[i]) * N.row(row_col_[i]);
+        unit = unit && J(i, row_col_[i]) == 1.0;
       }
     }
-    return;
+    return unit;
   }
   if (2 * k > nv_) {
     out.noalias() = J * N;
-    return;
+    return false;
   }
   auto Jc = Jc_ws_.topLeftCorner(d, k);
   auto Nr = Nr_ws_.topRows(k);
@@ -180,6 +183,7 @@ void Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
     Nr.row(a) = N.row(cols_[a]);
   }
   out.noalias() = Jc * Nr;
+  return false;
 }
 
 void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
@@ -192,10 +196,22 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   //    J_pre' (L^+ r) without forming J_pre^+.
   const Eigen::MatrixXd& J = t.jacobian();
   const double tol = kPinvAbsoluteTol;
+  //  * a joint selection J = S: N_kin is an orthogonal projector and N_dyn M^-1
+  //    is symmetric with N_dyn idempotent, so J_pre J_pre' = S N_kin S' and
+  //    J_pre M^-1 J_pre' = S N_dyn M^-1 S' are read off instead of multiplied.
   // Kinematic level: position and velocity commands.
-  sparse_product(J, N_kin_, w.Jpre);
+  const bool unit = sparse_product(J, N_kin_, w.Jpre);
+  const int d = t.dim();
   if (w.Jpre.squaredNorm() > tol) {
-    w.L.noalias() = w.Jpre * w.Jpre.transpose();
+    if (unit) {
+      for (int b = 0; b < d; ++b) {
+        for (int a = 0; a < d; ++a) {
+          w.L(a, b) = 0.5 * (N_kin_(row_col_[a], row_col_[b]) + N_kin_(row_col_[b], row_col_[a]));
+        }
+      }
+    } else {
+      w.L.noalias() = w.Jpre * w.Jpre.transpose();
+    }
     w.pinv.compute(w.L, w.L_pinv);
     w.r = t.pos_err();
     w.r.noalias() -= J * dq_;
@@ -217,7 +233,15 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   sparse_product(J, N_dyn_, w.Jpre);
   if (w.Jpre.squaredNorm() * trace_Minv_ <= tol) return;
   w.MinvJT.noalias() = Minv_ * w.Jpre.transpose();
-  w.L.noalias() = w.Jpre * w.MinvJT;
+  if (unit) {
+    for (int b = 0; b < d; ++b) {
+      for (int a = 0; a < d; ++a) {
+        w.L(a, b) = 0.5 * (w.MinvJT(row_col_[a], b) + w.MinvJT(row_col_[b], a));
+      }
+    }
+  } else {
+    w.L.noalias() = w.Jpre * w.MinvJT;
+  }
   w.pinv.compute(w.L, w.L_pinv);
   w.r = t.xddot_cmd() - t.jdot_v();
   w.r.noalias() -= J * qddot_cmd_;

@@ -85,7 +85,8 @@ class Wbic {
   void prioritize(const TCIContainer& tci);
   void task_step(const Task& t, TaskWorkspace& w, bool update_null_space);
   void inverse_from_cholesky();
-  void sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::MatrixXd& out);
+  /// out = J N; returns true when J is a joint selection (rows of the identity).
+  bool sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::MatrixXd& out);
   bool solve_qp(const RobotSystem& robot);
   void finish(const RobotSystem& robot, const VecRef& q);
 
