@@ -19,6 +19,28 @@ Eigen::VectorXd actuated_limits(const Actuation& act, const rpc::model::Model& m
   }
   return out;
 }
+/// A = (A + A') / 2 against the round-off of the products that built it.
+void symmetrize(Eigen::Ref<Eigen::MatrixXd> A) {
+  for (int i = 0; i < A.rows(); ++i) {
+    for (int j = i + 1; j < A.cols(); ++j) A(j, i) = A(i, j) = 0.5 * (A(i, j) + A(j, i));
+  }
+}
+
+/// set_hessian + solve warm-started from `warm` (updated; cleared on failure).
+/// Returns the solution, or nullptr when the QP is not optimal.
+const Eigen::VectorXd* solve_warm(rpc::qp::QpSolver& qp, const Eigen::MatrixXd& G,
+                                  const Eigen::VectorXd& g0, const Eigen::MatrixXd& CE,
+                                  const Eigen::VectorXd& ce0, const Eigen::MatrixXd& CI,
+                                  const Eigen::VectorXd& ci0, Eigen::VectorXi& warm) {
+  if (qp.set_hessian(G) != rpc::qp::QpStatus::Optimal) return nullptr;
+  const auto& res = qp.solve(g0, CE, ce0, CI, ci0, warm);
+  if (!res.optimal()) {
+    warm.setZero();
+    return nullptr;
+  }
+  warm = res.active_in;
+  return &res.x;
+}
 }  // namespace
 
 Ihwbc::Ihwbc(const RobotSystem& robot, const TCIContainer& tci, const IhwbcConfig& config)
@@ -102,10 +124,7 @@ void Ihwbc::build_cost(const TCIContainer& tci) {
     gram_.add(cs_.Jc_active, ones_nf_, cs_.Jc_dot_v_active, Gqq, gq, config_.w_contact);
   }
   Gqq.diagonal().array() += config_.lambda_qddot;
-  // Symmetrize against round-off of the products above.
-  for (int i = 0; i < nv_; ++i) {
-    for (int j = i + 1; j < nv_; ++j) Gqq(j, i) = Gqq(i, j) = 0.5 * (Gqq(i, j) + Gqq(j, i));
-  }
+  symmetrize(Gqq);
   G_.bottomRightCorner(nf_, nf_).diagonal().setConstant(config_.lambda_rf);
   g0_.tail(nf_) = -config_.lambda_rf * cs_.F_des;
 }
@@ -155,15 +174,10 @@ bool Ihwbc::solve(const RobotSystem& robot, const TCIContainer& tci, const VecRe
 bool Ihwbc::solve_full(const RobotSystem& robot) {
   build_equalities(robot);
   build_inequalities(robot);
-  if (qp_.set_hessian(G_) != rpc::qp::QpStatus::Optimal) return false;
-  const auto& res = qp_.solve(g0_, CE_, ce0_, CI_, ci0_, warm_);
-  if (!res.optimal()) {
-    warm_.setZero();
-    return false;
-  }
-  warm_ = res.active_in;
-  qddot_ = res.x.head(nv_);
-  F_ = res.x.tail(nf_);
+  const Eigen::VectorXd* x = solve_warm(qp_, G_, g0_, CE_, ce0_, CI_, ci0_, warm_);
+  if (x == nullptr) return false;
+  qddot_ = x->head(nv_);
+  F_ = x->tail(nf_);
   return true;
 }
 
@@ -201,24 +215,16 @@ bool Ihwbc::solve_condensed(const RobotSystem& robot) {
       llt_S_.solveInPlace(SinvEF_);
       Gred_.noalias() = EF_.transpose() * SinvEF_;
       gred_.noalias() -= SinvEF_.transpose() * w0_;
-      for (int i = 0; i < nf_; ++i) {
-        for (int j = i + 1; j < nf_; ++j) {
-          Gred_(j, i) = Gred_(i, j) = 0.5 * (Gred_(i, j) + Gred_(j, i));
-        }
-      }
+      symmetrize(Gred_);
     }
     Gred_.diagonal().array() += config_.lambda_rf;
     for (int i = 0; i < nf_; ++i) CEred_(i, i) = cs_.active(i) > 0.5 ? 0.0 : 1.0;
     CIred_ = cs_.U;
     ci0red_ = -cs_.lower;
-    if (qp_red_.set_hessian(Gred_) != rpc::qp::QpStatus::Optimal) return false;
-    const auto& res = qp_red_.solve(gred_, CEred_, ce0red_, CIred_, ci0red_, warm_red_);
-    if (!res.optimal()) {
-      warm_red_.setZero();
-      return false;
-    }
-    warm_red_ = res.active_in;
-    F_ = res.x.head(nf_);
+    const Eigen::VectorXd* x =
+        solve_warm(qp_red_, Gred_, gred_, CEred_, ce0red_, CIred_, ci0red_, warm_red_);
+    if (x == nullptr) return false;
+    F_ = x->head(nf_);
   }
   // qddot = -u - H^-1 E_q^T mu,  mu = -S^-1 (w0 - E_F F).
   qddot_ = -u_;
