@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "../model/model_test_utils.hpp"
+#include "alloc_counter.hpp"
 #include "rpc/sim/mujoco_backend.hpp"
 #include "rpc/sim/ode_backend.hpp"
 
@@ -150,6 +151,14 @@ TEST(UrdfSims, OdeMeshLinkRestsOnTheGround) {
     b.step(zero);
     max_contacts = std::max(max_contacts, b.num_contacts());
   }
+  // Trimesh collisions in the loop allocate nothing (like the primitives').
+  std::size_t allocs = 0;
+  {
+    rpc::test::AllocGuard guard;
+    for (int k = 0; k < 50; ++k) b.step(zero);
+    allocs = guard.count();
+  }
+  EXPECT_EQ(allocs, 0u);
   BaseState out;
   b.base_state(out);
   EXPECT_GT(max_contacts, 0);

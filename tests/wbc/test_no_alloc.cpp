@@ -53,6 +53,21 @@ TEST(WbcNoAlloc, HumanoidIhwbc) {
   run_ticks(*rs, tci, wbc, q, v, "r_foot");
 }
 
+TEST(WbcNoAlloc, HumanoidIhwbcCondensed) {
+  // The default configuration: the QP condensed onto the forces (no torque limits).
+  auto rs = test::load_robot("humanoid", true);
+  Eigen::VectorXd q = test::humanoid_standing_q(*rs);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(rs->nv());
+  TCIContainer tci;
+  test::build_humanoid_tci(*rs, tci);
+  test::hold_current(tci, *rs, q, v);
+  Ihwbc wbc(*rs, tci);
+  rs->update(q, v);
+  tci.update_all(*rs, q, v);
+  ASSERT_TRUE(wbc.solve(*rs, tci, q, v));  // warm-up
+  run_ticks(*rs, tci, wbc, q, v, "r_foot");
+}
+
 TEST(WbcNoAlloc, HumanoidWbic) {
   auto rs = test::load_robot("humanoid", true);
   Eigen::VectorXd q = test::humanoid_standing_q(*rs);

@@ -52,10 +52,27 @@ void WeightedGram::add(const Eigen::MatrixXd& J, const Eigen::Ref<const Eigen::V
     Jc.col(a) = J.col(cols_[a]);
     WJc.col(a) = (scale * w.array() * Jc.col(a).array()).matrix();
   }
-  auto Gc = Gc_.topLeftCorner(k, k);
   auto gc = gc_.head(k);
-  Gc.noalias() = Jc.transpose() * WJc;
   gc.noalias() = WJc.transpose() * r;
+  if (d <= kFewRows) {
+    // A few rows (3-D tasks): the k (k+1) / 2 dot products of length d directly;
+    // a GEMM with inner dimension 3 spends more on packing than on the products.
+    const double* Jp = Jc_.data();
+    const double* Wp = WJc_.data();
+    const Eigen::Index ld = Jc_.rows();
+    for (int b = 0; b < k; ++b) {
+      for (int a = 0; a <= b; ++a) {
+        double v = 0.0;
+        for (int i = 0; i < d; ++i) v += Jp[i + ld * a] * Wp[i + ld * b];
+        G(cols_[a], cols_[b]) += v;
+        if (a != b) G(cols_[b], cols_[a]) += v;
+      }
+      g[cols_[b]] += gc[b];
+    }
+    return;
+  }
+  auto Gc = Gc_.topLeftCorner(k, k);
+  Gc.noalias() = Jc.transpose() * WJc;
   for (int b = 0; b < k; ++b) {
     for (int a = 0; a < k; ++a) G(cols_[a], cols_[b]) += Gc(a, b);
     g[cols_[b]] += gc[b];

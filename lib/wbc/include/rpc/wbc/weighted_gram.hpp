@@ -25,6 +25,7 @@ class WeightedGram {
            Eigen::Ref<Eigen::VectorXd> g, double scale = 1.0);
 
  private:
+  static constexpr int kFewRows = 6;  ///< up to this many rows: direct dot products
   int nv_;
   std::vector<int> cols_, row_col_;
   Eigen::MatrixXd Jc_, WJc_, Gc_;
