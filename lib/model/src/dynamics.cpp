@@ -22,7 +22,13 @@ namespace detail {
 
 void world_inertias(const Model& model, Data& data) {
   const auto& bodies = model.bodies();
-  for (int b = 0; b < model.num_bodies(); ++b) {
+  int first = 0;
+  if (bodies[0].joint_type == JointType::kWeld) {  // never moves: a constant
+    data.Y_W[0] = model.welded_root_inertia_W();
+    data.Ycrb_W[0] = data.Y_W[0];
+    first = 1;
+  }
+  for (int b = first; b < model.num_bodies(); ++b) {
     const Body& body = bodies[b];
     const SE3& X = data.X_WB[b];
     Inertia& Y = data.Y_W[b];
@@ -186,7 +192,7 @@ const Eigen::VectorXd& nonlinear_effects(const Model& model, Data& data,
 
 const Eigen::VectorXd& generalized_gravity(const Model& model, Data& data,
                                            const Eigen::Ref<const Eigen::VectorXd>& q) {
-  forward_kinematics(model, data, q);
+  detail::kinematics_pass(model, data, q, nullptr, false);  // bodies only
   detail::world_inertias(model, data);
   detail::composite_inertias(model, data);
   detail::gravity_from_composite(model, data);
@@ -195,7 +201,7 @@ const Eigen::VectorXd& generalized_gravity(const Model& model, Data& data,
 
 const Eigen::MatrixXd& crba(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q) {
-  forward_kinematics(model, data, q);
+  detail::kinematics_pass(model, data, q, nullptr, false);  // bodies only: M needs no frames
   detail::world_inertias(model, data);
   detail::composite_inertias(model, data);
   detail::mass_matrix_from_composite(model, data);

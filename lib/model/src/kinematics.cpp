@@ -173,7 +173,7 @@ void sin_cos(double x, double& s, double& c) {
 }
 
 void kinematics_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                     const Eigen::Ref<const Eigen::VectorXd>* v) {
+                     const Eigen::Ref<const Eigen::VectorXd>* v, bool frames_too) {
   assert(q.size() == model.nq());
   const auto& bodies = model.bodies();
   const int nb = model.num_bodies();
@@ -191,6 +191,7 @@ void kinematics_pass(const Model& model, Data& data, const Eigen::Ref<const Eige
       data.A_WB_bias[b] = A_parent + bias;
     }
   }
+  if (!frames_too) return;
   const auto& frames = model.frames();
   for (int f = 0; f < model.num_frames(); ++f) {
     const Frame& fr = frames[f];

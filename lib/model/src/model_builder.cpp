@@ -377,6 +377,12 @@ class ModelBuilder {
       mass += body.mass;
     }
     model_.total_mass_ = mass;
+    const Body& root = model_.bodies_[0];
+    if (root.joint_type == JointType::kWeld && root.mass > 0.0) {
+      const SE3& X = root.X_PJ;  // the root's world pose
+      model_.root_Y_W_ =
+          Inertia::from_com(root.mass, X.act_point(root.com_B), X.R * root.I_com_B * X.R.transpose());
+    }
     for (Body& body : model_.bodies_) {
       const Eigen::Matrix3d& I = body.I_com_B;
       body.inertia_diagonal = I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 2) == 0.0 &&

@@ -28,12 +28,14 @@ const Eigen::VectorXd& nonlinear_effects(const Model& model, Data& data,
                                          const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& v);
 
-/// Generalized gravity g(q) in data.g. Also writes kinematics, Y_W, Ycrb_W.
+/// Generalized gravity g(q) in data.g. Also writes body poses X_WB and S_W (not
+/// the frame poses X_WF: call forward_kinematics for those), Y_W, Ycrb_W.
 const Eigen::VectorXd& generalized_gravity(const Model& model, Data& data,
                                            const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// Composite-rigid-body algorithm: the full symmetric mass matrix in data.M.
-/// Also writes kinematics (poses, S_W), Y_W, Ycrb_W and F_W.
+/// Also writes body poses X_WB and S_W (not the frame poses X_WF, which M does
+/// not need: call forward_kinematics for those), Y_W, Ycrb_W and F_W.
 const Eigen::MatrixXd& crba(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q);
 

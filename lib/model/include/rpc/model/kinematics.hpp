@@ -63,9 +63,10 @@ namespace detail {
 /// s = sin(x), c = cos(x) within ~1 ulp of the C library (Cody-Waite reduction
 /// and Taylor polynomials; |x| >= 1e5 and NaN go to std::sin/cos).
 void sin_cos(double x, double& s, double& c);
-/// Poses (and S_W); with `v` non-null also twists and bias accelerations.
+/// Body poses and S_W (and frame poses X_WF when frames_too); with `v`
+/// non-null also twists and bias accelerations.
 void kinematics_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                     const Eigen::Ref<const Eigen::VectorXd>* v);
+                     const Eigen::Ref<const Eigen::VectorXd>* v, bool frames_too = true);
 }  // namespace detail
 
 }  // namespace rpc::model

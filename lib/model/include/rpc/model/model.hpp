@@ -129,6 +129,8 @@ class Model {
   /// dof_parent()[i], dof_parent()[dof_parent()[i]], ...
   const std::vector<int>& dof_parent() const { return dof_parent_; }
   const Eigen::Vector3d& gravity() const { return gravity_W_; }
+  /// Fixed base: the welded root's spatial inertia in the world (constant; derived).
+  const Inertia& welded_root_inertia_W() const { return root_Y_W_; }
   double total_mass() const { return total_mass_; }
 
   /// Index lookup; throw std::runtime_error naming the missing element and the URDF.
@@ -156,6 +158,7 @@ class Model {
   std::vector<int> dof_parent_;
   Eigen::Vector3d gravity_W_ = Eigen::Vector3d(0.0, 0.0, -9.81);
   double total_mass_ = 0.0;
+  Inertia root_Y_W_;
 };
 
 }  // namespace rpc::model
