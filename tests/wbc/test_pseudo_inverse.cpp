@@ -38,3 +38,32 @@ TEST(PseudoInverse, CholeskyMatchesEigenAndPenroseConditions) {
 
 }  // namespace
 }  // namespace rpc::wbc
+
+namespace rpc::wbc {
+namespace {
+
+TEST(PseudoInverse, ApplyEqualsTheMatrixTimesTheVector) {
+  std::mt19937 rng(2);
+  std::normal_distribution<double> n(0.0, 1.0);
+  double worst = 0.0;
+  for (int t = 0; t < 200; ++t) {
+    const int d = 1 + t % 26, r = t % (d + 1);
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(d, std::max(r, 1));
+    if (r > 0) B = Eigen::MatrixXd::NullaryExpr(d, r, [&] { return n(rng); });
+    const Eigen::MatrixXd A = B * B.transpose();
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(d, [&] { return n(rng); });
+    for (const auto method : {PseudoInverse::Method::kPivotedCholesky, PseudoInverse::Method::kEigen}) {
+      PseudoInverse p(d, 1e-9, 1e-10, method);
+      Eigen::MatrixXd P(d, d);
+      p.compute(A, P);
+      Eigen::VectorXd x(d);
+      p.factor(A);
+      p.apply(b, x);
+      worst = std::max(worst, (x - P * b).norm() / std::max(1.0, (P * b).norm()));
+    }
+  }
+  EXPECT_LT(worst, 1e-10);
+}
+
+}  // namespace
+}  // namespace rpc::wbc

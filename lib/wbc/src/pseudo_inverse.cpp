@@ -13,6 +13,9 @@ PseudoInverse::PseudoInverse(int n, double relative_tol, double absolute_tol, Me
       W_(Eigen::MatrixXd::Zero(n, n)),
       C_(Eigen::MatrixXd::Zero(n, n)),
       Z_(Eigen::MatrixXd::Zero(n, n)),
+      Y_(Eigen::MatrixXd::Zero(n, n)),
+      y_(Eigen::VectorXd::Zero(n)),
+      t_(Eigen::VectorXd::Zero(n)),
       perm_(n),
       V_(Eigen::MatrixXd::Zero(n, n)),
       VS_(Eigen::MatrixXd::Zero(n, n)),
@@ -35,7 +38,7 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
   return true;
 }
 
-void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
+void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
   const int n = n_;
   W_ = A.selfadjointView<Eigen::Lower>();
   for (int i = 0; i < n; ++i) perm_[i] = i;
@@ -61,11 +64,23 @@ void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& 
     W_.bottomRightCorner(m, m).noalias() -= W_.col(r).tail(m) * W_.col(r).tail(m).transpose();
   }
   rank_ = r;
-  A_pinv.setZero();
   if (r == 0) return;
   // G = lower-trapezoidal first r columns (rows in pivot order).
+  W_.leftCols(r).triangularView<Eigen::StrictlyUpper>().setZero();
+  if (r < n) {  // C = G'G = K K' (K in C_'s lower triangle)
+    auto C = C_.topLeftCorner(r, r);
+    C.noalias() = W_.leftCols(r).transpose() * W_.leftCols(r);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(C);  // in place, no allocation
+  }
+}
+
+void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
+  const int n = n_;
+  factor_cholesky(A);
+  const int r = rank_;
+  A_pinv.setZero();
+  if (r == 0) return;
   auto G = W_.leftCols(r);
-  G.triangularView<Eigen::StrictlyUpper>().setZero();
   if (r == n) {  // full rank: A^-1 = P G^-T G^-1 P'
     auto Ginv = Z_.topLeftCorner(n, n);
     Ginv.setIdentity();
@@ -77,17 +92,57 @@ void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& 
     }
     return;
   }
-  auto C = C_.topLeftCorner(r, r);
-  C.noalias() = G.transpose() * G;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(C);  // in place, no allocation
-  auto Z = Z_.leftCols(r);
-  Z = G;
-  llt.solveInPlace(Z.transpose());  // Z' = C^-1 G'
-  auto ZZt = C_.topLeftCorner(n, n);  // reuse as n x n workspace
-  ZZt.noalias() = Z * Z.transpose();
+  // A^+ = P Z Z' P', Z = G C^-1
+  auto K = C_.topLeftCorner(r, r).triangularView<Eigen::Lower>();
+  auto Zt = Z_.topLeftCorner(r, n);
+  Zt = G.transpose();
+  K.solveInPlace(Zt);
+  K.transpose().solveInPlace(Zt);
+  auto ZZt = Y_.topLeftCorner(n, n);
+  ZZt.noalias() = Zt.transpose() * Zt;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) A_pinv(perm_[i], perm_[j]) = ZZt(i, j);
   }
+}
+
+void PseudoInverse::factor(const Eigen::MatrixXd& A) {
+  if (method_ == Method::kEigen) {
+    compute(A, Y_);  // Y_ holds A^+ afterwards
+    return;
+  }
+  if (n_ == 0) {
+    rank_ = 0;
+    return;
+  }
+  factor_cholesky(A);
+}
+
+void PseudoInverse::apply(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) {
+  if (method_ == Method::kEigen) {
+    x.noalias() = Y_ * b;
+    return;
+  }
+  const int n = n_, r = rank_;
+  if (r == 0) {
+    x.setZero();
+    return;
+  }
+  for (int i = 0; i < n; ++i) y_[i] = b[perm_[i]];
+  auto G = W_.leftCols(r);
+  if (r == n) {  // G G' y = P' b
+    G.triangularView<Eigen::Lower>().solveInPlace(y_);
+    G.triangularView<Eigen::Lower>().transpose().solveInPlace(y_);
+  } else {  // y = G C^-2 G' P' b
+    auto t = t_.head(r);
+    t.noalias() = G.transpose() * y_;
+    auto K = C_.topLeftCorner(r, r).triangularView<Eigen::Lower>();
+    for (int rep = 0; rep < 2; ++rep) {
+      K.solveInPlace(t);
+      K.transpose().solveInPlace(t);
+    }
+    y_.noalias() = G * t;
+  }
+  for (int i = 0; i < n; ++i) x[perm_[i]] = y_[i];
 }
 
 bool PseudoInverse::compute_eigen(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {

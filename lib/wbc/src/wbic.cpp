@@ -212,7 +212,11 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
     } else {
       w.L.noalias() = w.Jpre * w.Jpre.transpose();
     }
-    w.pinv.compute(w.L, w.L_pinv);
+    if (update_null_space) {
+      w.pinv.compute(w.L, w.L_pinv);
+    } else {
+      w.pinv.factor(w.L);
+    }
     w.r = t.pos_err();
     w.r.noalias() -= J * dq_;
     w.r2 = t.desired_vel();
@@ -223,9 +227,9 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
       qdot_cmd_.noalias() += w.Jpre_pinv * w.r2;
       N_kin_.noalias() -= w.Jpre_pinv * w.Jpre;
     } else {
-      w.s.noalias() = w.L_pinv * w.r;
+      w.pinv.apply(w.r, w.s);
       dq_.noalias() += w.Jpre.transpose() * w.s;
-      w.s.noalias() = w.L_pinv * w.r2;
+      w.pinv.apply(w.r2, w.s);
       qdot_cmd_.noalias() += w.Jpre.transpose() * w.s;
     }
   }
@@ -242,7 +246,11 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   } else {
     w.L.noalias() = w.Jpre * w.MinvJT;
   }
-  w.pinv.compute(w.L, w.L_pinv);
+  if (update_null_space) {
+    w.pinv.compute(w.L, w.L_pinv);
+  } else {
+    w.pinv.factor(w.L);
+  }
   w.r = t.xddot_cmd() - t.jdot_v();
   w.r.noalias() -= J * qddot_cmd_;
   if (update_null_space) {
@@ -250,7 +258,7 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
     qddot_cmd_.noalias() += w.Jbar * w.r;
     N_dyn_.noalias() -= w.Jbar * w.Jpre;
   } else {
-    w.s.noalias() = w.L_pinv * w.r;
+    w.pinv.apply(w.r, w.s);
     qddot_cmd_.noalias() += w.MinvJT * w.s;
   }
 }

@@ -34,6 +34,12 @@ class PseudoInverse {
   /// Returns false if the QR iteration did not converge (A_pinv then zero).
   bool compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv);
   int size() const { return n_; }
+  /// Factorises A (as compute() does) without forming A^+; then apply(b, x)
+  /// gives x = A^+ b in O(n r) (kPivotedCholesky). For callers that only need
+  /// A^+ times a few vectors (WBIC's last task).
+  void factor(const Eigen::MatrixXd& A);
+  /// x = A^+ b for the A of the last factor() (or compute() with kEigen).
+  void apply(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x);
   /// kEigen: eigenvalues of the last compute() (ascending), size n.
   const Eigen::VectorXd& eigenvalues() const { return s_; }
   /// Rank found by the last compute().
@@ -42,12 +48,14 @@ class PseudoInverse {
  private:
   bool compute_eigen(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv);
   void compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv);
+  void factor_cholesky(const Eigen::MatrixXd& A);
 
   int n_;
   double tol_, abs_tol_;
   Method method_;
   int rank_ = 0;
-  Eigen::MatrixXd W_, C_, Z_;
+  Eigen::MatrixXd W_, C_, Z_, Y_;
+  Eigen::VectorXd y_, t_;
   std::vector<int> perm_;
   Eigen::MatrixXd V_, VS_;
   Eigen::VectorXd s_, subdiag_, hcoeffs_, work_, inv_s_;
