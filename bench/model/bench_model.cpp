@@ -198,7 +198,7 @@ void register_all(Cases& cases) {
 
 /// --instructions=N: under `valgrind --tool=callgrind --collect-atstart=no`,
 /// each case runs N times with collection on and its counts are dumped as a
-/// part named after the case (bench/model/callgrind_counts.sh makes the table).
+/// part named after the case (bench/callgrind_counts.sh makes the table).
 /// Instruction counts are repeatable on a loaded machine, where times are not.
 void count_instructions(const Cases& cases, int n) {
   for (const auto& [name, fn] : cases) {

@@ -8,11 +8,14 @@
 // per tick. Then the Google Benchmark cases (whole tick and its parts) run.
 #include <benchmark/benchmark.h>
 #include <time.h>
+#include <valgrind/callgrind.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -148,7 +151,50 @@ BENCHMARK(BM_HumanoidRobotUpdate)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HumanoidRobotAndTciUpdate)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QuadrupedRobotAndTciUpdate)->Unit(benchmark::kMicrosecond);
 
+/// --instructions=N: under `valgrind --tool=callgrind --collect-atstart=no`,
+/// N ticks (and N robot + TCI updates) per configuration with collection on,
+/// dumped per case (bench/callgrind_counts.sh BUILD N bench_wbc makes the table).
+void count_instructions(int n) {
+  const struct {
+    const char* name;
+    const char* robot;
+    bool ihwbc;
+  } cases[] = {{"humanoid IHWBC tick", "humanoid", true},
+               {"humanoid WBIC tick", "humanoid", false},
+               {"quadruped WBIC tick", "quadruped", false}};
+  for (const auto& c : cases) {
+    auto rig = make_rig(c.robot, c.ihwbc);
+    for (int i = 0; i < 200; ++i) {
+      rig->advance();
+      rig->tick();
+    }
+    CALLGRIND_TOGGLE_COLLECT;
+    for (int i = 0; i < n; ++i) {
+      rig->advance();
+      rig->tick();
+    }
+    CALLGRIND_TOGGLE_COLLECT;
+    CALLGRIND_DUMP_STATS_AT(c.name);
+    CALLGRIND_TOGGLE_COLLECT;
+    for (int i = 0; i < n; ++i) {
+      rig->advance();
+      rig->rs->update(rig->q, rig->v);
+      rig->tci.update_all(*rig->rs, rig->q, rig->v);
+    }
+    CALLGRIND_TOGGLE_COLLECT;
+    const std::string update_name = std::string(c.robot) + " RobotSystem+TCI update";
+    CALLGRIND_DUMP_STATS_AT(update_name.c_str());
+  }
+}
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--instructions=", 0) == 0) {
+      count_instructions(std::atoi(a.c_str() + 15));
+      return 0;
+    }
+  }
   bool table = true;  // --no_table: only the Google Benchmark cases (e.g. for profiling)
   for (int i = 1; i < argc; ++i) table = table && std::string(argv[i]) != "--no_table";
   benchmark::Initialize(&argc, argv);
