@@ -35,7 +35,8 @@ std::unique_ptr<PhysicsBackend> make(const std::string& engine, const SimRobotSp
   return std::make_unique<OdeBackend>(s);
 }
 
-/// Worst |q_s - (a q_m + b)| over 400 steps, base started 1 m up at rest,
+/// Worst |q_s - (a q_m + b)| over 400 steps, base started 2 m up at rest (clear of
+/// the ground: the 60-DoF tree's limbs reach 1 m),
 /// masters started at 0.2 (couplings satisfied).
 double run(PhysicsBackend& b, const rpc::model::Model& model, double& fall_z) {
   const auto couplings = model.couplings();
@@ -45,7 +46,7 @@ double run(PhysicsBackend& b, const rpc::model::Model& model, double& fall_z) {
     q[model.joint_index(c.slave)] = c.ratio * q[model.joint_index(c.master)] + c.offset;
   }
   BaseState base;
-  base.pos_W.z() = 1.0;
+  base.pos_W.z() = 2.0;
   b.set_state(base, q, qd);
   std::vector<bool> slave(b.num_joints(), false);
   for (const auto& c : couplings) slave[model.joint_index(c.slave)] = true;
@@ -101,8 +102,8 @@ TEST_P(UrdfSims, BothEnginesSimulateAndKeepTheCouplings) {
     // MuJoCo's equality constraints are soft (solref 2 dt); ODE's transmission is hard.
     EXPECT_LT(worst, engine == "mujoco" ? 2e-2 : 1e-6) << rc.name;
     if (rc.base == rpc::model::BaseType::kFloating) {
-      // 0.1 s of free fall: z = 1 - g t^2 / 2 (first-order integrators: within 1 mm).
-      EXPECT_NEAR(fall_z, 1.0 - 0.5 * 9.81 * 0.01, 1e-3) << rc.name;
+      // 0.1 s of free fall: z = 2 - g t^2 / 2 (first-order integrators: within 1 mm).
+      EXPECT_NEAR(fall_z, 2.0 - 0.5 * 9.81 * 0.01, 1e-3) << rc.name;
     }
     std::printf("[%s/%s] worst coupling error %.3g\n", rc.name.c_str(), engine.c_str(), worst);
   }

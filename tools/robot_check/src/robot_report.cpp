@@ -223,7 +223,7 @@ void check_engine(const std::string& engine, const RobotCheckOptions& opt, const
       q[model.joint_index(c.slave)] = c.ratio * q[model.joint_index(c.master)] + c.offset;
     }
     rpc::sim::BaseState base;
-    base.pos_W.z() = 1.0;
+    base.pos_W.z() = 2.0;  // clear of the ground for limbs up to ~2 m
     b->set_state(base, q, qd);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(b->num_joints());
     for (int k = 0; k < opt.sim_steps; ++k) b->step(zero);
