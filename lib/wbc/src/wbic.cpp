@@ -106,8 +106,9 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   for (int b = 0; b < k; ++b)
     for (int a = 0; a < k; ++a) N_kin_(stack_cols_[a], stack_cols_[b]) -= NP(a, b);
   // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+,  N_dyn = I - Jbar_c Jc
-  MinvJcT_.setZero();
-  for (int a = 0; a < k; ++a) MinvJcT_.noalias() += Minv_.col(stack_cols_[a]) * Jcs.col(a).transpose();
+  auto Minv_s = NPcs_.leftCols(k);  // M^-1 on the stack columns (NP is consumed above)
+  for (int a = 0; a < k; ++a) Minv_s.col(a) = Minv_.col(stack_cols_[a]);
+  MinvJcT_.noalias() = Minv_s * Jcs.transpose();
   Lc_.noalias() = Jc_ * MinvJcT_;
   pinv_c_.compute(Lc_, Lc_pinv_);
   Jc_bar_.noalias() = MinvJcT_ * Lc_pinv_;
@@ -173,7 +174,11 @@ bool Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
     return unit;
   }
   if (2 * k > nv_) {
-    out.noalias() = J * N;
+    if (d <= kFewRows) {  // a few rows: row-vector times matrix (GEMV), no GEMM packing of N
+      for (int i = 0; i < d; ++i) out.row(i).noalias() = J.row(i) * N;
+    } else {
+      out.noalias() = J * N;
+    }
     return false;
   }
   auto Jc = Jc_ws_.topLeftCorner(d, k);
@@ -236,7 +241,11 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   // Acceleration level: dynamically consistent pseudo-inverse.
   sparse_product(J, N_dyn_, w.Jpre);
   if (w.Jpre.squaredNorm() * trace_Minv_ <= tol) return;
-  w.MinvJT.noalias() = Minv_ * w.Jpre.transpose();
+  if (d <= kFewRows) {  // a few columns: matrix-vector products, no GEMM packing of M^-1
+    for (int i = 0; i < d; ++i) w.MinvJT.col(i).noalias() = Minv_ * w.Jpre.row(i).transpose();
+  } else {
+    w.MinvJT.noalias() = Minv_ * w.Jpre.transpose();
+  }
   if (unit) {
     for (int b = 0; b < d; ++b) {
       for (int a = 0; a < d; ++a) {

@@ -97,6 +97,7 @@ class Wbic {
   int nv_, nf_, ni_, nc_, na_, nfb_, n_qp_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   static constexpr double kPinvAbsoluteTol = 1e-10;  ///< PseudoInverse absolute threshold
+  static constexpr int kFewRows = 6;  ///< tasks up to this dim: matrix-vector products
   double trace_Minv_ = 0.0;
   Eigen::MatrixXd Minv_, Linv_, Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
   Eigen::MatrixXd N_kin_, N_dyn_, Jc_ws_, Nr_ws_, Jcs_, Pcs_, NPcs_, JbJcs_;
