@@ -133,6 +133,29 @@ TEST(QpDegenerate, LinearlyDependentConsistentEqualities) {
   EXPECT_LE(k.equality, 1e-10 * k.scale);
 }
 
+TEST(QpDegenerate, ZeroEqualityRowsAreSkippedOrInfeasible) {
+  // The WBCs keep inactive-contact rows as zero rows (0 x + 0 = 0): skipped
+  // without a factorisation step, same solution; 0 x + 1 = 0 is infeasible.
+  std::mt19937 rng(33);
+  const QpProblem base = random_feasible_problem(rng, 8, 3, 6);
+  QpProblem zero = base;
+  zero.CE = MatrixXd::Zero(5, 8);
+  zero.ce0 = VectorXd::Zero(5);
+  zero.CE.topRows(3) = base.CE;
+  zero.ce0.head(3) = base.ce0;
+  QpSolver s0(8, 3, 6), s1(8, 5, 6);
+  const VectorXd x0 = solve(s0, base).x;
+  const QpResult& r = solve(s1, zero);
+  ASSERT_EQ(r.status, QpStatus::Optimal) << r.message;
+  EXPECT_LE((r.x - x0).norm(), 1e-12 * (1.0 + x0.norm()));
+  EXPECT_EQ(r.lambda_eq(3), 0.0);
+  zero.ce0(4) = 1.0;
+  const QpResult& bad = solve(s1, zero);
+  EXPECT_EQ(bad.status, QpStatus::Infeasible);
+  EXPECT_TRUE(bad.blocking_is_equality);
+  EXPECT_EQ(bad.blocking_index, 4);
+}
+
 TEST(QpDegenerate, ActiveConstraintWithZeroMultiplier) {
   // min 1/2 ||x - c||^2 with c exactly on x1 <= 1 and on x2 >= 0 (weakly active rows).
   QpProblem p = empty_problem(3, 0, 3);

@@ -163,6 +163,10 @@ const QpResult& QpSolver::solve_impl(const VecRef& g0, const MatRef& CE, const V
 void QpSolver::add_equalities(const MatRef& CE) {
   eq_skipped_.setZero();
   for (int i = 0; i < m_eq_; ++i) {
+    if (ce_norm_(i) == 0.0) {  // a zero row: dependent on anything (consistency checked later)
+      eq_skipped_(i) = 1;
+      continue;
+    }
     compute_step(CE.row(i).transpose());
     if (step_is_dependent()) {
       eq_skipped_(i) = 1;  // consistency checked once x is known
