@@ -39,8 +39,11 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
 }
 
 void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
+  // Lower triangle only (LAPACK dpstrf's scheme): the symmetric swap of r and p
+  // exchanges (r,r)/(p,p), (i,r)/(p,i) for r < i < p, (i,r)/(i,p) for i > p, and
+  // rows r and p of the columns already factored.
   const int n = n_;
-  W_ = A.selfadjointView<Eigen::Lower>();
+  W_.triangularView<Eigen::Lower>() = A.triangularView<Eigen::Lower>();
   for (int i = 0; i < n; ++i) perm_[i] = i;
   const double thr = std::max(tol_ * W_.diagonal().maxCoeff(), abs_tol_);
   int r = 0;
@@ -50,18 +53,19 @@ void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
       if (W_(i, i) > W_(p, p)) p = i;
     }
     if (!(W_(p, p) > thr)) break;
-    if (p != r) {  // symmetric swap of rows/columns r and p
-      W_.row(r).swap(W_.row(p));
-      W_.col(r).swap(W_.col(p));
+    if (p != r) {
+      for (int j = 0; j < r; ++j) std::swap(W_(r, j), W_(p, j));
+      std::swap(W_(r, r), W_(p, p));
+      for (int i = r + 1; i < p; ++i) std::swap(W_(i, r), W_(p, i));
+      for (int i = p + 1; i < n; ++i) std::swap(W_(i, r), W_(i, p));
       std::swap(perm_[r], perm_[p]);
     }
     const double g = std::sqrt(W_(r, r));
     W_(r, r) = g;
     W_.col(r).tail(n - r - 1) /= g;
-    // Schur complement update of the whole trailing block (kept symmetric, so the
-    // next pivot swap reads current values in either triangle).
-    const int m = n - r - 1;
-    W_.bottomRightCorner(m, m).noalias() -= W_.col(r).tail(m) * W_.col(r).tail(m).transpose();
+    for (int j = r + 1; j < n; ++j) {  // trailing Schur complement, lower triangle
+      W_.col(j).segment(j, n - j) -= W_(j, r) * W_.col(r).segment(j, n - j);
+    }
   }
   rank_ = r;
   if (r == 0) return;
