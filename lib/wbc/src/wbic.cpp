@@ -124,12 +124,16 @@ void Wbic::inverse_from_cholesky() {
   const Eigen::MatrixXd& L = llt_.matrixLLT();  // lower triangle holds L
   const int n = nv_;
   double* Li = Linv_.data();  // column-major, lower triangle used
-  for (int j = 0; j < n; ++j) {
-    Li[j + n * j] = 1.0 / L(j, j);
-    for (int i = j + 1; i < n; ++i) {
-      double acc = 0.0;
-      for (int k = j; k < i; ++k) acc += L(i, k) * Li[k + n * j];
-      Li[i + n * j] = -acc / L(i, i);
+  const double* Lp = L.data();
+  for (int j = 0; j < n; ++j) {  // column j of L^-1: forward substitution, column axpys
+    double* x = Li + static_cast<Eigen::Index>(n) * j;
+    for (int i = j; i < n; ++i) x[i] = 0.0;
+    x[j] = 1.0;
+    for (int k = j; k < n; ++k) {
+      const double* lk = Lp + static_cast<Eigen::Index>(n) * k;
+      const double xk = x[k] / lk[k];
+      x[k] = xk;
+      for (int i = k + 1; i < n; ++i) x[i] -= xk * lk[i];
     }
   }
   for (int j = 0; j < n; ++j) {
