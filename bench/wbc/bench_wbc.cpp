@@ -81,19 +81,21 @@ double thread_cpu_us() {
   return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
 }
 
+struct Configuration {
+  const char* name;
+  const char* robot;
+  bool ihwbc;
+};
+constexpr Configuration kConfigurations[] = {{"humanoid IHWBC", "humanoid", true},
+                                             {"humanoid WBIC", "humanoid", false},
+                                             {"quadruped WBIC", "quadruped", false}};
+
 void percentile_table() {
-  const struct {
-    const char* name;
-    const char* robot;
-    bool ihwbc;
-  } cases[] = {{"humanoid IHWBC", "humanoid", true},
-               {"humanoid WBIC", "humanoid", false},
-               {"quadruped WBIC", "quadruped", false}};
   std::printf(
       "| configuration | ticks | failed solves | wall p50 [us] | wall p99 [us] | wall max [us] | "
       "CPU p50 [us] | CPU p99 [us] | CPU max [us] |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (const auto& c : cases) {
+  for (const auto& c : kConfigurations) {
     auto rig = make_rig(c.robot, c.ihwbc);
     for (int i = 0; i < 200; ++i) {
       rig->advance();
@@ -155,26 +157,20 @@ BENCHMARK(BM_QuadrupedRobotAndTciUpdate)->Unit(benchmark::kMicrosecond);
 /// N ticks (and N robot + TCI updates) per configuration with collection on,
 /// dumped per case (bench/callgrind_counts.sh BUILD N bench_wbc makes the table).
 void count_instructions(int n) {
-  const struct {
-    const char* name;
-    const char* robot;
-    bool ihwbc;
-  } cases[] = {{"humanoid IHWBC tick", "humanoid", true},
-               {"humanoid WBIC tick", "humanoid", false},
-               {"quadruped WBIC tick", "quadruped", false}};
-  for (const auto& c : cases) {
+  for (const auto& c : kConfigurations) {
     auto rig = make_rig(c.robot, c.ihwbc);
     for (int i = 0; i < 200; ++i) {
       rig->advance();
       rig->tick();
     }
+    const std::string tick_name = std::string(c.name) + " tick";
     CALLGRIND_TOGGLE_COLLECT;
     for (int i = 0; i < n; ++i) {
       rig->advance();
       rig->tick();
     }
     CALLGRIND_TOGGLE_COLLECT;
-    CALLGRIND_DUMP_STATS_AT(c.name);
+    CALLGRIND_DUMP_STATS_AT(tick_name.c_str());
     CALLGRIND_TOGGLE_COLLECT;
     for (int i = 0; i < n; ++i) {
       rig->advance();

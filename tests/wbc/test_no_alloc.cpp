@@ -37,50 +37,34 @@ void run_ticks(rpc::model::RobotSystem& rs, TCIContainer& tci, Wbc& wbc, const E
   EXPECT_EQ(allocs, 0u);
 }
 
-TEST(WbcNoAlloc, HumanoidIhwbc) {
+/// Humanoid standing with the fixture's task set: a warm-up solve, then
+/// run_ticks (20 guarded ticks). Wbc is Ihwbc or Wbic; args go to its constructor.
+template <class Wbc, class... Config>
+void humanoid_ticks(const Config&... config) {
   auto rs = test::load_robot("humanoid", true);
   Eigen::VectorXd q = test::humanoid_standing_q(*rs);
   Eigen::VectorXd v = Eigen::VectorXd::Zero(rs->nv());
   TCIContainer tci;
   test::build_humanoid_tci(*rs, tci);
   test::hold_current(tci, *rs, q, v);
-  IhwbcConfig cfg;
-  cfg.torque_limits = true;
-  Ihwbc wbc(*rs, tci, cfg);
+  Wbc wbc(*rs, tci, config...);
   rs->update(q, v);
   tci.update_all(*rs, q, v);
   ASSERT_TRUE(wbc.solve(*rs, tci, q, v));  // warm-up
   run_ticks(*rs, tci, wbc, q, v, "r_foot");
+}
+
+TEST(WbcNoAlloc, HumanoidIhwbc) {
+  IhwbcConfig cfg;
+  cfg.torque_limits = true;  // the full QP over [qddot; F]
+  humanoid_ticks<Ihwbc>(cfg);
 }
 
 TEST(WbcNoAlloc, HumanoidIhwbcCondensed) {
-  // The default configuration: the QP condensed onto the forces (no torque limits).
-  auto rs = test::load_robot("humanoid", true);
-  Eigen::VectorXd q = test::humanoid_standing_q(*rs);
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(rs->nv());
-  TCIContainer tci;
-  test::build_humanoid_tci(*rs, tci);
-  test::hold_current(tci, *rs, q, v);
-  Ihwbc wbc(*rs, tci);
-  rs->update(q, v);
-  tci.update_all(*rs, q, v);
-  ASSERT_TRUE(wbc.solve(*rs, tci, q, v));  // warm-up
-  run_ticks(*rs, tci, wbc, q, v, "r_foot");
+  humanoid_ticks<Ihwbc>(IhwbcConfig());  // default: the QP condensed onto the forces
 }
 
-TEST(WbcNoAlloc, HumanoidWbic) {
-  auto rs = test::load_robot("humanoid", true);
-  Eigen::VectorXd q = test::humanoid_standing_q(*rs);
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(rs->nv());
-  TCIContainer tci;
-  test::build_humanoid_tci(*rs, tci);
-  test::hold_current(tci, *rs, q, v);
-  Wbic wbc(*rs, tci);
-  rs->update(q, v);
-  tci.update_all(*rs, q, v);
-  ASSERT_TRUE(wbc.solve(*rs, tci, q, v));
-  run_ticks(*rs, tci, wbc, q, v, "r_foot");
-}
+TEST(WbcNoAlloc, HumanoidWbic) { humanoid_ticks<Wbic>(); }
 
 TEST(WbcNoAlloc, QuadrupedWbic) {
   auto rs = test::load_robot("quadruped", true);
