@@ -15,6 +15,7 @@
 #include "alloc_counter.hpp"
 #include "rpc/sim/mujoco_backend.hpp"
 #include "rpc/sim/ode_backend.hpp"
+#include "rpc/sim/urdf_mesh.hpp"
 
 namespace rpc::sim {
 namespace {
@@ -164,6 +165,62 @@ TEST(UrdfSims, OdeMeshLinkRestsOnTheGround) {
   b.base_state(out);
   EXPECT_GT(max_contacts, 0);
   EXPECT_GT(out.pos_W.z(), -0.02) << "fell through the ground";
+}
+
+}  // namespace
+}  // namespace rpc::sim
+
+namespace rpc::sim {
+namespace {
+
+TEST(UrdfMeshes, PackageAndRelativePathsResolveOrNameWhatIsMissing) {
+  const std::string dir = std::string(RPC_SOURCE_DIR) + "/tests/model/urdf";
+  const std::string urdf = dir + "/meshes.urdf";
+  // package:// found by walking up from the URDF's folder; relative to it.
+  EXPECT_EQ(resolve_mesh_path(urdf, "l", "package://rpc_test_meshes/meshes/box.stl"),
+            dir + "/rpc_test_meshes/meshes/box.stl");
+  EXPECT_EQ(resolve_mesh_path(urdf, "l", "rpc_test_meshes/meshes/box.obj"),
+            dir + "/rpc_test_meshes/meshes/box.obj");
+  // ROS_PACKAGE_PATH: a package outside the URDF's ancestors.
+  const std::string elsewhere = "/nonexistent_dir/robot.urdf";
+  ::setenv("ROS_PACKAGE_PATH", (std::string("/tmp:") + dir).c_str(), 1);
+  EXPECT_EQ(resolve_mesh_path(elsewhere, "l", "package://rpc_test_meshes/meshes/box.dae"),
+            dir + "/rpc_test_meshes/meshes/box.dae");
+  ::unsetenv("ROS_PACKAGE_PATH");
+  try {
+    resolve_mesh_path(urdf, "gripper_link", "package://no_such_pkg/meshes/x.stl");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    for (const std::string& needle :
+         {urdf, std::string("link 'gripper_link'"), std::string("package://no_such_pkg/meshes/x.stl"),
+          std::string("no folder 'no_such_pkg'"), std::string("ROS_PACKAGE_PATH")}) {
+      EXPECT_NE(m.find(needle), std::string::npos) << m << " lacks " << needle;
+    }
+  }
+  try {
+    resolve_mesh_path(urdf, "l2", "meshes/missing.obj");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/meshes/missing.obj"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("link 'l2'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(UrdfMeshes, StlObjAndDaeGiveTheSameBox) {
+  // The same 4 x 2 x 1 cm box in three formats (the DAE in centimetres): same
+  // extents, 12 triangles, and a <mesh scale> applies componentwise.
+  const std::string m = std::string(RPC_SOURCE_DIR) + "/tests/model/urdf/rpc_test_meshes/meshes/";
+  for (const char* f : {"box.stl", "box.obj", "box.dae"}) {
+    const TriangleMesh mesh = load_mesh(m + f, Eigen::Vector3d(1.0, 2.0, 3.0));
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (const auto& v : mesh.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    EXPECT_EQ(mesh.triangles.size(), 12u) << f;
+    EXPECT_LT(((hi - lo) - Eigen::Vector3d(0.04, 0.04, 0.03)).norm(), 1e-7) << f;
+  }
 }
 
 }  // namespace
