@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -38,6 +39,8 @@ std::string extension_xml(const rpc::model::Model& model, const SimRobotSpec& sp
   x << "  <actuator>\n";
   for (const auto& j : model.joints()) {
     if (j.effort_limit <= 0.0) continue;  // passive joint
+    const auto is_slave = [&](const rpc::model::JointCoupling& c) { return c.slave == j.name; };
+    if (std::any_of(couplings.begin(), couplings.end(), is_slave)) continue;  // driven by its master
     x << "    <motor name=\"rpc_m_" << j.name << "\" joint=\"" << j.name << "\" gear=\"1\" ctrlrange=\""
       << -j.effort_limit << " " << j.effort_limit << "\"/>\n";
   }

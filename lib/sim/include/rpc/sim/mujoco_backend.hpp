@@ -6,8 +6,9 @@
 //   * a site "rpc_imu" in the IMU frame body, with accelerometer, gyro and
 //     framequat sensors on it;
 //   * one <motor> per actuated joint (gear 1, ctrlrange = URDF effort limit);
-//     passive joints (effort limit 0) get none;
-//   * one joint equality per coupled pair: q_passive = q_driver (rolling knee).
+//     passive joints (effort limit 0) and coupling slaves get none;
+//   * one joint equality per coupling (URDF <mimic> and spec.coupled):
+//     q_slave = ratio q_master + offset (polycoef), solref 2 timesteps.
 // MJCF stores 6 significant digits; rpc::sim::restore_precision copies the
 // exact URDF numbers back into the reloaded model by name.
 // Contacts: only robot/ground pairs collide (no self-collision); friction on
