@@ -1,6 +1,7 @@
 # hw_bridge: humanoid, 25 motors on 8 CAN buses (<= 4 motors per bus: a classic 1 Mbit/s bus
 # carries ~3-4 MIT motors, command + reply, per 1 ms tick; see docs/performance.md). The passive
-# rolling-knee proximal joints are no motors and read their distal driver (coupled_joints).
+# rolling-knee proximal joints are no motors and read their distal driver (the couplings of
+# config/robots/humanoid/robot.yaml).
 # Format: hw_bridge/include/rpc/hw_bridge/hw_config.hpp; motors/safety:
 # lib/can/include/rpc/can/bridge_config_loader.hpp. Generated from the URDF limits:
 # limits.q = URDF range, limits.tau = URDF effort, limits.qd (fault threshold) = 1.5 x URDF velocity;

@@ -15,7 +15,7 @@
 #include "rpc/wbc/link_ori_task.hpp"
 #include "rpc/wbc/link_pos_task.hpp"
 #include "rpc/wbc/point_contact.hpp"
-#include "rpc/wbc/rolling_joint_constraint.hpp"
+#include "rpc/wbc/coupled_joint_constraint.hpp"
 #include "rpc/wbc/selected_joint_task.hpp"
 #include "rpc/wbc/surface_contact.hpp"
 #include "rpc/wbc/wbo_task.hpp"
@@ -66,8 +66,8 @@ ControlArchitecture::ControlArchitecture(const ControllerConfig& cfg) : cfg_(cfg
   v_ = Eigen::VectorXd::Zero(model.nv());
   build_tasks();
   build_contacts();
-  for (const auto& [prox, dist] : cfg_.rolling_joints) {
-    tci_.emplace_internal_constraint<rpc::wbc::RollingJointConstraint>(*robot_, prox + "_rolling", prox, dist);
+  for (const auto& c : cfg_.couplings) {
+    tci_.emplace_internal_constraint<rpc::wbc::CoupledJointConstraint>(*robot_, c.slave + "_coupling", c);
   }
   robot_->update(q_, v_);
   tci_.update_all(*robot_, q_, v_);

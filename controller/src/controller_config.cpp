@@ -127,7 +127,7 @@ ControllerConfig load_controller_config(const std::string& path) {
   cfg.torso_frame = robot.torso_frame;
   cfg.com_height = robot.com_height;
   cfg.gravity = robot.gravity();
-  cfg.rolling_joints = robot.coupled_pairs();
+  cfg.couplings = robot.couplings;
   for (int j = 0; j < robot.num_joints(); ++j) {  // the actuated joints' nominal posture
     if (robot.effort_max[j] > 0.0 && robot.nominal_q[j] != 0.0) {
       cfg.nominal_posture[robot.joint_names[static_cast<std::size_t>(j)]] = robot.nominal_q[j];

@@ -97,7 +97,7 @@ HwBridgeConfig load_hw_config(const std::string& path) {
   }
   h.num_feet = h.description.num_feet();
   h.foot_frames = h.description.foot_frames();
-  h.coupled = h.description.coupled_pairs();
+  h.coupled = h.description.couplings;
   h.urdf = h.description.urdf;
   h.floating_base = h.description.floating_base;
   if (c.has("imu")) h.imu = parse_imu(c.child("imu"));

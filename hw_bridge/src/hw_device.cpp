@@ -109,12 +109,20 @@ void HwDevice::step(const rpc::interface::JointTargets& t, int64_t now_us) {
 
 void HwDevice::read(rpc::interface::SensorData& out) {
   for (int j = 0; j < layout_.num_joints(); ++j) {
-    const int m = layout_.motor_of_joint[static_cast<std::size_t>(j)];
-    const int src = m >= 0 ? m : layout_.motor_of_joint[static_cast<std::size_t>(layout_.driver_of_joint[static_cast<std::size_t>(j)])];
-    const auto& s = bus_->status(static_cast<std::size_t>(src)).joint;
-    out.q[j] = s.q;
-    out.qd[j] = s.qd;
-    out.tau[j] = m >= 0 ? s.tau : 0.0;
+    const auto ju = static_cast<std::size_t>(j);
+    const int m = layout_.motor_of_joint[ju];
+    if (m >= 0) {
+      const auto& s = bus_->status(static_cast<std::size_t>(m)).joint;
+      out.q[j] = s.q;
+      out.qd[j] = s.qd;
+      out.tau[j] = s.tau;
+      continue;
+    }
+    // A coupled joint: its master's motor, through the coupling.
+    const auto& s = bus_->status(static_cast<std::size_t>(layout_.motor_of_joint[static_cast<std::size_t>(layout_.driver_of_joint[ju])])).joint;
+    out.q[j] = layout_.coupling_ratio[ju] * s.q + layout_.coupling_offset[ju];
+    out.qd[j] = layout_.coupling_ratio[ju] * s.qd;
+    out.tau[j] = 0.0;
   }
   out.imu_quat_WI = imu_.quat_WI;
   out.imu_gyro_I = imu_.gyro_I;

@@ -32,7 +32,7 @@ void check_motor_limits(const rpc::model::Joint& j, const rpc::can::MotorConfig&
 }  // namespace
 
 JointLayout build_joint_layout(const rpc::model::Model& model, const rpc::can::BridgeConfig& can,
-                               const std::vector<std::pair<std::string, std::string>>& coupled,
+                               const std::vector<rpc::model::JointCoupling>& coupled,
                                const std::string& file) {
   JointLayout L;
   std::map<std::string, int> joint_index;
@@ -44,6 +44,8 @@ JointLayout build_joint_layout(const rpc::model::Model& model, const rpc::can::B
   const int n = L.num_joints();
   L.motor_of_joint.assign(static_cast<std::size_t>(n), -1);
   L.driver_of_joint.assign(static_cast<std::size_t>(n), -1);
+  L.coupling_ratio.assign(static_cast<std::size_t>(n), 0.0);
+  L.coupling_offset.assign(static_cast<std::size_t>(n), 0.0);
   for (std::size_t i = 0; i < can.motors.size(); ++i) {
     const auto& m = can.motors[i];
     const std::string where = file + ": motors[" + std::to_string(i) + "]";
@@ -61,15 +63,21 @@ JointLayout build_joint_layout(const rpc::model::Model& model, const rpc::can::B
     L.joint_of_motor.push_back(it->second);
   }
   for (std::size_t c = 0; c < coupled.size(); ++c) {
-    const std::string where = file + ": coupled_joints[" + std::to_string(c) + "]";
-    auto p = joint_index.find(coupled[c].first);
-    auto d = joint_index.find(coupled[c].second);
+    const std::string where = file + ": the robot's coupling of '" + coupled[c].slave + "' to '" + coupled[c].master + "'";
+    auto p = joint_index.find(coupled[c].slave);
+    auto d = joint_index.find(coupled[c].master);
     if (p == joint_index.end() || d == joint_index.end())
       throw ConfigError(where + ": unknown joint");
     if (L.motor_of_joint[static_cast<std::size_t>(d->second)] < 0) {
-      throw ConfigError(where + ": driver '" + coupled[c].second + "' has no motor");
+      throw ConfigError(where + ": driver '" + coupled[c].master + "' has no motor");
     }
-    L.driver_of_joint[static_cast<std::size_t>(p->second)] = d->second;
+    if (L.motor_of_joint[static_cast<std::size_t>(p->second)] >= 0) {
+      throw ConfigError(where + ": the coupled joint has a motor of its own");
+    }
+    const auto pj = static_cast<std::size_t>(p->second);
+    L.driver_of_joint[pj] = d->second;
+    L.coupling_ratio[pj] = coupled[c].ratio;
+    L.coupling_offset[pj] = coupled[c].offset;
   }
   for (int j = 0; j < n; ++j) {
     const auto ju = static_cast<std::size_t>(j);
@@ -77,8 +85,8 @@ JointLayout build_joint_layout(const rpc::model::Model& model, const rpc::can::B
       throw ConfigError(file + ": motors: actuated joint '" + L.joint_names[ju] + "' has no motor");
     }
     if (L.effort_limit[ju] <= 0.0 && L.driver_of_joint[ju] < 0) {
-      throw ConfigError(file + ": coupled_joints: passive joint '" + L.joint_names[ju] +
-                        "' is not coupled to a driver");
+      throw ConfigError(file + ": motors: passive joint '" + L.joint_names[ju] +
+                        "' has no motor and no coupling to a driver (robot.yaml couplings or a URDF <mimic>)");
     }
   }
   return L;

@@ -82,12 +82,13 @@ TEST(HwBridgeConfig, JointOrderIsSimBridgeOrder) {
   rpc::sim::MujocoBackend sim(spec);
   EXPECT_EQ(sim.joint_names(), L.joint_names);
   // passive rolling-knee joints are no motors; they read their driver
-  for (const auto& [passive, driver] : c.coupled) {
-    const auto it = std::find(L.joint_names.begin(), L.joint_names.end(), passive);
+  for (const auto& cp : c.coupled) {
+    const auto it = std::find(L.joint_names.begin(), L.joint_names.end(), cp.slave);
     ASSERT_NE(it, L.joint_names.end());
     const auto j = static_cast<std::size_t>(it - L.joint_names.begin());
     EXPECT_EQ(L.motor_of_joint[j], -1);
-    EXPECT_EQ(L.joint_names[static_cast<std::size_t>(L.driver_of_joint[j])], driver);
+    EXPECT_EQ(L.joint_names[static_cast<std::size_t>(L.driver_of_joint[j])], cp.master);
+    EXPECT_EQ(L.coupling_ratio[j], cp.ratio);
   }
 }
 

@@ -93,11 +93,6 @@ std::vector<std::string> RobotDescription::foot_frames() const {
   return out;
 }
 
-std::vector<std::pair<std::string, std::string>> RobotDescription::coupled_pairs() const {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& c : couplings) out.emplace_back(c.joint, c.master);
-  return out;
-}
 
 int RobotDescription::foot_index(const std::string& n) const {
   for (std::size_t i = 0; i < feet.size(); ++i) {
@@ -173,24 +168,25 @@ RobotDescription load_robot(const std::string& robot) {
     d.qd_max[i] = j.velocity_limit;
     d.effort_max[i] = j.effort_limit;
   }
+  std::vector<rpc::model::JointCoupling> extra;
   if (c.has("couplings")) {
-    int k = 0;
     for (const Config& cc : c.list("couplings")) {
       cc.check_keys({"joint", "master", "ratio", "offset"});
-      CouplingSpec s;
-      s.joint = cc.get<std::string>("joint");
-      s.master = cc.get<std::string>("master");
-      s.ratio = cc.get_or<double>("ratio", 1.0);
-      s.offset = cc.get_or<double>("offset", 0.0);
-      const int ij = joint_of(cc, "joint", s.joint, model);
+      rpc::model::JointCoupling s(cc.get<std::string>("joint"), cc.get<std::string>("master"),
+                                  cc.get_or<double>("ratio", 1.0), cc.get_or<double>("offset", 0.0));
+      const int ij = joint_of(cc, "joint", s.slave, model);
       joint_of(cc, "master", s.master, model);
-      if (s.joint == s.master) cc.fail("master", "a joint cannot drive itself");
+      if (s.slave == s.master) cc.fail("master", "a joint cannot drive itself");
       if (d.effort_max[ij] != 0.0) {
-        cc.fail("joint", "'" + s.joint + "' has an effort limit in the URDF: a coupled (driven) joint is passive (effort 0)");
+        cc.fail("joint", "'" + s.slave + "' has an effort limit in the URDF: a coupled (driven) joint is passive (effort 0)");
       }
-      d.couplings.push_back(s);
-      ++k;
+      extra.push_back(s);
     }
+  }
+  try {
+    d.couplings = rpc::model::merge_couplings(model, extra);
+  } catch (const std::exception& e) {
+    c.fail("couplings", e.what());
   }
   if (c.has("nominal_posture")) {
     for (const auto& [name, q] : c.get_map<double>("nominal_posture")) {
@@ -199,11 +195,11 @@ RobotDescription load_robot(const std::string& robot) {
     }
   }
   for (const auto& cp : d.couplings) {  // the posture satisfies the couplings
-    const int ij = model.joint_index(cp.joint), im = model.joint_index(cp.master);
+    const int ij = model.joint_index(cp.slave), im = model.joint_index(cp.master);
     const double want = cp.ratio * d.nominal_q[im] + cp.offset;
     if (std::abs(d.nominal_q[ij] - want) > 1e-9) {
       if (d.nominal_q[ij] != 0.0) {
-        c.fail("nominal_posture." + cp.joint, "violates its coupling to " + cp.master + " (expected " +
+        c.fail("nominal_posture." + cp.slave, "violates its coupling to " + cp.master + " (expected " +
                                                   std::to_string(want) + ")");
       }
       d.nominal_q[ij] = want;

@@ -61,7 +61,7 @@ SimConfig load_sim_config(const Config& c, const rpc::robot::RobotDescription& r
   s.spec.floating_base = robot.floating_base;
   s.spec.foot_frames = robot.foot_frames();
   s.spec.imu_frame = robot.imu_frame;
-  s.spec.coupled = robot.coupled_pairs();
+  s.spec.coupled = robot.couplings;
   s.spec.timestep = robot.servo_dt / s.substeps;
   s.foot_contact_threshold = c.get_or<double>("foot_contact_threshold", 5.0);
   s.spec.ground_friction = c.get_or<double>("ground_friction", 1.0);

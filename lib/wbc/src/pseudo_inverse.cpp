@@ -1,13 +1,22 @@
 #include "rpc/wbc/pseudo_inverse.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rpc::wbc {
 
-PseudoInverse::PseudoInverse(int n, double relative_tol, double absolute_tol)
+PseudoInverse::PseudoInverse(int n, double relative_tol, double absolute_tol, Method method)
     : n_(n),
       tol_(relative_tol),
       abs_tol_(absolute_tol),
+      method_(method),
+      W_(Eigen::MatrixXd::Zero(n, n)),
+      C_(Eigen::MatrixXd::Zero(n, n)),
+      Z_(Eigen::MatrixXd::Zero(n, n)),
+      Y_(Eigen::MatrixXd::Zero(n, n)),
+      y_(Eigen::VectorXd::Zero(n)),
+      t_(Eigen::VectorXd::Zero(n)),
+      perm_(n),
       V_(Eigen::MatrixXd::Zero(n, n)),
       VS_(Eigen::MatrixXd::Zero(n, n)),
       s_(Eigen::VectorXd::Zero(n)),
@@ -21,8 +30,126 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
   if (n_ == 1) {
     s_(0) = A(0, 0);
     A_pinv(0, 0) = s_(0) > abs_tol_ ? 1.0 / s_(0) : 0.0;
+    rank_ = s_(0) > abs_tol_ ? 1 : 0;
     return true;
   }
+  if (method_ == Method::kEigen) return compute_eigen(A, A_pinv);
+  compute_cholesky(A, A_pinv);
+  return true;
+}
+
+void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
+  // Lower triangle only (LAPACK dpstrf's scheme): the symmetric swap of r and p
+  // exchanges (r,r)/(p,p), (i,r)/(p,i) for r < i < p, (i,r)/(i,p) for i > p, and
+  // rows r and p of the columns already factored.
+  const int n = n_;
+  W_.triangularView<Eigen::Lower>() = A.triangularView<Eigen::Lower>();
+  for (int i = 0; i < n; ++i) perm_[i] = i;
+  const double thr = std::max(tol_ * W_.diagonal().maxCoeff(), abs_tol_);
+  int r = 0;
+  for (; r < n; ++r) {
+    int p = r;
+    for (int i = r + 1; i < n; ++i) {
+      if (W_(i, i) > W_(p, p)) p = i;
+    }
+    if (!(W_(p, p) > thr)) break;
+    if (p != r) {
+      for (int j = 0; j < r; ++j) std::swap(W_(r, j), W_(p, j));
+      std::swap(W_(r, r), W_(p, p));
+      for (int i = r + 1; i < p; ++i) std::swap(W_(i, r), W_(p, i));
+      for (int i = p + 1; i < n; ++i) std::swap(W_(i, r), W_(i, p));
+      std::swap(perm_[r], perm_[p]);
+    }
+    const double g = std::sqrt(W_(r, r));
+    W_(r, r) = g;
+    W_.col(r).tail(n - r - 1) /= g;
+    for (int j = r + 1; j < n; ++j) {  // trailing Schur complement, lower triangle
+      W_.col(j).segment(j, n - j) -= W_(j, r) * W_.col(r).segment(j, n - j);
+    }
+  }
+  rank_ = r;
+  if (r == 0) return;
+  // G = lower-trapezoidal first r columns (rows in pivot order).
+  W_.leftCols(r).triangularView<Eigen::StrictlyUpper>().setZero();
+  if (r < n) {  // C = G'G = K K' (K in C_'s lower triangle)
+    auto C = C_.topLeftCorner(r, r);
+    C.noalias() = W_.leftCols(r).transpose() * W_.leftCols(r);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(C);  // in place, no allocation
+  }
+}
+
+void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
+  const int n = n_;
+  factor_cholesky(A);
+  const int r = rank_;
+  A_pinv.setZero();
+  if (r == 0) return;
+  auto G = W_.leftCols(r);
+  if (r == n) {  // full rank: A^-1 = P G^-T G^-1 P'
+    auto Ginv = Z_.topLeftCorner(n, n);
+    Ginv.setIdentity();
+    G.triangularView<Eigen::Lower>().solveInPlace(Ginv);
+    auto inv = C_.topLeftCorner(n, n);
+    inv.noalias() = Ginv.transpose() * Ginv;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) A_pinv(perm_[i], perm_[j]) = inv(i, j);
+    }
+    return;
+  }
+  // A^+ = P Z Z' P', Z = G C^-1
+  auto K = C_.topLeftCorner(r, r).triangularView<Eigen::Lower>();
+  auto Zt = Z_.topLeftCorner(r, n);
+  Zt = G.transpose();
+  K.solveInPlace(Zt);
+  K.transpose().solveInPlace(Zt);
+  auto ZZt = Y_.topLeftCorner(n, n);
+  ZZt.noalias() = Zt.transpose() * Zt;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) A_pinv(perm_[i], perm_[j]) = ZZt(i, j);
+  }
+}
+
+void PseudoInverse::factor(const Eigen::MatrixXd& A) {
+  if (method_ == Method::kEigen) {
+    compute(A, Y_);  // Y_ holds A^+ afterwards
+    return;
+  }
+  if (n_ == 0) {
+    rank_ = 0;
+    return;
+  }
+  factor_cholesky(A);
+}
+
+void PseudoInverse::apply(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> x) {
+  if (method_ == Method::kEigen) {
+    x.noalias() = Y_ * b;
+    return;
+  }
+  const int n = n_, r = rank_;
+  if (r == 0) {
+    x.setZero();
+    return;
+  }
+  for (int i = 0; i < n; ++i) y_[i] = b[perm_[i]];
+  auto G = W_.leftCols(r);
+  if (r == n) {  // G G' y = P' b
+    G.triangularView<Eigen::Lower>().solveInPlace(y_);
+    G.triangularView<Eigen::Lower>().transpose().solveInPlace(y_);
+  } else {  // y = G C^-2 G' P' b
+    auto t = t_.head(r);
+    t.noalias() = G.transpose() * y_;
+    auto K = C_.topLeftCorner(r, r).triangularView<Eigen::Lower>();
+    for (int rep = 0; rep < 2; ++rep) {
+      K.solveInPlace(t);
+      K.transpose().solveInPlace(t);
+    }
+    y_.noalias() = G * t;
+  }
+  for (int i = 0; i < n; ++i) x[perm_[i]] = y_[i];
+}
+
+bool PseudoInverse::compute_eigen(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
   // Scale to [-1, 1] (as SelfAdjointEigenSolver does) to avoid over/underflow.
   V_ = A.triangularView<Eigen::Lower>();
   double scale = V_.cwiseAbs().maxCoeff();
@@ -43,7 +170,11 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
   s_ *= scale;
   const double smax = s_.cwiseAbs().maxCoeff();
   const double thr = std::max(tol_ * smax, abs_tol_);
-  for (int i = 0; i < n_; ++i) inv_s_(i) = s_(i) > thr ? 1.0 / s_(i) : 0.0;
+  rank_ = 0;
+  for (int i = 0; i < n_; ++i) {
+    inv_s_(i) = s_(i) > thr ? 1.0 / s_(i) : 0.0;
+    rank_ += s_(i) > thr ? 1 : 0;
+  }
   VS_.noalias() = V_ * inv_s_.asDiagonal();
   A_pinv.noalias() = VS_ * V_.transpose();
   return true;

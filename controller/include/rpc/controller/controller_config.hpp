@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "rpc/model/joint_coupling.hpp"
 #include "rpc/controller/walking_config.hpp"
 #include "rpc/wbc/ihwbc.hpp"
 #include "rpc/wbc/wbic.hpp"
@@ -71,7 +72,7 @@ struct ControllerConfig {
   std::map<std::string, std::pair<double, double>> joint_gain_overrides;
   std::map<std::string, double> nominal_posture;
   double com_height = 0.0;
-  std::vector<std::pair<std::string, std::string>> rolling_joints;
+  std::vector<rpc::model::JointCoupling> couplings;  ///< the robot's (URDF <mimic> + robot.yaml)
   std::vector<ContactSpec> contacts;
   std::vector<TaskSpec> tasks;
   // locomotion

@@ -83,7 +83,7 @@ struct HwBridgeConfig {
   double startup_timeout_s = 5.0;
   int num_feet = 0;
   std::vector<std::string> foot_frames;
-  std::vector<std::pair<std::string, std::string>> coupled;  ///< (passive, driver)
+  std::vector<rpc::model::JointCoupling> coupled;  ///< the robot's couplings (RobotDescription)
   ImuConfig imu;
   FootForceConfig foot_force;
   TransportConfig transport;

@@ -4,8 +4,9 @@
 // Rules, checked at start-up (ConfigError "<file>: <key>: <what>"):
 //  - every actuated joint (URDF effort limit > 0) is driven by exactly one motor;
 //  - every passive joint (effort limit 0, e.g. the rolling knee's proximal joint) is NOT a motor
-//    and is listed in coupled_joints as [passive, driver]; it reads q = q_driver, qd = qd_driver,
-//    tau = 0 (the 1:1 rolling-joint constraint the simulator enforces);
+//    and is the slave of a coupling of the robot (q = ratio q_master + offset: a URDF <mimic> or
+//    robot.yaml `couplings`); it reads q = ratio q_driver + offset, qd = ratio qd_driver, tau = 0
+//    (the constraint the mechanism, and the simulator, enforce);
 //  - every motor names a joint of the URDF;
 //  - a motor's joint-side limits stay within the URDF: limits.q inside [lower, upper],
 //    limits.tau <= effort; and its encoding ranges can express them: t range * gear >= limits.tau
@@ -25,6 +26,8 @@ struct JointLayout {
   std::vector<std::string> joint_names;  ///< model order
   std::vector<int> motor_of_joint;       ///< motor index, -1 for a passive joint
   std::vector<int> driver_of_joint;      ///< passive joint: its driver's joint index, else -1
+  std::vector<double> coupling_ratio;    ///< passive joint: q = ratio q_driver + offset
+  std::vector<double> coupling_offset;
   std::vector<int> joint_of_motor;       ///< joint index per motor
   std::vector<double> effort_limit;      ///< URDF, per joint
   int num_joints() const { return static_cast<int>(joint_names.size()); }
@@ -32,7 +35,7 @@ struct JointLayout {
 
 /// Throws rpc::config::ConfigError naming `file` when a rule above is broken.
 JointLayout build_joint_layout(const rpc::model::Model& model, const rpc::can::BridgeConfig& can,
-                               const std::vector<std::pair<std::string, std::string>>& coupled,
+                               const std::vector<rpc::model::JointCoupling>& coupled,
                                const std::string& file);
 
 }  // namespace rpc::hw_bridge

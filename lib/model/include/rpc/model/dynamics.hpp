@@ -28,12 +28,14 @@ const Eigen::VectorXd& nonlinear_effects(const Model& model, Data& data,
                                          const Eigen::Ref<const Eigen::VectorXd>& q,
                                          const Eigen::Ref<const Eigen::VectorXd>& v);
 
-/// Generalized gravity g(q) in data.g. Also writes kinematics, Y_W, Ycrb_W.
+/// Generalized gravity g(q) in data.g. Also writes body poses X_WB and S_W (not
+/// the frame poses X_WF: call forward_kinematics for those), Y_W, Ycrb_W.
 const Eigen::VectorXd& generalized_gravity(const Model& model, Data& data,
                                            const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// Composite-rigid-body algorithm: the full symmetric mass matrix in data.M.
-/// Also writes kinematics (poses, S_W), Y_W, Ycrb_W and F_W.
+/// Also writes body poses X_WB and S_W (not the frame poses X_WF, which M does
+/// not need: call forward_kinematics for those), Y_W, Ycrb_W and F_W.
 const Eigen::MatrixXd& crba(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q);
 
@@ -44,9 +46,10 @@ void compute_all_terms(const Model& model, Data& data, const Eigen::Ref<const Ei
                        const Eigen::Ref<const Eigen::VectorXd>& v);
 
 namespace detail {
-/// Y_W from data.X_WB. Precondition: kinematics.
+/// Y_W (and Ycrb_W = Y_W, the start of composite_inertias) from data.X_WB.
+/// Precondition: kinematics.
 void world_inertias(const Model& model, Data& data);
-/// Ycrb_W from Y_W. Precondition: world_inertias.
+/// Ycrb_W: subtree sums. Precondition: world_inertias (just before; it seeds Ycrb_W).
 void composite_inertias(const Model& model, Data& data);
 /// data.F_W and data.M from Ycrb_W and S_W.
 void mass_matrix_from_composite(const Model& model, Data& data);

@@ -14,8 +14,9 @@
 //     - {name: fl_foot, frame: fl_foot, type: point, ground_height: 0.02}
 //                                    # point: a sphere whose centre is the frame, ground_height =
 //                                    # its radius (the frame's height when touching the ground)
-//   couplings:                       # passive joints driven by another: q = ratio q_master + offset
-//     - {joint: l_knee_proximal, master: l_knee_distal}        # rolling knee (ratio 1, offset 0)
+//   couplings:                       # passive joints driven by another: q = ratio q_master + offset,
+//     - {joint: l_knee_proximal, master: l_knee_distal}        # beyond the URDF's <mimic>s (a
+//                                    # rolling knee: ratio 1, offset 0, which URDF cannot state)
 //   nominal_posture: {l_hip_pitch: -0.35}   # the standing posture (others 0); also the sim's
 //                                    # initial posture
 //   com_height: 0.69                 # [m] CoM height over the soles in the nominal stance: the
@@ -39,6 +40,8 @@
 #include <utility>
 #include <vector>
 
+#include "rpc/model/joint_coupling.hpp"
+
 #include "rpc/config/config.hpp"
 #include "rpc/model/model.hpp"
 
@@ -57,13 +60,6 @@ struct FootSpec {
   double ground_height = 0.0;  ///< height of the frame above the ground in contact [m]
 };
 
-struct CouplingSpec {
-  std::string joint;   ///< the passive (driven) joint
-  std::string master;  ///< the joint that drives it
-  double ratio = 1.0;
-  double offset = 0.0;
-};
-
 struct SafetySpec {
   double command_timeout = 0.05;
   double hold_time = 0.0;
@@ -80,7 +76,10 @@ struct RobotDescription {
   std::string imu_frame;
   std::string torso_frame;
   std::vector<FootSpec> feet;
-  std::vector<CouplingSpec> couplings;
+  /// Every coupling of the robot: the URDF's <mimic>s, then robot.yaml's `couplings`
+  /// (rpc::model::merge_couplings). Simulators enforce them, the WBC constrains them, the hardware
+  /// bridge reads a coupled joint from its master's motor.
+  std::vector<rpc::model::JointCoupling> couplings;
   double com_height = 0.0;
   SafetySpec safety;
 
@@ -95,8 +94,6 @@ struct RobotDescription {
   int num_joints() const { return static_cast<int>(joint_names.size()); }
   int num_feet() const { return static_cast<int>(feet.size()); }
   std::vector<std::string> foot_frames() const;
-  /// (passive, master) joint name pairs of the couplings.
-  std::vector<std::pair<std::string, std::string>> coupled_pairs() const;
   /// Index of a foot by name, or -1.
   int foot_index(const std::string& name) const;
   /// |g| of the model [m/s^2].
