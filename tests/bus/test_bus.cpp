@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -41,6 +42,11 @@ template <class Done>
 void pump(rpc::bus::Bus& bus, Done done) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   while (!done() && std::chrono::steady_clock::now() < end) bus.handle(10000);
+}
+
+bool readable(int fd, int timeout_ms) {
+  pollfd p{fd, POLLIN, 0};
+  return ::poll(&p, 1, timeout_ms) > 0;
 }
 
 struct Received {
@@ -179,6 +185,53 @@ TEST(LcmBus, AnyDatagramIsRejectedAndCountedNeverACrash) {
               static_cast<long long>(tr.rejected[static_cast<std::size_t>(Reject::kTooLarge)]));
 }
 
+// The kernel socket filter: datagrams of channels nobody here reads never wake the process (the
+// servo path's wake-ups); the wanted channel, fragments and junk still arrive (the junk counted).
+TEST(LcmBus, OtherChannelsNeverWakeTheProcess) {
+  const std::string url = rpc::test::unique_udpm_url(507);
+  LcmBus rx(url);
+  rpc::bus::LcmBusOptions off;
+  off.kernel_filter = false;
+  LcmBus unfiltered(url, off);
+  LcmBus tx(url);
+  std::vector<std::string> got;
+  rx.subscribe_raw("STATE", [&got](const RawMessage& m) { got.emplace_back(m.channel); });
+  unfiltered.subscribe_raw("STATE", [](const RawMessage&) {});
+  EXPECT_EQ(rx.kernel_filter_channels(), 1);
+  EXPECT_EQ(unfiltered.kernel_filter_channels(), -1);
+  const auto d = pattern(600, 2);
+  // Prefixes, extensions and other channels of the same group.
+  for (const char* ch : {"SENSORS", "GROUND_TRUTH", "STAT", "STATE_SIMPLE", "STATEX", "state"}) {
+    tx.publish_raw(ch, d.data(), static_cast<int>(d.size()));
+  }
+  EXPECT_TRUE(readable(unfiltered.fileno(), 200)) << "without the filter they all arrive";
+  EXPECT_FALSE(readable(rx.fileno(), 100)) << "with it, none wakes the process";
+  tx.publish_raw("STATE", d.data(), static_cast<int>(d.size()));
+  const auto big = pattern(200000, 3);  // fragmented: passes, reassembled in the bus
+  tx.publish_raw("STATE", big.data(), static_cast<int>(big.size()));
+  tx.publish_raw("OTHER_BIG", big.data(), static_cast<int>(big.size()));
+  RawSender junk(url);
+  junk.send(pattern(5, 9));                            // too short for a header
+  junk.send(pattern(300, 4));                          // not LCM
+  junk.send({'L', 'C', '0', '2', 0, 0, 0, 1, 'S'});    // LC02, truncated before any channel's NUL
+  pump(rx, [&] { return got.size() >= 2 && rx.stats().transport().total_rejected() >= 2; });
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0], "STATE");
+  EXPECT_EQ(got[1], "STATE");
+  EXPECT_EQ(rx.stats().transport().rejected[static_cast<std::size_t>(Reject::kNotLcm)], 2)
+      << "junk that is not an LC02 message of another channel reaches the bus and is counted";
+  // The LC02 datagram that names none of rx's channels is for whoever reads everything (a bus
+  // without the filter, a wildcard subscriber such as the supervisor's observer).
+  pump(unfiltered, [&] { return unfiltered.stats().transport().total_rejected() >= 3; });
+  EXPECT_EQ(unfiltered.stats().transport().rejected[static_cast<std::size_t>(Reject::kNotLcm)], 3);
+  // A wildcard subscription (tools, the in-process mirror) lifts the filter.
+  rx.subscribe_raw("", [](const RawMessage&) {});
+  EXPECT_EQ(rx.kernel_filter_channels(), -1);
+  rx.handle(0);
+  tx.publish_raw("SENSORS", d.data(), static_cast<int>(d.size()));
+  EXPECT_TRUE(readable(rx.fileno(), 200));
+}
+
 TEST(LcmBus, HandlerExceptionsAreCountedAndStopThere) {
   const std::string url = rpc::test::unique_udpm_url(504);
   LcmBus bus(url);
@@ -211,6 +264,13 @@ TEST(LcmBus, OwnMessagesCanBeFilteredOut) {
   mirror.handle(50000);
   EXPECT_EQ(heard_by_other, 2);
   EXPECT_EQ(heard_by_mirror, 1);
+  // A mirror takes every channel: its own datagrams are dropped in the kernel, not read back.
+  mirror.subscribe_raw("", [](const RawMessage&) {});
+  mirror.handle(0);
+  for (int i = 0; i < 20; ++i) mirror.publish_raw("Y", d.data(), 10);
+  EXPECT_FALSE(readable(mirror.fileno(), 100)) << "the mirror's own publications never wake it";
+  other.publish_raw("Y", d.data(), 10);
+  EXPECT_TRUE(readable(mirror.fileno(), 500)) << "everyone else's still do";
 }
 
 TEST(LcmBus, BadUrlsNameTheProblem) {

@@ -47,6 +47,19 @@ void Bus::subscribe_raw(const std::string& channel, RawHandler handler) {
   ChannelStats* st = channel.empty() ? nullptr : &stats_.channel(channel);
   subs_.push_back(Sub{channel, std::move(handler), st});
   any_wildcard_ = any_wildcard_ || channel.empty();
+  subscriptions_changed();
+}
+
+std::vector<std::string> Bus::subscribed_channels(bool* all) const {
+  *all = any_wildcard_;
+  std::vector<std::string> out;
+  if (any_wildcard_) return out;
+  for (const Sub& s : subs_) {
+    bool seen = false;
+    for (const auto& c : out) seen = seen || c == s.channel;
+    if (!seen) out.push_back(s.channel);
+  }
+  return out;
 }
 
 bool Bus::wanted(std::string_view channel) const {

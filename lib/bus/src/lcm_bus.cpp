@@ -100,6 +100,13 @@ UdpmParams parse_udpm(const std::string& url) {
 
 }  // namespace
 
+namespace {
+bool env_is(const char* name, const char* value) {
+  const char* v = std::getenv(name);
+  return v != nullptr && std::strcmp(v, value) == 0;
+}
+}  // namespace
+
 std::string resolve_lcm_url(const std::string& url) {
   if (!url.empty()) return url;
   const char* env = std::getenv("LCM_DEFAULT_URL");
@@ -115,6 +122,9 @@ class LcmBus::Transport {
   virtual int handle(int64_t timeout_us) = 0;
   virtual int fileno() const = 0;
   virtual int receive_buffer() const { return 0; }
+  /// Lets only these channels' small messages through (all = no filter). Returns the number of
+  /// channels filtered on, -1 when there is no filter.
+  virtual int set_channels(bool /*all*/, const std::vector<std::string>& /*channels*/) { return -1; }
 
  protected:
   void deliver(const RawMessage& m) { bus_.dispatch(m); }
@@ -128,7 +138,10 @@ namespace {
 class UdpmTransport final : public LcmBus::Transport {
  public:
   UdpmTransport(LcmBus& bus, const std::string& url, const LcmBusOptions& o)
-      : Transport(bus), deliver_own_(o.deliver_own), frags_(o.fragment_slots, o.max_message_bytes) {
+      : Transport(bus),
+        deliver_own_(o.deliver_own),
+        kernel_filter_(o.kernel_filter && !env_is("RPC_LCM_KERNEL_FILTER", "0")),
+        frags_(o.fragment_slots, o.max_message_bytes) {
     const UdpmParams p = parse_udpm(url);
     // Transmit socket: bound to an ephemeral port we know (to recognise our own datagrams).
     tx_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
@@ -235,6 +248,24 @@ class UdpmTransport final : public LcmBus::Transport {
   int fileno() const override { return rx_; }
   int receive_buffer() const override { return rcvbuf_; }
 
+  int set_channels(bool all, const std::vector<std::string>& channels) override {
+    if (!kernel_filter_ || (all && deliver_own_)) {
+      const int unused = 0;  // (the kernel wants an int-sized option even here)
+      if (filtered_) ::setsockopt(rx_, SOL_SOCKET, SO_DETACH_FILTER, &unused, sizeof(unused));
+      filtered_ = false;
+      return -1;
+    }
+    std::vector<sock_filter> prog = deliver_own_ ? wire::channel_filter(channels, all)
+                                                 : wire::channel_filter(channels, all, own_port_, own_addrs_);
+    sock_fprog f{static_cast<unsigned short>(prog.size()), prog.data()};
+    if (::setsockopt(rx_, SOL_SOCKET, SO_ATTACH_FILTER, &f, sizeof(f)) != 0) {
+      filtered_ = false;  // (the kernel refused: every datagram keeps arriving, as without a filter)
+      return -1;
+    }
+    filtered_ = true;
+    return all ? -1 : static_cast<int>(channels.size());
+  }
+
  private:
   static constexpr int kBatch = 16;
   static constexpr int kSlot = 65536;
@@ -323,6 +354,8 @@ class UdpmTransport final : public LcmBus::Transport {
   uint32_t seqno_ = 0;
   int rcvbuf_ = 0;
   bool deliver_own_;
+  bool kernel_filter_;
+  bool filtered_ = false;
   wire::FragmentAssembler frags_;
   std::vector<uint8_t> bufs_;
   mmsghdr msgs_[kBatch]{};
@@ -378,6 +411,7 @@ LcmBus::LcmBus(const std::string& url, LcmBusOptions options) : url_(resolve_lcm
   } else {
     t_ = std::make_unique<LiblcmTransport>(*this, url_);
   }
+  subscriptions_changed();  // no subscription yet: nothing but what must be counted gets through
 }
 
 LcmBus::~LcmBus() = default;
@@ -391,5 +425,12 @@ bool LcmBus::publish_raw(std::string_view channel, const uint8_t* data, int size
 int LcmBus::handle(int64_t timeout_us) { return t_->handle(timeout_us); }
 int LcmBus::fileno() const { return t_->fileno(); }
 int LcmBus::receive_buffer_bytes() const { return t_->receive_buffer(); }
+int LcmBus::kernel_filter_channels() const { return filter_channels_; }
+
+void LcmBus::subscriptions_changed() {
+  bool all = false;
+  const std::vector<std::string> channels = subscribed_channels(&all);
+  filter_channels_ = t_->set_channels(all, channels);
+}
 
 }  // namespace rpc::bus

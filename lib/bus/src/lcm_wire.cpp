@@ -1,5 +1,7 @@
 #include "rpc/bus/lcm_wire.hpp"
 
+#include <arpa/inet.h>
+
 #include <cstring>
 
 namespace rpc::bus::wire {
@@ -126,6 +128,64 @@ FragmentAssembler::Result FragmentAssembler::add(uint64_t sender, const Datagram
   payload = slot->buf.get();
   size = static_cast<int>(slot->payload_size);
   return Result::kComplete;
+}
+
+std::vector<sock_filter> channel_filter(const std::vector<std::string>& channels, bool all, uint16_t own_port,
+                                        const std::vector<uint32_t>& own_addrs) {
+  constexpr uint32_t kUdpHeader = 8, kAccept = 0xffffffffu;
+  constexpr uint32_t kChannelAt = kUdpHeader + kShortHeader;
+  std::vector<sock_filter> p;
+  auto stmt = [&p](uint16_t code, uint32_t k) { p.push_back(sock_filter{code, 0, 0, k}); };
+  auto jump = [&p](uint16_t code, uint32_t k, uint8_t jt, uint8_t jf) { p.push_back(sock_filter{code, jt, jf, k}); };
+  if (own_port != 0 && !own_addrs.empty() && own_addrs.size() < 200) {
+    // [ldh port] [jeq own? : skip] [ld src addr] [jeq a_i -> drop]... [ja past drop] [ret 0]
+    const auto k = static_cast<uint8_t>(own_addrs.size());
+    stmt(BPF_LD | BPF_H | BPF_ABS, 0);  // UDP source port
+    jump(BPF_JMP | BPF_JEQ | BPF_K, ntohs(own_port), 0, static_cast<uint8_t>(k + 3));
+    stmt(BPF_LD | BPF_W | BPF_ABS, static_cast<uint32_t>(SKF_NET_OFF + 12));  // IPv4 source address
+    for (uint8_t i = 0; i < k; ++i) jump(BPF_JMP | BPF_JEQ | BPF_K, ntohl(own_addrs[i]), static_cast<uint8_t>(k - i), 0);
+    stmt(BPF_JMP | BPF_JA, 1);
+    stmt(BPF_RET | BPF_K, 0);  // our own datagram
+  }
+  if (all) {
+    stmt(BPF_RET | BPF_K, kAccept);
+    return p;
+  }
+  // Not a whole small-message header, or not "LC02": accept (fragments, junk to be counted).
+  stmt(BPF_LD | BPF_W | BPF_LEN, 0);
+  jump(BPF_JMP | BPF_JGE | BPF_K, kChannelAt + 1, 1, 0);
+  stmt(BPF_RET | BPF_K, kAccept);
+  stmt(BPF_LD | BPF_W | BPF_ABS, kUdpHeader);
+  jump(BPF_JMP | BPF_JEQ | BPF_K, kMagicShort, 1, 0);
+  stmt(BPF_RET | BPF_K, kAccept);
+  for (const std::string& ch : channels) {
+    if (ch.empty() || ch.size() > static_cast<std::size_t>(kMaxChannel)) continue;
+    std::string name = ch;
+    name.push_back('\0');
+    // Block: [len check] [loads and compares ...] [ret accept]; a failed check jumps past it.
+    std::vector<sock_filter> block;
+    block.push_back(sock_filter{BPF_LD | BPF_W | BPF_LEN, 0, 0, 0});
+    block.push_back(sock_filter{BPF_JMP | BPF_JGE | BPF_K, 0, 0, kChannelAt + static_cast<uint32_t>(name.size())});
+    std::vector<std::size_t> fail_jumps{block.size() - 1};
+    std::size_t i = 0;
+    while (i < name.size()) {
+      const std::size_t left = name.size() - i;
+      const std::size_t n = left >= 4 ? 4 : left >= 2 ? 2 : 1;
+      uint32_t v = 0;
+      for (std::size_t b = 0; b < n; ++b) v = (v << 8) | static_cast<uint8_t>(name[i + b]);
+      const uint16_t size = n == 4 ? BPF_W : n == 2 ? BPF_H : BPF_B;
+      block.push_back(sock_filter{static_cast<uint16_t>(BPF_LD | size | BPF_ABS), 0, 0, kChannelAt + static_cast<uint32_t>(i)});
+      block.push_back(sock_filter{BPF_JMP | BPF_JEQ | BPF_K, 0, 0, v});
+      fail_jumps.push_back(block.size() - 1);
+      i += n;
+    }
+    block.push_back(sock_filter{BPF_RET | BPF_K, 0, 0, kAccept});
+    // Jump offsets are relative to the next instruction: the failure target is the block's end.
+    for (std::size_t j : fail_jumps) block[j].jf = static_cast<uint8_t>(block.size() - (j + 1));
+    p.insert(p.end(), block.begin(), block.end());
+  }
+  stmt(BPF_RET | BPF_K, 0);  // a small message on a channel nobody here reads
+  return p;
 }
 
 }  // namespace rpc::bus::wire

@@ -106,6 +106,10 @@ class Bus {
   bool wanted(std::string_view channel) const;
   /// Hands a message to its subscribers; never throws.
   void dispatch(const RawMessage& m);
+  /// Called after every subscribe_raw (a transport that filters below the process refreshes).
+  virtual void subscriptions_changed() {}
+  /// The subscribed channels (empty and `*all = true` when a subscription takes every channel).
+  std::vector<std::string> subscribed_channels(bool* all) const;
   int64_t publish_errors_ = 0;
 
  private:

@@ -8,8 +8,11 @@
 // slots whose buffers keep their capacity (a flood of junk fragments costs a header check each).
 #pragma once
 
+#include <linux/filter.h>
+
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -44,6 +47,19 @@ struct Datagram {
 
 /// Parses one datagram; kind kInvalid when it is not a well-formed LCM datagram.
 Datagram parse(const uint8_t* buf, int len);
+
+/// A classic-BPF socket filter for a UDP socket (offsets from the UDP header, as the kernel runs
+/// socket filters on UDP): it drops a datagram with the small-message magic ("LC02") that does
+/// not begin with one of `channels` and its NUL, and accepts everything else — the listed
+/// channels, fragments (their channel is only in fragment 0), datagrams too short for a header
+/// and anything without the LC02 magic, so the receiver can reject and count it. Channels longer than kMaxChannel are ignored
+/// (LCM cannot send them). Per channel, a length check and word compares of "name\0";
+/// `all`: every channel passes (only the own-datagram check below is made).
+/// With `own_port` != 0 it first drops the receiver's own datagrams: UDP source port `own_port`
+/// (network order) from one of `own_addrs` (IPv4, network order) — a bus that must not hear
+/// itself (an in-process mirror) then never even queues them.
+std::vector<sock_filter> channel_filter(const std::vector<std::string>& channels, bool all = false,
+                                        uint16_t own_port = 0, const std::vector<uint32_t>& own_addrs = {});
 
 /// Reassembles fragmented messages from up to `slots` senders/messages at a time.
 class FragmentAssembler {
