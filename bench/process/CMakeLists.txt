@@ -1,7 +1,7 @@
 # Process-layer benchmarks: lockstep real-time factor in-process vs multi-process, real-time
 # sensor-to-command latency (docs/performance.md "Process layer"). Run: ./build/bench/bench_process.
 add_executable(lcm_echo lcm_echo.cpp)
-target_link_libraries(lcm_echo PRIVATE rpc_node lcm)
+target_link_libraries(lcm_echo PRIVATE rpc_node rpc_bus)
 set_target_properties(lcm_echo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 add_executable(bench_process bench_process.cpp)

@@ -15,7 +15,7 @@
 //     path on CPU 1 under SCHED_FIFO, from the launch file), multi-process then in-process.
 //     One lcm-logger records every channel; its receive stamps give SENSORS -> JOINT_COMMAND per
 //     tick (matched by seq), the two hops inside (SENSORS -> STATE -> JOINT_COMMAND), and the
-//     raw LCM hop SENSORS -> SENSORS_ECHO of lcm_echo (liblcm, no decode, SCHED_FIFO on CPU 0)
+//     raw LCM hop SENSORS -> SENSORS_ECHO of lcm_echo (bytes echoed on the nodes' transport, no decode, SCHED_FIFO on CPU 0)
 //     in the same run as the reference. The first 2 s are warm-up and left out.
 //     Needs root for SCHED_FIFO (without it the numbers are those of the normal scheduler).
 //

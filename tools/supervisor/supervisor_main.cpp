@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@
 #include "process_group.hpp"
 #include "process_monitor.hpp"
 #include "rpc/bus/lcm_bus.hpp"
+#include "rpc/bus/memory_bus.hpp"
 #include "rpc/bus/typed.hpp"
 #include "rpc/config/config.hpp"
 #include "rpc/process_status_t.hpp"
@@ -156,9 +158,17 @@ int run_up(const Options& o) {
   if (use_lcm && !check_lcm(url)) return 3;
   ::setenv("LCM_DEFAULT_URL", url.c_str(), 1);
 
-  rpc::bus::LcmBus node(url);
-  ProcessMonitor monitor(node);
-  ProcessGroup group(node, monitor, o.stop_timeout_s);
+  // Multi-process: the supervisor hears its processes on LCM. In process, the nodes' statuses are
+  // on the host's bus, and the supervisor keeps no socket of its own in the group (every member
+  // socket costs each mirrored publication a delivery).
+  std::unique_ptr<rpc::bus::Bus> node;
+  if (o.in_process) {
+    node = std::make_unique<rpc::bus::MemoryBus>();
+  } else {
+    node = std::make_unique<rpc::bus::LcmBus>(url);
+  }
+  ProcessMonitor monitor(*node);
+  ProcessGroup group(*node, monitor, o.stop_timeout_s);
   std::printf("supervisor: launch '%s'%s%s on %s\n", launch.name.c_str(),
               launch.description.empty() ? "" : ": ", launch.description.c_str(), url.c_str());
   if (!o.log_file.empty()) {
