@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/launch_mode.hpp"
 #include "../runtime/test_helpers.hpp"
 #include "rpc/controller_status_t.hpp"
 #include "rpc/ground_truth_t.hpp"
@@ -33,11 +34,14 @@ bool decode_into(const lcm::LogEvent* ev, std::vector<Msg>& out) {
 }
 
 /// Runs `launch` from `launch_dir` under the supervisor and reads its log.
-inline RunLog run_launch(const std::string& launch_dir, const std::string& launch, int salt, double timeout_s) {
+inline RunLog run_launch(const std::string& launch_dir, const std::string& launch, int salt, double timeout_s,
+                         LaunchMode mode = LaunchMode::kMultiProcess) {
   RunLog r;
   const std::string log = testing::TempDir() + "/e2e_" + launch + "_" + std::to_string(::getpid()) + ".lcm";
-  const pid_t pid = spawn({bin("rpc_supervisor"), "up", launch, "--launch-dir", launch_dir, "--lcm",
-                           unique_udpm_url(salt), "--log", log});
+  std::vector<std::string> argv{bin("rpc_supervisor"), "up", launch, "--launch-dir", launch_dir, "--lcm",
+                                unique_udpm_url(salt), "--log", log};
+  add_mode_args(argv, mode);
+  const pid_t pid = spawn(argv);
   r.exit_status = wait_for(pid, timeout_s);
   if (r.exit_status == -1) kill_and_reap(pid);
   lcm::LogFile file(log, "r");

@@ -12,9 +12,9 @@
 
 namespace {
 
-void check_five_poses(const std::string& launch, int salt) {
+void check_five_poses(const std::string& launch, int salt, rpc::test::LaunchMode mode) {
   const std::string dir = std::string(RPC_SOURCE_DIR) + "/tests/controller/launch";
-  const auto r = rpc::test::run_launch(dir, launch, salt, 300.0);
+  const auto r = rpc::test::run_launch(dir, launch, salt, 300.0, mode);
   ASSERT_TRUE(r.exited_ok()) << launch;
   // Targets from the scenario script (the log may miss a one-off message).
   const auto script = rpc::config::Config::load(std::string(RPC_SOURCE_DIR) + "/tests/controller/scripts/arm_5_poses.yaml");
@@ -52,7 +52,11 @@ void check_five_poses(const std::string& launch, int salt) {
   }
 }
 
+class ArmE2E : public ::testing::TestWithParam<rpc::test::LaunchMode> {};
+
 }  // namespace
 
-TEST(ArmE2E, ReachesFiveCommandedPosesMujoco) { check_five_poses("arm_mujoco_ihwbc", 48); }
-TEST(ArmE2E, ReachesFiveCommandedPosesOde) { check_five_poses("arm_ode_ihwbc", 49); }
+TEST_P(ArmE2E, ReachesFiveCommandedPosesMujoco) { check_five_poses("arm_mujoco_ihwbc", 48, GetParam()); }
+TEST_P(ArmE2E, ReachesFiveCommandedPosesOde) { check_five_poses("arm_ode_ihwbc", 49, GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Modes, ArmE2E, rpc::test::kBothModes, rpc::test::mode_name);

@@ -43,8 +43,8 @@ std::string state_at(const rpc::test::RunLog& r, double t) {
   return "";
 }
 
-void check_humanoid_balance(const std::string& launch, int salt) {
-  const auto r = rpc::test::run_launch(kLaunchDir, launch, salt, 400.0);
+void check_humanoid_balance(const std::string& launch, int salt, rpc::test::LaunchMode mode) {
+  const auto r = rpc::test::run_launch(kLaunchDir, launch, salt, 400.0, mode);
   ASSERT_TRUE(r.exited_ok()) << launch << ": the robot fell or a process failed";
   ASSERT_GT(r.status.size(), 1000u);
   ASSERT_GT(r.truth.size(), 20000u);
@@ -89,20 +89,22 @@ void check_humanoid_balance(const std::string& launch, int salt) {
   EXPECT_NEAR((ymax - ymin) / 2.0, 0.03, 0.006) << launch << ": sway amplitude";
 }
 
+class BalanceE2E : public ::testing::TestWithParam<rpc::test::LaunchMode> {};
+
 }  // namespace
 
-TEST(BalanceE2E, HumanoidMujocoIhwbc) { check_humanoid_balance("humanoid_mujoco_ihwbc_gt", 41); }
-TEST(BalanceE2E, HumanoidMujocoWbic) { check_humanoid_balance("humanoid_mujoco_wbic_gt", 42); }
+TEST_P(BalanceE2E, HumanoidMujocoIhwbc) { check_humanoid_balance("humanoid_mujoco_ihwbc_gt", 41, GetParam()); }
+TEST_P(BalanceE2E, HumanoidMujocoWbic) { check_humanoid_balance("humanoid_mujoco_wbic_gt", 42, GetParam()); }
 // ODE needs the sim's joint armature (0.01 kg m^2, as MuJoCo's dof_armature): without it the
 // wrist joints' explicit 1 kHz PD (kd 1 on ~1e-4 kg m^2) chattered at the effort limit and the
 // humanoid sagged 2.5 cm over 30 s with IHWBC. See OdeBackend.ArmatureAndDampingMatchMujocosEulerStep.
-TEST(BalanceE2E, HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43); }
-TEST(BalanceE2E, HumanoidOdeWbic) { check_humanoid_balance("humanoid_ode_wbic_gt", 44); }
+TEST_P(BalanceE2E, HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43, GetParam()); }
+TEST_P(BalanceE2E, HumanoidOdeWbic) { check_humanoid_balance("humanoid_ode_wbic_gt", 44, GetParam()); }
 
-TEST(BalanceE2E, QuadrupedWbicBothEngines) {
+TEST_P(BalanceE2E, QuadrupedWbicBothEngines) {
   int salt = 45;
   for (const char* launch : {"quadruped_mujoco_wbic_gt", "quadruped_ode_wbic_gt"}) {
-    const auto r = rpc::test::run_launch(kLaunchDir, launch, salt++, 300.0);
+    const auto r = rpc::test::run_launch(kLaunchDir, launch, salt++, 300.0, GetParam());
     ASSERT_TRUE(r.exited_ok()) << launch << ": the quadruped fell or a process failed";
     EXPECT_EQ(state_at(r, 3.0), "Balance") << launch;
     int n = 0;
@@ -112,8 +114,8 @@ TEST(BalanceE2E, QuadrupedWbicBothEngines) {
   }
 }
 
-TEST(BalanceE2E, GainChangeIsEchoedAndStiffensTheCoM) {
-  const auto r = rpc::test::run_launch(kLaunchDir, "humanoid_mujoco_gains", 47, 300.0);
+TEST_P(BalanceE2E, GainChangeIsEchoedAndStiffensTheCoM) {
+  const auto r = rpc::test::run_launch(kLaunchDir, "humanoid_mujoco_gains", 47, 300.0, GetParam());
   ASSERT_TRUE(r.exited_ok());
   bool echoed_kp = false, echoed_kd = false;
   for (const auto& s : r.status) {
@@ -141,4 +143,6 @@ TEST(BalanceE2E, GainChangeIsEchoedAndStiffensTheCoM) {
 
 // Issue 6: the same balance criteria with the controller on the KF estimator
 // (sim_bridge -> estimator -> controller), not on ground truth.
-TEST(BalanceE2E, HumanoidMujocoIhwbcOnKfEstimator) { check_humanoid_balance("humanoid_mujoco_ihwbc_kf", 49); }
+TEST_P(BalanceE2E, HumanoidMujocoIhwbcOnKfEstimator) { check_humanoid_balance("humanoid_mujoco_ihwbc_kf", 49, GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Modes, BalanceE2E, rpc::test::kBothModes, rpc::test::mode_name);

@@ -87,10 +87,14 @@ double hand_error_in_torso(const WalkLog& r, double t0, double t1) {
   return worst;
 }
 
+class WalkingMujoco : public ::testing::TestWithParam<LaunchMode> {};
+class WalkingMujocoKf : public ::testing::TestWithParam<LaunchMode> {};
+class WalkingOde : public ::testing::TestWithParam<LaunchMode> {};
+
 }  // namespace
 
-TEST(WalkingMujoco, ForwardWalkCarriesTheRobotAndTheHandHolds) {
-  const WalkLog r = run_walk_launch("walk_forward_mujoco_gt", 71, 240.0);
+TEST_P(WalkingMujoco, ForwardWalkCarriesTheRobotAndTheHandHolds) {
+  const WalkLog r = run_walk_launch("walk_forward_mujoco_gt", 71, 240.0, GetParam());
   expect_walked_without_falling(r, 4);
   ASSERT_FALSE(r.plans.empty());
   const double dx = r.truth.back().base_pos[0] - r.truth.front().base_pos[0];
@@ -117,9 +121,9 @@ TEST(WalkingMujoco, ForwardWalkCarriesTheRobotAndTheHandHolds) {
   EXPECT_LT(e, 0.01);
 }
 
-TEST(WalkingMujocoKf, ForwardWalkOnTheEstimatedState) {
+TEST_P(WalkingMujocoKf, ForwardWalkOnTheEstimatedState) {
   if (::access(bin("estimator").c_str(), X_OK) != 0) GTEST_SKIP() << "estimator not built";
-  const WalkLog r = run_walk_launch("walk_forward_mujoco_kf", 76, 240.0);
+  const WalkLog r = run_walk_launch("walk_forward_mujoco_kf", 76, 240.0, GetParam());
   expect_walked_without_falling(r, 4);
   ASSERT_FALSE(r.plans.empty());
   const double dx = r.truth.back().base_pos[0] - r.truth.front().base_pos[0];
@@ -132,8 +136,8 @@ TEST(WalkingMujocoKf, ForwardWalkOnTheEstimatedState) {
   EXPECT_LT(e, 0.01);
 }
 
-TEST(WalkingMujoco, StrafeLeftThenRight) {
-  const WalkLog r = run_walk_launch("strafe_mujoco_gt", 72, 240.0);
+TEST_P(WalkingMujoco, StrafeLeftThenRight) {
+  const WalkLog r = run_walk_launch("strafe_mujoco_gt", 72, 240.0, GetParam());
   expect_walked_without_falling(r, 4);
   ASSERT_GE(r.plans.size(), 4u);
   const double y0 = r.truth.front().base_pos[1];
@@ -144,8 +148,8 @@ TEST(WalkingMujoco, StrafeLeftThenRight) {
   EXPECT_GE(y_mid - y_end, 0.3);
 }
 
-TEST(WalkingMujoco, TurnNinetyDegrees) {
-  const WalkLog r = run_walk_launch("turn_mujoco_gt", 73, 240.0);
+TEST_P(WalkingMujoco, TurnNinetyDegrees) {
+  const WalkLog r = run_walk_launch("turn_mujoco_gt", 73, 240.0, GetParam());
   expect_walked_without_falling(r, 2);
   const double dyaw =
       std::remainder(yaw_of(r.truth.back().base_quat) - yaw_of(r.truth.front().base_quat),
@@ -155,8 +159,8 @@ TEST(WalkingMujoco, TurnNinetyDegrees) {
   EXPECT_NEAR(dyaw, 90.0, 10.0);
 }
 
-TEST(WalkingMujoco, TwentyStepsInPlace) {
-  const WalkLog r = run_walk_launch("in_place_mujoco_gt", 74, 240.0);
+TEST_P(WalkingMujoco, TwentyStepsInPlace) {
+  const WalkLog r = run_walk_launch("in_place_mujoco_gt", 74, 240.0, GetParam());
   expect_walked_without_falling(r, 1);
   ASSERT_EQ(r.plans.size(), 1u);
   EXPECT_EQ(swings(r.plans[0]), 20);
@@ -174,8 +178,8 @@ TEST(WalkingMujoco, TwentyStepsInPlace) {
   EXPECT_LT(drift, 0.05);
 }
 
-TEST(WalkingOde, TenStepsForward) {
-  const WalkLog r = run_walk_launch("walk_forward_ode_gt", 75, 300.0);
+TEST_P(WalkingOde, TenStepsForward) {
+  const WalkLog r = run_walk_launch("walk_forward_ode_gt", 75, 300.0, GetParam());
   expect_walked_without_falling(r, 2);
   int steps = 0;
   for (const auto& p : r.plans) steps += swings(p);
@@ -183,3 +187,7 @@ TEST(WalkingOde, TenStepsForward) {
   std::printf("[walk] ODE forward distance %.3f m\n",
               r.truth.back().base_pos[0] - r.truth.front().base_pos[0]);
 }
+
+INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujoco, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKf, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kBothModes, mode_name);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/launch_mode.hpp"
 #include "../runtime/test_helpers.hpp"
 #include "rpc/controller_status_t.hpp"
 #include "rpc/ground_truth_t.hpp"
@@ -38,13 +39,16 @@ void decode_into(const lcm::LogEvent* ev, std::vector<Msg>& out) {
   if (m.decode(ev->data, 0, ev->datalen) == ev->datalen) out.push_back(std::move(m));
 }
 
-inline WalkLog run_walk_launch(const std::string& launch, int salt, double timeout_s) {
+inline WalkLog run_walk_launch(const std::string& launch, int salt, double timeout_s,
+                               LaunchMode mode = LaunchMode::kMultiProcess) {
   WalkLog r;
   const std::string log =
       testing::TempDir() + "/walk_" + launch + "_" + std::to_string(::getpid()) + ".lcm";
-  const pid_t pid = spawn({bin("rpc_supervisor"), "up", launch, "--launch-dir",
-                           std::string(RPC_SOURCE_DIR) + "/tests/walking/launch", "--lcm",
-                           unique_udpm_url(salt), "--log", log});
+  std::vector<std::string> argv{bin("rpc_supervisor"), "up", launch, "--launch-dir",
+                                std::string(RPC_SOURCE_DIR) + "/tests/walking/launch", "--lcm",
+                                unique_udpm_url(salt), "--log", log};
+  add_mode_args(argv, mode);
+  const pid_t pid = spawn(argv);
   r.exit_status = wait_for(pid, timeout_s);
   if (r.exit_status == -1) kill_and_reap(pid);
   lcm::LogFile file(log, "r");

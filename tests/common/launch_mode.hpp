@@ -1,0 +1,27 @@
+// The two ways an end-to-end test runs a lockstep launch through the real supervisor: the
+// processes of the launch file over real LCM (multi-process), or the same nodes in the supervisor
+// over the in-memory bus, mirrored onto LCM for the logger (`rpc up LAUNCH --in-process`). Tests
+// instantiate their cases for both (TEST_P + INSTANTIATE_TEST_SUITE_P(..., kBothModes, mode_name)).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace rpc::test {
+
+enum class LaunchMode { kMultiProcess, kInProcess };
+
+inline const auto kBothModes = ::testing::Values(LaunchMode::kMultiProcess, LaunchMode::kInProcess);
+
+inline std::string mode_name(const ::testing::TestParamInfo<LaunchMode>& info) {
+  return info.param == LaunchMode::kInProcess ? "InProcess" : "MultiProcess";
+}
+
+/// Adds the supervisor arguments of `mode` to an `rpc_supervisor up ...` command line.
+inline void add_mode_args(std::vector<std::string>& argv, LaunchMode mode) {
+  if (mode == LaunchMode::kInProcess) argv.emplace_back("--in-process");
+}
+
+}  // namespace rpc::test
