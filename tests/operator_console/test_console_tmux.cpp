@@ -171,4 +171,43 @@ TEST_F(ConsoleInTmux, SilentProcessTurnsStale) {
       << "the console's final PROCESS_STATUS (STOPPING) never arrived";
 }
 
+// `./rpc demo` started inside an existing tmux session: the console opens in a new pane, the
+// supervisor runs in this one, and :quit in the console stops the supervisor (and so its
+// processes) too. The demo launch is replaced by a heartbeat process (--launch-dir).
+TEST(DemoInTmux, QuitInTheConsoleStopsTheSupervisor) {
+  const std::string url = rpc::test::unique_udpm_url(502);
+  const std::string dir = testing::TempDir() + "/demo_in_tmux_" + std::to_string(::getpid());
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  {
+    FILE* f = std::fopen((dir + "/humanoid_demo.yaml").c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, "description: stand-in for the demo\nprocesses:\n  - {name: beat, exec: rpc_heartbeat}\n");
+    std::fclose(f);
+  }
+  LcmNode node(url);
+  int beats = 0, stopping = 0;
+  node.subscribe<rpc::process_status_t>("PROCESS_STATUS", [&](const rpc::process_status_t& m, const RxInfo&) {
+    if (m.name != "beat") return;
+    ++beats;
+    if (m.state == rpc::process_status_t::STATE_STOPPING) ++stopping;
+  });
+  const std::string cmd = "RPC_NO_BOOTSTRAP=1 RPC_BUILD_DIR=" + TmuxSession::quote(std::string(RPC_BINARY_DIR)) + " " +
+                          TmuxSession::quote(std::string(RPC_SOURCE_DIR) + "/rpc") + " demo --launch-dir " +
+                          TmuxSession::quote(dir) + " --lcm " + TmuxSession::quote(url);
+  TmuxSession tmux("rpc_demo_in_tmux", cmd);
+  ASSERT_TRUE(tmux.ok());
+  ASSERT_TRUE(rpc::test::pump_until(node, [&] { return beats > 0 && tmux.panes() == 2; }, 20.0))
+      << "panes " << tmux.panes() << "\n" << tmux.capture("main.0");
+  ASSERT_TRUE(tmux.wait_for_text("RPC operator console", 10.0, "main.1")) << tmux.capture("main.1");
+  tmux.type(":quit", "main.1");
+  tmux.key("Enter", "main.1");
+  EXPECT_TRUE(rpc::test::pump_until(node, [&] { return stopping > 0; }, 10.0))
+      << "the heartbeat was not stopped\n" << tmux.capture("main.0");
+  // The supervisor's pane is dead (its exit status is not asserted: the tmux server sometimes
+  // reaps the child seconds late); the STOPPING above says it stopped its process in order.
+  EXPECT_TRUE(rpc::test::pump_until(node, [&] { return tmux.pane_state("main.0").rfind("1", 0) == 0; }, 10.0))
+      << "the supervisor is still running: " << tmux.pane_state("main.0") << "\n" << tmux.capture("main.0");
+  std::system(("rm -rf " + dir).c_str());
+}
+
 }  // namespace

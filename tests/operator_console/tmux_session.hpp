@@ -34,13 +34,24 @@ class TmuxSession {
 
   bool ok() const { return ok_; }
 
-  /// Literal text (no key-name lookup).
-  void type(const std::string& text) { run("send-keys -t main -l " + quote(text)); }
+  /// Literal text (no key-name lookup). `target`: a pane, e.g. "main.1" (default: the active one).
+  void type(const std::string& text, const std::string& target = "main") {
+    run("send-keys -t " + target + " -l " + quote(text));
+  }
   /// tmux key names: Enter, Space, Escape, BSpace, C-e ...
-  void key(const std::string& name) { run("send-keys -t main " + name); }
+  void key(const std::string& name, const std::string& target = "main") { run("send-keys -t " + target + " " + name); }
+  /// Number of panes of the session's window.
+  int panes() const {
+    FILE* p = ::popen(("tmux -S " + socket_ + " list-panes -t main 2>/dev/null | wc -l").c_str(), "r");
+    if (p == nullptr) return 0;
+    int n = 0;
+    if (std::fscanf(p, "%d", &n) != 1) n = 0;
+    ::pclose(p);
+    return n;
+  }
 
-  std::string capture() const {
-    const std::string cmd = "tmux -S " + socket_ + " capture-pane -p -t main 2>/dev/null";
+  std::string capture(const std::string& target = "main") const {
+    const std::string cmd = "tmux -S " + socket_ + " capture-pane -p -t " + target + " 2>/dev/null";
     std::string out;
     FILE* p = ::popen(cmd.c_str(), "r");
     if (p == nullptr) return out;
@@ -53,10 +64,10 @@ class TmuxSession {
 
   /// "<pane_dead> <pane_dead_status> sig<pane_dead_signal>", e.g. "1 0 sig" once
   /// the program exited 0; "1  sig" while tmux has not reaped it yet.
-  std::string pane_state() const {
+  std::string pane_state(const std::string& target = "main.0") const {
     const std::string cmd =
-        "tmux -S " + socket_ +
-        " display-message -p -t main '#{pane_dead} #{pane_dead_status} sig#{pane_dead_signal}'";
+        "tmux -S " + socket_ + " display-message -p -t " + target +
+        " '#{pane_dead} #{pane_dead_status} sig#{pane_dead_signal}'";
     std::string out;
     FILE* p = ::popen(cmd.c_str(), "r");
     if (p == nullptr) return out;
@@ -69,10 +80,10 @@ class TmuxSession {
   }
 
   /// Polls the pane until it contains `text` (true) or `timeout_s` passes.
-  bool wait_for_text(const std::string& text, double timeout_s) const {
+  bool wait_for_text(const std::string& text, double timeout_s, const std::string& target = "main") const {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     while (std::chrono::steady_clock::now() < end) {
-      if (capture().find(text) != std::string::npos) return true;
+      if (capture(target).find(text) != std::string::npos) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     return false;
