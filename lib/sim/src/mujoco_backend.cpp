@@ -109,6 +109,7 @@ void MujocoBackend::build_model() {
   if (!m_) throw std::runtime_error("sim: MuJoCo rejected the generated model of '" + spec_.urdf_path + "': " + err);
   rpc::sim::restore_precision(base.get(), m_.get());  // MJCF keeps 6 digits; copy the exact values back
   m_->opt.timestep = spec_.timestep;
+  for (int k = 0; k < 3; ++k) m_->opt.gravity[k] = model_.gravity()[k];  // one gravity: the model's
   for (int g = 0; g < m_->ngeom; ++g) {
     m_->geom_friction[3 * g] = spec_.ground_friction;
     if (m_->geom_bodyid[g] == 0) {

@@ -5,25 +5,17 @@
 // utime / seq are those of the SENSORS tick the command answers.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
+
+#include "rpc/interface/joint_targets.hpp"
 
 namespace rpc::interface {
 
-struct JointCommand {
+/// The impedance targets (JointTargets: q_des, qd_des, kp, kd, tau_ff) with the tick they answer.
+struct JointCommand : JointTargets {
   int64_t utime = 0;
   int64_t seq = 0;
-  Eigen::VectorXd q_des, qd_des, kp, kd, tau_ff;
   bool damping = false;
-
-  void resize(int n) {
-    q_des.setZero(n);
-    qd_des.setZero(n);
-    kp.setZero(n);
-    kd.setZero(n);
-    tau_ff.setZero(n);
-  }
-  int num_joints() const { return static_cast<int>(q_des.size()); }
 };
 
 }  // namespace rpc::interface
