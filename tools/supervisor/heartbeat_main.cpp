@@ -1,5 +1,5 @@
 // rpc_heartbeat --name NAME [--exit-after S] [--exit-code C]
-// The smallest node: PROCESS_STATUS at 10 Hz until SIGINT/SIGTERM (or --exit-after S of wall time,
+// The smallest node: PROCESS_STATUS at 20 Hz until SIGINT/SIGTERM (or --exit-after S of wall time,
 // then exit C). Used by the supervisor tests.
 #include <cstdlib>
 

@@ -6,7 +6,7 @@
 //   - a unit test: a MemoryBus, the node, and bus.handle() / poll() calls it controls.
 // The host's loop: bus.handle(until wakeup_us()) -> poll(now) -> ... until exit_code() or a
 // stop request; then stop().
-// Every node publishes PROCESS_STATUS through its StatusReporter (10 Hz of wall time, from
+// Every node publishes PROCESS_STATUS through its StatusReporter (20 Hz of wall time, from
 // poll(), and at once on demand), with the bus's rejection counters folded in.
 #pragma once
 

@@ -1,5 +1,5 @@
 // StatusReporter: a node's PROCESS_STATUS. Holds the LoopStats the node records its ticks and
-// counters in, and publishes at 10 Hz of wall time (CLOCK_MONOTONIC; status is for people and
+// counters in, and publishes at 20 Hz of wall time (CLOCK_MONOTONIC; status is for people and
 // the supervisor, never for control) and at once when asked (a state change, a rejection burst).
 // The bus's rejection counters (per channel and reason) are added to messages_rejected and
 // listed in the message's rejection breakdown.
@@ -17,7 +17,7 @@ namespace rpc::node {
 
 class StatusReporter {
  public:
-  StatusReporter(rpc::bus::Bus& bus, std::string name, int window, double rate_hz = 10.0);
+  StatusReporter(rpc::bus::Bus& bus, std::string name, int window, double rate_hz = 20.0);
 
   rpc::runtime::LoopStats& stats() { return stats_; }
   /// Publishes when the period has elapsed (or urgent() was called at least 50 ms ago).
