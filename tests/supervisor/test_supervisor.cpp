@@ -65,6 +65,28 @@ pid_t pid_of(const std::string& out, const std::string& name) {
 
 bool alive(pid_t pid) { return ::kill(pid, 0) == 0; }
 
+// Alive and not a zombie (an orphan's zombie waits for whoever adopted it to reap it).
+bool running(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  if (!std::getline(f, stat)) return false;
+  const auto close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z';
+}
+
+pid_t restarted_pid(const std::string& out, const std::string& name, int nth) {
+  const std::regex re("restarted " + name + " +pid ([0-9]+)");
+  int k = 0;
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), re); it != std::sregex_iterator(); ++it) {
+    if (++k == nth) return static_cast<pid_t>(std::stoi((*it)[1]));
+  }
+  return -1;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
 
 TEST(Supervisor, KilledProcessStopsTheRestAndIsNamed) {
@@ -163,4 +185,91 @@ TEST(Supervisor, LogOptionRecordsEveryProcessStatus) {
   EXPECT_EQ(names.count("alpha"), 1u);
   EXPECT_EQ(names.count("beta"), 1u);
   std::remove(log.c_str());
+}
+
+// A hung process (SIGSTOP: alive, silent) is named by the supervisor, which goes on (policy
+// report) and says so again when it responds. The detection time is printed (liveness 0.15 s).
+TEST(Supervisor, HungProcessIsNamedAndReported) {
+  SupRun r = start_supervisor({"up", "hang_report"}, 21);
+  ASSERT_TRUE(wait_output(r, "all 2 processes running", 15.0)) << r.output();
+  const pid_t beat = pid_of(r.output(), "beat");
+  ASSERT_GT(beat, 0);
+  usleep(300000);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(::kill(beat, SIGSTOP), 0);
+  ASSERT_TRUE(wait_output(r, "'beat' (pid " + std::to_string(beat) + ") is hung", 10.0)) << r.output();
+  std::printf("[supervisor] SIGSTOP -> named hung after %.0f ms (liveness timeout 150 ms)\n", 1e3 * seconds_since(t0));
+  EXPECT_NE(r.output().find("reporting only"), std::string::npos);
+  ::kill(beat, SIGCONT);
+  EXPECT_TRUE(wait_output(r, "'beat' (pid " + std::to_string(beat) + ") responds again", 10.0)) << r.output();
+  EXPECT_TRUE(alive(r.pid)) << "report: the launch goes on";
+  ::kill(r.pid, SIGINT);
+  const int status = rpc::test::wait_for(r.pid, 15.0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+// on_hang: restart -> the hung process is killed and the restart policy brings it back.
+TEST(Supervisor, HungProcessIsKilledAndRestarted) {
+  SupRun r = start_supervisor({"up", "hang_restart"}, 22);
+  ASSERT_TRUE(wait_output(r, "all 2 processes running", 15.0)) << r.output();
+  const pid_t beat = pid_of(r.output(), "beat"), alpha = pid_of(r.output(), "alpha");
+  usleep(300000);
+  ASSERT_EQ(::kill(beat, SIGSTOP), 0);
+  ASSERT_TRUE(wait_output(r, "restarted beat", 10.0)) << r.output();
+  const std::string out = r.output();
+  EXPECT_NE(out.find("'beat' (pid " + std::to_string(beat) + ") was killed as hung; restart 1/3"), std::string::npos)
+      << out;
+  const pid_t again = restarted_pid(out, "beat", 1);
+  ASSERT_GT(again, 0);
+  EXPECT_NE(again, beat);
+  usleep(500000);
+  EXPECT_TRUE(running(again)) << "the restarted process runs";
+  EXPECT_FALSE(running(beat)) << "the hung one is gone";
+  EXPECT_TRUE(running(alpha)) << "the others were left alone";
+  EXPECT_EQ(r.output().find("is hung", out.find("restarted beat")), std::string::npos)
+      << "the restarted process is not taken for hung while it starts";
+  ::kill(r.pid, SIGINT);
+  EXPECT_NE(rpc::test::wait_for(r.pid, 15.0), -1);
+}
+
+// restart: on-failure, max 2 -> two crashes are survived, the third stops the launch (exit 1).
+TEST(Supervisor, CrashedProcessIsRestartedUpToItsLimit) {
+  SupRun r = start_supervisor({"up", "restart_crash"}, 23);
+  ASSERT_TRUE(wait_output(r, "all 2 processes running", 15.0)) << r.output();
+  pid_t beat = pid_of(r.output(), "beat");
+  const pid_t alpha = pid_of(r.output(), "alpha");
+  for (int k = 1; k <= 2; ++k) {
+    ASSERT_EQ(::kill(beat, SIGKILL), 0);
+    ASSERT_TRUE(wait_output(r, "restart " + std::to_string(k) + "/2", 10.0)) << r.output();
+    const auto t0 = std::chrono::steady_clock::now();
+    pid_t next = -1;
+    while ((next = restarted_pid(r.output(), "beat", k)) < 0 && seconds_since(t0) < 10.0) usleep(20000);
+    ASSERT_GT(next, 0) << r.output();
+    beat = next;
+    usleep(200000);
+    EXPECT_TRUE(running(alpha));
+  }
+  ASSERT_EQ(::kill(beat, SIGKILL), 0);
+  const int status = rpc::test::wait_for(r.pid, 15.0);
+  ASSERT_NE(status, -1);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << r.output();
+  EXPECT_NE(r.output().find("after 2 restarts (max)"), std::string::npos) << r.output();
+  EXPECT_FALSE(running(alpha));
+}
+
+// kill -9 of the supervisor: its children get SIGTERM (PR_SET_PDEATHSIG) and stop on their own.
+TEST(Supervisor, ChildrenNeverOutliveTheSupervisor) {
+  SupRun r = start_supervisor({"up", "two_heartbeats"}, 24);
+  ASSERT_TRUE(wait_output(r, "all 2 processes running", 15.0)) << r.output();
+  const pid_t alpha = pid_of(r.output(), "alpha"), beta = pid_of(r.output(), "beta");
+  ASSERT_TRUE(running(alpha) && running(beta));
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(::kill(r.pid, SIGKILL), 0);
+  rpc::test::wait_for(r.pid, 5.0);
+  while ((running(alpha) || running(beta)) && seconds_since(t0) < 10.0) usleep(5000);
+  std::printf("[supervisor] kill -9 of the supervisor -> children gone after %.0f ms\n", 1e3 * seconds_since(t0));
+  EXPECT_FALSE(running(alpha));
+  EXPECT_FALSE(running(beta));
 }

@@ -46,7 +46,7 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
   lf.description = cfg.get_or<std::string>("description", "");
   lf.lcm_url = cfg.get_or<std::string>("lcm_url", "");
   for (const Config& p : cfg.list("processes")) {
-    p.check_keys({"name", "exec", "args", "wait_ready", "ready_timeout", "role", "realtime"});
+    p.check_keys({"name", "exec", "args", "wait_ready", "ready_timeout", "role", "realtime", "restart", "liveness"});
     ProcessSpec s;
     s.name = p.get<std::string>("name");
     s.exec = p.get<std::string>("exec");
@@ -64,6 +64,33 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
       s.rt_priority = rt.get_or<int>("priority", 0);
       if (s.rt_priority < 0 || s.rt_priority > 99) rt.fail("priority", "must be in 1..99 (SCHED_FIFO)");
       s.cpus = rt.get_or<std::string>("cpus", "");
+    }
+    if (p.has("restart")) {
+      const Config r = p.child("restart");
+      r.check_keys({"policy", "max", "backoff"});
+      const std::string policy = r.get<std::string>("policy");
+      if (policy == "never") s.restart = ProcessSpec::Restart::kNever;
+      else if (policy == "on-failure") s.restart = ProcessSpec::Restart::kOnFailure;
+      else if (policy == "always") s.restart = ProcessSpec::Restart::kAlways;
+      else r.fail("policy", "expected never, on-failure or always, got '" + policy + "'");
+      s.max_restarts = r.get_or<int>("max", s.max_restarts);
+      if (s.max_restarts < 0) r.fail("max", "must be >= 0");
+      s.restart_backoff_s = r.get_or<double>("backoff", s.restart_backoff_s);
+      if (!(s.restart_backoff_s >= 0.0 && s.restart_backoff_s <= 60.0)) r.fail("backoff", "must be in [0, 60] s");
+    }
+    if (p.has("liveness")) {
+      const Config l = p.child("liveness");
+      l.check_keys({"timeout", "on_hang"});
+      s.liveness_timeout_s = l.get_or<double>("timeout", s.liveness_timeout_s);
+      if (!(s.liveness_timeout_s >= 0.05 && s.liveness_timeout_s <= 600.0)) l.fail("timeout", "must be in [0.05, 600] s");
+      const std::string a = l.get_or<std::string>("on_hang", "report");
+      if (a == "report") s.on_hang = ProcessSpec::OnHang::kReport;
+      else if (a == "restart") s.on_hang = ProcessSpec::OnHang::kRestart;
+      else if (a == "stop") s.on_hang = ProcessSpec::OnHang::kStop;
+      else l.fail("on_hang", "expected report, restart or stop, got '" + a + "'");
+    }
+    if (s.scenario && s.restart != ProcessSpec::Restart::kNever) {
+      throw rpc::config::ConfigError(p.where("restart", "a scenario process is never restarted (its exit ends the run)"));
     }
     for (const auto& other : lf.processes) {
       if (other.name == s.name) throw rpc::config::ConfigError(p.where("name", "duplicate name '" + s.name + "'"));

@@ -14,6 +14,16 @@
 //       realtime: {priority: 80, cpus: "1"}   # optional: SCHED_FIFO priority (mlockall) and CPU
 //                                   # affinity of the process (--rt-priority / --cpus); the
 //                                   # servo path (bridge, estimator, controller) uses it
+//       restart: {policy: on-failure, max: 3, backoff: 0.2}
+//                                   # never (default): its exit stops the launch (exit 1);
+//                                   # on-failure: a non-zero exit or a signal restarts it after
+//                                   # backoff * 2^(n-1) s, at most `max` times (then: stop);
+//                                   # always: any exit restarts it
+//       liveness: {timeout: 0.15, on_hang: restart}
+//                                   # a running process that sends no PROCESS_STATUS (20 Hz) for
+//                                   # `timeout` s (default 1.0) is hung: report (default: named
+//                                   # once, and again when it recovers), restart (SIGKILL, then the
+//                                   # restart policy; `never` stops the launch) or stop (the launch)
 #pragma once
 
 #include <string>
@@ -31,6 +41,13 @@ struct ProcessSpec {
   bool scenario = false;
   int rt_priority = 0;  ///< 0: none
   std::string cpus;     ///< "": no affinity
+  enum class Restart { kNever, kOnFailure, kAlways };
+  Restart restart = Restart::kNever;
+  int max_restarts = 3;
+  double restart_backoff_s = 0.2;
+  enum class OnHang { kReport, kRestart, kStop };
+  double liveness_timeout_s = 1.0;
+  OnHang on_hang = OnHang::kReport;
 };
 
 struct LaunchFile {

@@ -1,10 +1,13 @@
 #include "process_group.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -15,6 +18,8 @@
 extern char** environ;
 
 namespace rpc::supervisor {
+
+using rpc::runtime::mono_us;
 
 std::string describe_exit(int status) {
   if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
@@ -28,7 +33,8 @@ std::string describe_exit(int status) {
 ProcessGroup::ProcessGroup(rpc::bus::Bus& bus, ProcessMonitor& monitor, double stop_timeout_s)
     : bus_(bus), monitor_(monitor), stop_timeout_s_(stop_timeout_s) {}
 
-bool ProcessGroup::start(const ProcessSpec& spec) {
+bool ProcessGroup::spawn(Child& c) {
+  const ProcessSpec& spec = c.spec;
   std::vector<std::string> args{spec.resolved};
   args.insert(args.end(), spec.args.begin(), spec.args.end());
   if (spec.name != "lcm-logger") args.insert(args.end(), {"--name", spec.name});
@@ -38,36 +44,68 @@ bool ProcessGroup::start(const ProcessSpec& spec) {
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
-  posix_spawnattr_setpgroup(&attr, 0);  // own group: a terminal Ctrl-C reaches only the supervisor
-  sigset_t empty;
-  sigemptyset(&empty);
-  posix_spawnattr_setsigmask(&attr, &empty);
-  Child c;
-  c.spec = spec;
-  const int err = posix_spawn(&c.pid, argv[0], nullptr, &attr, argv.data(), environ);
-  posix_spawnattr_destroy(&attr);
-  if (err != 0) {
-    std::fprintf(stderr, "supervisor: cannot start '%s' (%s): %s\n", spec.name.c_str(), argv[0], strerror(err));
+  // A pipe that closes on exec tells the parent whether exec worked (errno otherwise).
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0) return false;
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    std::fprintf(stderr, "supervisor: cannot start '%s': fork: %s\n", spec.name.c_str(), strerror(errno));
+    ::close(report[0]);
+    ::close(report[1]);
     return false;
   }
+  if (pid == 0) {
+    // Child (async-signal-safe calls only): own process group (a terminal Ctrl-C reaches only
+    // the supervisor), SIGTERM when the supervisor dies, default signal mask, then exec.
+    ::close(report[0]);
+    ::setpgid(0, 0);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);  // the supervisor died before the prctl
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::execve(argv[0], argv.data(), environ);
+    const int e = errno;
+    (void)!::write(report[1], &e, sizeof(e));
+    ::_exit(127);
+  }
+  ::close(report[1]);
+  int child_errno = 0;
+  const ssize_t n = ::read(report[0], &child_errno, sizeof(child_errno));
+  ::close(report[0]);
+  if (n == static_cast<ssize_t>(sizeof(child_errno))) {
+    ::waitpid(pid, nullptr, 0);
+    std::fprintf(stderr, "supervisor: cannot start '%s' (%s): %s\n", spec.name.c_str(), argv[0], strerror(child_errno));
+    return false;
+  }
+  c.pid = pid;
   c.running = true;
+  c.started_us = mono_us();
+  c.hung = false;
+  c.killed_as_hung = false;
+  c.restart_at_us = -1;
+  return true;
+}
+
+bool ProcessGroup::start(const ProcessSpec& spec) {
+  Child c;
+  c.spec = spec;
+  if (!spawn(c)) return false;
   children_.push_back(c);
   std::printf("supervisor: started %-16s pid %d\n", spec.name.c_str(), c.pid);
   std::fflush(stdout);
   if (!spec.wait_ready) return true;
 
-  const int64_t deadline = rpc::runtime::mono_us() + static_cast<int64_t>(spec.ready_timeout_s * 1e6);
-  while (!monitor_.ready(spec.name)) {
+  const int64_t deadline = mono_us() + static_cast<int64_t>(spec.ready_timeout_s * 1e6);
+  while (!monitor_.heard_from(spec.name, c.pid)) {
     int status = 0;
     if (reap(&status) >= 0) {
       std::fprintf(stderr, "supervisor: '%s' %s while starting\n", spec.name.c_str(), describe_exit(status).c_str());
       return false;
     }
     if (rpc::runtime::shutdown_requested()) return true;
-    if (rpc::runtime::mono_us() > deadline) {
+    if (mono_us() > deadline) {
       std::fprintf(stderr, "supervisor: '%s' sent no PROCESS_STATUS within %.1f s\n", spec.name.c_str(),
                    spec.ready_timeout_s);
       return false;
@@ -89,39 +127,113 @@ int ProcessGroup::reap(int* status) {
   return -1;
 }
 
+int ProcessGroup::restarts(const std::string& name) const {
+  for (const auto& c : children_) {
+    if (c.spec.name == name) return c.restarts;
+  }
+  return 0;
+}
+
+bool ProcessGroup::handle_exit(Child& c, int status) {
+  const bool failed = c.killed_as_hung || !(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const char* why = c.killed_as_hung ? "was killed as hung" : nullptr;
+  const std::string what = why != nullptr ? std::string(why) : describe_exit(status);
+  const bool policy = c.spec.restart == ProcessSpec::Restart::kAlways ||
+                      (c.spec.restart == ProcessSpec::Restart::kOnFailure && failed);
+  if (!policy || c.restarts >= c.spec.max_restarts) {
+    std::fprintf(stderr, "supervisor: '%s' (pid %d) %s unexpectedly%s; stopping the rest\n", c.spec.name.c_str(),
+                 c.pid, what.c_str(),
+                 policy ? (" after " + std::to_string(c.restarts) + " restarts (max)").c_str() : "");
+    return false;
+  }
+  ++c.restarts;
+  const double backoff = c.spec.restart_backoff_s * std::pow(2.0, c.restarts - 1);
+  c.restart_at_us = mono_us() + static_cast<int64_t>(backoff * 1e6);
+  std::fprintf(stderr, "supervisor: '%s' (pid %d) %s; restart %d/%d in %.2f s\n", c.spec.name.c_str(), c.pid,
+               what.c_str(), c.restarts, c.spec.max_restarts, backoff);
+  return true;
+}
+
+void ProcessGroup::run_pending_restarts(int64_t now) {
+  for (Child& c : children_) {
+    if (c.running || c.restart_at_us < 0 || now < c.restart_at_us) continue;
+    const pid_t old = c.pid;
+    if (!spawn(c)) {
+      c.restart_at_us = -1;
+      continue;  // reported; the launch goes on without it (it stays down)
+    }
+    std::printf("supervisor: restarted %-14s pid %d (was %d)\n", c.spec.name.c_str(), c.pid, old);
+    std::fflush(stdout);
+  }
+}
+
+bool ProcessGroup::check_liveness(int64_t now) {
+  for (Child& c : children_) {
+    if (!c.running || c.spec.name == "lcm-logger" || !c.spec.wait_ready) continue;
+    const ProcessView* v = monitor_.find(c.spec.name);
+    const bool heard = v != nullptr && v->last.pid == c.pid;
+    // A (re)started process has ready_timeout for its first status; then liveness.timeout.
+    const int64_t since = heard ? v->last_heard_us : c.started_us;
+    const double limit = heard ? c.spec.liveness_timeout_s : c.spec.ready_timeout_s;
+    const double silent = static_cast<double>(now - since) * 1e-6;
+    if (silent <= limit) {
+      if (c.hung) {
+        std::printf("supervisor: '%s' (pid %d) responds again after %.3f s\n", c.spec.name.c_str(), c.pid, silent);
+        std::fflush(stdout);
+        c.hung = false;
+      }
+      continue;
+    }
+    if (c.hung) continue;
+    c.hung = true;
+    const char* action = c.spec.on_hang == ProcessSpec::OnHang::kRestart ? "killing it (restart policy decides)"
+                         : c.spec.on_hang == ProcessSpec::OnHang::kStop  ? "stopping the launch"
+                                                                         : "reporting only";
+    std::fprintf(stderr, "supervisor: '%s' (pid %d) is hung: no PROCESS_STATUS for %.3f s (liveness %.3f s); %s\n",
+                 c.spec.name.c_str(), c.pid, silent, limit, action);
+    if (c.spec.on_hang == ProcessSpec::OnHang::kStop) return false;
+    if (c.spec.on_hang == ProcessSpec::OnHang::kRestart) {
+      c.killed_as_hung = true;
+      ::kill(-c.pid, SIGKILL);
+    }
+  }
+  return true;
+}
+
 int ProcessGroup::watch(double duration_s) {
-  const int64_t end = duration_s > 0 ? rpc::runtime::mono_us() + static_cast<int64_t>(duration_s * 1e6) : 0;
+  const int64_t end = duration_s > 0 ? mono_us() + static_cast<int64_t>(duration_s * 1e6) : 0;
   for (;;) {
     if (rpc::runtime::shutdown_requested()) {
       std::printf("supervisor: stop requested (signal %d)\n", rpc::runtime::shutdown_signal());
       return 0;
     }
-    if (end > 0 && rpc::runtime::mono_us() >= end) {
+    const int64_t now = mono_us();
+    if (end > 0 && now >= end) {
       std::printf("supervisor: duration of %.1f s reached\n", duration_s);
       return 0;
     }
     int status = 0;
-    const int i = reap(&status);
-    if (i >= 0) {
-      const Child& c = children_[static_cast<std::size_t>(i)];
-      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    for (int i = reap(&status); i >= 0; i = reap(&status)) {
+      Child& c = children_[static_cast<std::size_t>(i)];
       if (c.spec.scenario) {
+        const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
         std::printf("supervisor: scenario '%s' %s\n", c.spec.name.c_str(), describe_exit(status).c_str());
         return ok ? 0 : 1;
       }
-      std::fprintf(stderr, "supervisor: '%s' (pid %d) %s unexpectedly; stopping the rest\n", c.spec.name.c_str(),
-                   c.pid, describe_exit(status).c_str());
-      return 1;
+      if (!handle_exit(c, status)) return 1;
     }
-    bus_.handle(20000);
+    run_pending_restarts(now);
+    if (!check_liveness(now)) return 1;
+    bus_.handle(10000);
   }
 }
 
 bool ProcessGroup::stop_one(Child& c) {
   ::kill(-c.pid, SIGTERM);
-  const int64_t deadline = rpc::runtime::mono_us() + static_cast<int64_t>(stop_timeout_s_ * 1e6);
+  ::kill(-c.pid, SIGCONT);  // a stopped (SIGSTOP) process must run to handle it
+  const int64_t deadline = mono_us() + static_cast<int64_t>(stop_timeout_s_ * 1e6);
   int status = 0;
-  while (rpc::runtime::mono_us() < deadline) {
+  while (mono_us() < deadline) {
     if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
       c.running = false;
       std::printf("supervisor: stopped %-16s (%s)\n", c.spec.name.c_str(), describe_exit(status).c_str());

@@ -15,6 +15,7 @@ ProcessMonitor::ProcessMonitor(rpc::bus::Bus& bus) {
 
 void ProcessMonitor::on_status(const rpc::process_status_t& m, int64_t now) {
   ProcessView& v = views_[m.name];
+  if (v.count > 0 && m.pid != v.last.pid) v.run = RunRecord{};  // a restarted instance: its own run
   v.last_heard_us = now;
   ++v.count;
   v.last = m;
@@ -80,6 +81,11 @@ void ProcessMonitor::write_summary_yaml(std::FILE* out, const std::string& launc
 }
 
 bool ProcessMonitor::ready(const std::string& name) const { return views_.count(name) > 0; }
+
+bool ProcessMonitor::heard_from(const std::string& name, int pid) const {
+  auto it = views_.find(name);
+  return it != views_.end() && it->second.last.pid == pid;
+}
 
 const ProcessView* ProcessMonitor::find(const std::string& name) const {
   auto it = views_.find(name);

@@ -46,6 +46,9 @@ class ProcessMonitor {
   /// Subscribes to PROCESS_STATUS on `bus`.
   explicit ProcessMonitor(rpc::bus::Bus& bus);
   bool ready(const std::string& name) const;
+  /// True once the process `name` with this pid sent a PROCESS_STATUS (a restarted process is a
+  /// new pid under the same name).
+  bool heard_from(const std::string& name, int pid) const;
   const ProcessView* find(const std::string& name) const;
   /// Feeds one status (what the subscription does; tests call it directly).
   void on_status(const rpc::process_status_t& m, int64_t now_mono_us);
