@@ -185,14 +185,20 @@ void MotorEmulatorNode::after_round() {
       static_cast<double>(robot_.utime()) * 1e-6 >= cfg_.silent_after_s) {
     set_silent(true);
   }
+  damping_streak_ = round_all_damping() ? damping_streak_ + 1 : 0;
   if (silent_ && all_damping_round_ < 0 && last_round_ >= silent_from_round_) check_damping();
 }
 
-void MotorEmulatorNode::check_damping() {
+bool MotorEmulatorNode::round_all_damping() const {
   for (std::size_t m = 0; m < robot_.num_motors(); ++m) {
     const auto& in = robot_.round_input(m);
-    if (!in.enabled || in.kp != 0.0 || !(in.kd > 0.0)) return;
+    if (!in.enabled || in.kp != 0.0 || !(in.kd > 0.0)) return false;
   }
+  return true;
+}
+
+void MotorEmulatorNode::check_damping() {
+  if (!round_all_damping()) return;
   all_damping_round_ = last_round_;
   char buf[160];
   std::snprintf(buf, sizeof(buf), "every motor commanded damping at tick %lld: %lld ticks after silence",
@@ -220,6 +226,7 @@ void MotorEmulatorNode::publish_imu() {
 void MotorEmulatorNode::watch_special_frames() {
   const SpecialCounts c = special_counts(emulators_);
   if (c.exit_frames == exit_frames_seen_) return;
+  if (exit_frames_seen_ == 0) damping_before_exit_ = damping_streak_;  // the bridge's last rounds
   exit_frames_seen_ = c.exit_frames;
   char buf[160];
   std::snprintf(buf, sizeof(buf), "exit-motor-mode received by %llu/%zu motors (%llu frames) at tick %lld",
@@ -255,6 +262,7 @@ void MotorEmulatorNode::write_report() const {
                robot_.num_motors(), static_cast<unsigned long long>(c.enter_motors),
                static_cast<unsigned long long>(c.exit_motors), static_cast<unsigned long long>(c.exit_frames));
   std::fprintf(f, "fingerprint: %lld\n", fingerprint_);
+  std::fprintf(f, "damping_rounds_before_exit: %lld\n", static_cast<long long>(damping_before_exit_));
   std::fprintf(f, "commands: %llu\nreplies_sent: %llu\nreplies_suppressed: %llu\n",
                static_cast<unsigned long long>(s.commands), static_cast<unsigned long long>(s.replies_sent),
                static_cast<unsigned long long>(s.replies_suppressed));

@@ -39,6 +39,8 @@ std::string bridge_mode_name(int8_t mode) {
       return "FIXTURE";
     case rpc::sensors_t::MODE_FAULT:
       return "FAULT";
+    case rpc::sensors_t::MODE_HOLD:
+      return "HOLD";
     default:
       return "mode " + std::to_string(mode);
   }

@@ -93,7 +93,9 @@ void ConsoleView::title(Frame& f, const ConsoleState& s, int64_t now_us) const {
   const double age = (now_us - s.bridge_recv_us()) * 1e-6;
   const int8_t m = s.bridge_mode();
   Style st = Style::kGood;
-  if (m == rpc::sensors_t::MODE_DAMPING || m == rpc::sensors_t::MODE_FIXTURE) st = Style::kWarn;
+  if (m == rpc::sensors_t::MODE_DAMPING || m == rpc::sensors_t::MODE_FIXTURE || m == rpc::sensors_t::MODE_HOLD) {
+    st = Style::kWarn;
+  }
   if (m == rpc::sensors_t::MODE_ESTOP || m == rpc::sensors_t::MODE_FAULT) st = Style::kAlert;
   std::string line =
       "BRIDGE: " + bridge_mode_name(m) + printf_str("   robot t = %.3f s", s.robot_utime() * 1e-6);

@@ -23,6 +23,7 @@ nominal_posture:
 com_height: 0.26   # [m] standing CoM height (measured 0.256)
 safety:            # the bridge policy (lib/bridge/include/rpc/bridge/bridge_policy.hpp), sim and hardware alike
   command_timeout: 0.05   # [s robot] a command older than this is lost
-  hold_time: 0.0          # [s robot] then hold its positions this long before damping
+  hold_time: 0.5          # [s robot] then hold its positions this long before damping (a restarted
+                          # controller or estimator takes over from the hold)
   gain_ramp_time: 0.2     # [s robot] damping -> command gain ramp
   damping_kd: 0.5         # [N m s/rad] joint damping when no valid command applies

@@ -1,6 +1,7 @@
 #include "rpc/bridge/bridge_node.hpp"
 
 #include <cmath>
+#include <ctime>
 
 #include "rpc/bus/typed.hpp"
 #include "rpc/codec/codec.hpp"
@@ -81,6 +82,7 @@ void BridgeNode::start() {
 }
 
 void BridgeNode::stop() {
+  if (started_ && device_->actuators_outlive_process() && settings_.shutdown_damping_s > 0.0) shutdown_damping();
   device_->stop();
   log().info("stopped at seq %lld (t = %.3f s): %lld commands accepted, %lld rejected, %lld lockstep timeouts",
              static_cast<long long>(seq_), static_cast<double>(utime_) * 1e-6,
@@ -88,6 +90,23 @@ void BridgeNode::stop() {
              static_cast<long long>(lockstep_timeouts_));
   if (!digest_path_.empty()) write_digest();
   Node::stop();
+}
+
+// Damping ticks paced by the wall clock (real time and lockstep alike: the motors are real),
+// SENSORS still published so an observer sees the bridge go safe; then the caller stops the device.
+void BridgeNode::shutdown_damping() {
+  policy_.begin_shutdown();
+  const auto n = static_cast<int64_t>(std::ceil(settings_.shutdown_damping_s / robot_.servo_dt));
+  log().info("stopping: damping for %.2f s (%lld ticks), then the device stops", settings_.shutdown_damping_s,
+             static_cast<long long>(n));
+  int64_t deadline = rpc::runtime::mono_us();
+  for (int64_t k = 0; k < n; ++k) {
+    deadline += period_us_;
+    const timespec ts{static_cast<time_t>(deadline / 1000000), static_cast<long>((deadline % 1000000) * 1000)};
+    ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+    tick();
+  }
+  report_mode();
 }
 
 void BridgeNode::write_digest() const {
@@ -142,7 +161,7 @@ void BridgeNode::read_and_publish(bool repeat) {
     status().stats().set_robot_tick(utime_, seq_);
   }
   rpc::bus::publish(bus(), "SENSORS", sensors_msg_);
-  if (!repeat && !digest_path_.empty()) {
+  if (!repeat && !digest_path_.empty() && !policy_.shutting_down()) {  // (shutdown ticks are not the run's)
     // The bytes just published (publish() encoded them into the bus's scratch buffer).
     const int n = sensors_msg_.getEncodedSize();
     const uint64_t h = fnv1a(1469598103934665603ull, bus().encode_buffer().data(), static_cast<std::size_t>(n));
@@ -152,7 +171,7 @@ void BridgeNode::read_and_publish(bool repeat) {
 }
 
 void BridgeNode::tick() {
-  if (!digest_path_.empty() && tick_digests_.size() < kDigestTicks) {
+  if (!digest_path_.empty() && !policy_.shutting_down() && tick_digests_.size() < kDigestTicks) {
     tick_digests_.emplace_back(sensors_digest_, commands_digest_);  // what tick seq_ saw
   }
   const int64_t now = robot_now_us();

@@ -28,6 +28,7 @@ const char* to_string(ModeReason r) {
     case ModeReason::kEstop: return "e-stop engaged";
     case ModeReason::kFault: return "device fault";
     case ModeReason::kHold: return "command timeout";
+    case ModeReason::kShutdown: return "stopping";
   }
   return "?";
 }
@@ -108,6 +109,9 @@ const JointTargets& BridgePolicy::decide(int64_t now, const Eigen::VectorXd& q_m
   } else if (estop_) {
     mode_ = BridgeMode::kEstop;
     reason_ = ModeReason::kEstop;
+  } else if (shutdown_) {
+    mode_ = BridgeMode::kDamping;
+    reason_ = ModeReason::kShutdown;
   } else if (!have_) {
     mode_ = BridgeMode::kDamping;
     reason_ = ModeReason::kNoCommand;
@@ -165,6 +169,7 @@ const char* BridgePolicy::describe() const {
     case ModeReason::kNoCommand: return "damping: no command yet";
     case ModeReason::kTimeout: return "damping: commands lost (timeout)";
     case ModeReason::kCommanded: return "damping: commanded";
+    case ModeReason::kShutdown: return "damping: the bridge is stopping";
     default: return "damping";
   }
 }

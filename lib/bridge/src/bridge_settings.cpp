@@ -9,6 +9,7 @@ BridgeSettings load_bridge_settings(const Config& cfg, const rpc::robot::RobotDe
   s.command_timeout_s = robot.safety.command_timeout;
   s.hold_time_s = robot.safety.hold_time;
   s.gain_ramp_time_s = robot.safety.gain_ramp_time;
+  s.shutdown_damping_s = robot.safety.shutdown_damping_time;
   s.damping_kd = robot.safety.damping_kd;
   if (!cfg.has("bridge")) return s;
   const Config b = cfg.child("bridge");

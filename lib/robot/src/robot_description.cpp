@@ -65,10 +65,14 @@ void load_safety(const Config& c, RobotDescription& d) {
   s.damping_kd.setConstant(d.num_joints(), 2.0);
   if (!c.has("safety")) return;
   const Config sc = c.child("safety");
-  sc.check_keys({"command_timeout", "hold_time", "gain_ramp_time", "damping_kd"});
+  sc.check_keys({"command_timeout", "hold_time", "gain_ramp_time", "shutdown_damping_time", "damping_kd"});
   s.command_timeout = sc.get_or<double>("command_timeout", s.command_timeout);
   s.hold_time = sc.get_or<double>("hold_time", s.hold_time);
   s.gain_ramp_time = sc.get_or<double>("gain_ramp_time", s.gain_ramp_time);
+  s.shutdown_damping_time = sc.get_or<double>("shutdown_damping_time", s.shutdown_damping_time);
+  if (!(s.shutdown_damping_time >= 0.0 && s.shutdown_damping_time <= 10.0)) {
+    sc.fail("shutdown_damping_time", "must be in [0, 10] s");
+  }
   if (!(s.command_timeout > 0.0)) sc.fail("command_timeout", "must be > 0");
   if (!(s.hold_time >= 0.0)) sc.fail("hold_time", "must be >= 0");
   if (!(s.gain_ramp_time >= 0.0)) sc.fail("gain_ramp_time", "must be >= 0");

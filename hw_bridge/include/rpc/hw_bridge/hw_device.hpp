@@ -38,6 +38,7 @@ struct ImuSample {
 
 class HwDevice final : public rpc::bridge::BridgeDevice {
  public:
+  bool actuators_outlive_process() const override { return true; }
   /// Opens the transports of cfg (throws rpc::can::CanError naming the interface).
   explicit HwDevice(const HwBridgeConfig& cfg);
   /// Over transports the caller owns (tests: a LoopbackCanBus), one per cfg.can.buses entry.

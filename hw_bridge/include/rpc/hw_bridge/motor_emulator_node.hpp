@@ -12,7 +12,8 @@
 // "motor-emulator-resume". After silence it watches the wire: the first round whose commands are
 // all damping (kp = 0) gives the bridge's reaction time in ticks. Exit-motor-mode frames are
 // counted per motor. --fingerprint-round N: hash of the true joint state after physics tick N.
-// --report FILE: at exit, writes "key: value" lines: rounds, fingerprint, silent_from_round,
+// --report FILE: at exit, writes "key: value" lines: rounds, fingerprint, damping_rounds_before_exit
+// (how many damping rounds the bridge sent before exit-motor-mode), silent_from_round,
 // all_damping_round, damping_latency_ticks, motors, enter_motor_mode_motors,
 // exit_motor_mode_motors, exit_motor_mode_frames, commands, replies_sent, replies_suppressed.
 #pragma once
@@ -49,6 +50,7 @@ class MotorEmulatorNode final : public rpc::node::Node {
   void build_emulators();
   void set_silent(bool silent);
   void take_fingerprint();
+  bool round_all_damping() const;
   void after_round();
   void check_damping();
   void publish_imu();
@@ -62,6 +64,8 @@ class MotorEmulatorNode final : public rpc::node::Node {
   std::string report_path_;
   int64_t fingerprint_round_ = 0;
   long long fingerprint_ = -1;
+  int64_t damping_streak_ = 0;       ///< consecutive rounds with every motor commanded damping
+  int64_t damping_before_exit_ = -1;  ///< that streak when exit-motor-mode first arrived
   rpc::interface::SensorData true_;
   rpc::interface::GroundTruth truth_;
   rpc::sensors_t true_msg_{};

@@ -40,6 +40,10 @@ class BridgeDevice {
   virtual bool reports_fixture() const { return false; }
   /// Leaves the device safe (hardware: exit motor mode). Idempotent.
   virtual void stop() {}
+  /// True when the actuators outlive the process (motors): the bridge then damps them for
+  /// shutdown_damping_s, paced by the wall clock, before stop(). A simulator stops with its
+  /// process.
+  virtual bool actuators_outlive_process() const { return false; }
 };
 
 }  // namespace rpc::bridge

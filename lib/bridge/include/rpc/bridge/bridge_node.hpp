@@ -80,6 +80,7 @@ class BridgeNode : public rpc::node::Node {
   void tick();
   void read_and_publish(bool repeat);
   void report_mode();
+  void shutdown_damping();
   void write_digest() const;
 
   rpc::robot::RobotDescription robot_;

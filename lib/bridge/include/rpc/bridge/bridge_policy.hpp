@@ -17,6 +17,8 @@
 // Deciding a tick (decide(now, q_measured, device_fault)), the first that applies:
 //   kFault    the device reports a latched fault (silent motor, limit, IMU)   -> damping
 //   kEstop    the e-stop is engaged (latched until released)                  -> damping
+//   kDamping  the bridge is stopping (begin_shutdown(): SIGTERM, the supervisor gone): damping
+//             for shutdown_damping_s, then the device stops (hardware: exit motor mode)
 //   kDamping  no valid command since start or since the e-stop was released   -> damping
 //   kHold     the newest command is older than command_timeout (robot time, measured from the
 //             utime it echoes) but not older than command_timeout + hold_time: the last command's
@@ -55,6 +57,7 @@ struct BridgeSettings {
   double command_timeout_s = 0.05;    ///< [s robot] a command older than this is lost
   double hold_time_s = 0.0;           ///< [s robot] hold after the timeout, then damp (0: damp)
   double gain_ramp_time_s = 0.2;      ///< [s robot] damping -> command gain ramp
+  double shutdown_damping_s = 0.3;    ///< [s] damping ticks on stop before the device stops
   Eigen::VectorXd damping_kd;         ///< [N m s/rad] per joint
 };
 
@@ -70,7 +73,7 @@ enum class CommandVerdict : uint8_t { kAccepted, kWrongSize, kNonFinite, kNegati
 const char* to_string(CommandVerdict v);
 
 /// Why the joints are not in kNormal (or kNone).
-enum class ModeReason : uint8_t { kNone, kNoCommand, kTimeout, kCommanded, kEstop, kFault, kHold };
+enum class ModeReason : uint8_t { kNone, kNoCommand, kTimeout, kCommanded, kEstop, kFault, kHold, kShutdown };
 const char* to_string(ModeReason r);
 
 class BridgePolicy {
@@ -81,6 +84,9 @@ class BridgePolicy {
   CommandVerdict accept(const rpc::interface::JointCommand& cmd);
   void set_estop(bool engaged);
   bool estop() const { return estop_; }
+  /// From now on every tick is damping (irreversible: the bridge is stopping).
+  void begin_shutdown() { shutdown_ = true; }
+  bool shutting_down() const { return shutdown_; }
   /// The targets for the tick at robot time `now_utime`.
   const JointTargets& decide(int64_t now_utime, const Eigen::VectorXd& q_measured, bool device_fault);
 
@@ -110,6 +116,7 @@ class BridgePolicy {
   JointTargets targets_;
   bool have_ = false;
   bool estop_ = false;
+  bool shutdown_ = false;
   BridgeMode mode_ = BridgeMode::kDamping;
   ModeReason reason_ = ModeReason::kNoCommand;
   int64_t normal_since_ = 0;

@@ -27,6 +27,8 @@
 //     command_timeout: 0.05          # same for the simulator and the hardware bridge [s robot]
 //     hold_time: 0.0                 # [s robot] hold the last command after the timeout
 //     gain_ramp_time: 0.2            # [s robot] damping -> command gain ramp
+//     shutdown_damping_time: 0.3     # [s] on stop (SIGTERM, the supervisor gone): damping ticks
+//                                    # first, then the device stops (hardware: exit motor mode)
 //     damping_kd: 3.0                # [N m s/rad], or {default: 3.0, l_wrist_yaw: 0.5}
 //
 // Loading checks every name against the URDF (through rpc::model) and every number's range;
@@ -64,6 +66,7 @@ struct SafetySpec {
   double command_timeout = 0.05;
   double hold_time = 0.0;
   double gain_ramp_time = 0.2;
+  double shutdown_damping_time = 0.3;  ///< [s] damping ticks before a bridge stops its device
   Eigen::VectorXd damping_kd;  ///< per joint
 };
 

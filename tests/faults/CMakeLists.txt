@@ -1,0 +1,3 @@
+# The fault campaign (issue 14): each fault class against the real processes.
+rpc_add_test(test_process_faults SOURCES test_process_faults.cpp LIBS rpc_bus rpc_runtime LABELS e2e TIMEOUT 600)
+add_dependencies(test_process_faults rpc_supervisor sim_bridge estimator controller)

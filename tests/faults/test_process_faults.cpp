@@ -1,0 +1,83 @@
+// Fault campaign, processes (issue 14): the humanoid balancing in MuJoCo in real time under the
+// real supervisor (tests/faults/launch/humanoid_rt_restart.yaml: estimator and controller with
+// `restart: on-failure` and `liveness: {timeout: 0.15, on_hang: restart}`), then one servo-path
+// process is killed (-9) or hung (SIGSTOP):
+//   - the supervisor names it (a hang within the liveness timeout) and restarts it;
+//   - meanwhile the bridge holds the last command (robot.yaml hold_time 0.5 s), then the new
+//     process takes over (Initialize -> StandUp -> Balance from the current posture);
+//   - 5 s later the humanoid stands: base height within 2 cm of before, nothing but the feet on
+//     the ground.
+// The figures (detection time, hold ticks, damping ticks, height change) are printed; the
+// assertions are the behaviour (restarted, standing), not wall-clock speeds.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fault_run.hpp"
+
+namespace {
+
+using rpc::test::RobotWatch;
+using rpc::test::Supervised;
+
+const std::string kLaunchDir = std::string(RPC_SOURCE_DIR) + "/tests/faults/launch";
+
+struct Fault {
+  const char* process;
+  int signal;
+};
+
+std::string fault_name(const ::testing::TestParamInfo<Fault>& i) {
+  return std::string(i.param.process) + (i.param.signal == SIGKILL ? "_Kill9" : "_Sigstop");
+}
+
+class RestartWhileBalancing : public ::testing::TestWithParam<Fault> {};
+
+TEST_P(RestartWhileBalancing, RestartedAndStillStanding) {
+  const Fault f = GetParam();
+  const std::string url = rpc::test::unique_udpm_url(700 + f.signal + (f.process[0] == 'c' ? 50 : 0));
+  RobotWatch robot(url);
+  Supervised sup = rpc::test::start_launch(kLaunchDir, "humanoid_rt_restart", url);
+  ASSERT_TRUE(robot.spin_until([&] { return robot.state == "Balance" && robot.utime > 3000000; }, 60.0))
+      << "never balanced\n" << sup.output();
+  const double z_before = robot.mean_base_z(0.5);
+  const pid_t victim = sup.pid_of(f.process);
+  ASSERT_GT(victim, 0) << sup.output();
+  robot.reset_counts();
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(::kill(victim, f.signal), 0);
+  const std::string restarted = std::string("restarted ") + f.process;
+  ASSERT_TRUE(robot.spin_until([&] { return sup.output().find(restarted) != std::string::npos; }, 30.0))
+      << sup.output();
+  const double t_restart = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  robot.spin_for(5.0);
+  const double z_after = robot.mean_base_z(0.5);
+  const std::string out = sup.output();
+  std::printf("[faults] %s %s: restart line after %.0f ms; bridge ticks hold %lld, damping %lld, normal %lld; "
+              "base %.4f -> %.4f m (min %.4f); state %s\n",
+              f.process, f.signal == SIGKILL ? "kill -9" : "SIGSTOP", 1e3 * t_restart,
+              static_cast<long long>(robot.mode_ticks[+rpc::sensors_t::MODE_HOLD]),
+              static_cast<long long>(robot.mode_ticks[+rpc::sensors_t::MODE_DAMPING]),
+              static_cast<long long>(robot.mode_ticks[+rpc::sensors_t::MODE_NORMAL]), z_before, z_after,
+              robot.min_base_z, robot.state.c_str());
+  if (f.signal == SIGSTOP) {
+    EXPECT_NE(out.find(std::string("'") + f.process + "' (pid " + std::to_string(victim) + ") is hung"),
+              std::string::npos)
+        << out;
+  }
+  EXPECT_EQ(robot.mode, +rpc::sensors_t::MODE_NORMAL) << "the bridge follows the new process";
+  EXPECT_EQ(robot.state, "Balance");
+  EXPECT_NEAR(z_after, z_before, 0.02) << "standing as before";
+  EXPECT_EQ(robot.other_contacts, 0) << "nothing but the feet touched the ground";
+  ::kill(sup.pid, SIGINT);
+  EXPECT_NE(rpc::test::wait_for(sup.pid, 20.0), -1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, RestartWhileBalancing,
+                         ::testing::Values(Fault{"controller", SIGKILL}, Fault{"controller", SIGSTOP},
+                                           Fault{"estimator", SIGKILL}, Fault{"estimator", SIGSTOP}),
+                         fault_name);
+
+}  // namespace
