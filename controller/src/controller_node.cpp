@@ -35,10 +35,13 @@ ControllerNode::ControllerNode(rpc::node::NodeContext& ctx, const ControllerConf
   if (arch_.walking() != nullptr) incoming_.reserve(cfg.walking.max_steps, 64 * cfg.walking.max_steps + 64);
   status_msg_.wbc = arch_.wbc().name();
   if (input == Input::kGroundTruth) {
-    rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_sensors(m); });
-    rpc::bus::subscribe<rpc::ground_truth_t>(bus(), "GROUND_TRUTH", [this](const rpc::ground_truth_t& m) { on_truth(m); });
+    rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_sensors(m); },
+                                        rpc::bus::kOnePublisher);
+    rpc::bus::subscribe<rpc::ground_truth_t>(bus(), "GROUND_TRUTH", [this](const rpc::ground_truth_t& m) { on_truth(m); },
+                                             rpc::bus::kOnePublisher);
   } else {
-    rpc::bus::subscribe<rpc::state_t>(bus(), "STATE", [this](const rpc::state_t& m) { on_state(m); });
+    rpc::bus::subscribe<rpc::state_t>(bus(), "STATE", [this](const rpc::state_t& m) { on_state(m); },
+                                      rpc::bus::kOnePublisher);
   }
   rpc::bus::subscribe<rpc::operator_command_t>(bus(), "OPERATOR", [this](const rpc::operator_command_t& m) {
     queue_or_apply(operators_, m, &ControllerNode::apply_operator);
@@ -49,7 +52,8 @@ ControllerNode::ControllerNode(rpc::node::NodeContext& ctx, const ControllerConf
   rpc::bus::subscribe<rpc::teleop_target_t>(bus(), "TELEOP", [this](const rpc::teleop_target_t& m) {
     queue_or_apply(teleops_, m, &ControllerNode::apply_teleop);
   });
-  rpc::bus::subscribe<rpc::locomotion_plan_t>(bus(), "LOCOMOTION_PLAN", [this](const rpc::locomotion_plan_t& m) { on_plan(m); });
+  rpc::bus::subscribe<rpc::locomotion_plan_t>(bus(), "LOCOMOTION_PLAN", [this](const rpc::locomotion_plan_t& m) { on_plan(m); },
+                                                rpc::bus::kOnePublisher);
 }
 
 std::unique_ptr<rpc::node::Node> ControllerNode::make(rpc::node::NodeContext& ctx) {

@@ -23,9 +23,11 @@ EstimatorNode::EstimatorNode(rpc::node::NodeContext& ctx, const EstimatorConfig&
   est_.init_state(state_);
   rpc::codec::to_msg(state_, state_msg_);  // sizes the message once
   plan_.reserve(64, 256);
-  rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_sensors(m); });
+  rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_sensors(m); },
+                                      rpc::bus::kOnePublisher);
   if (cfg.mode == EstimatorMode::kCheater) {
-    rpc::bus::subscribe<rpc::ground_truth_t>(bus(), "GROUND_TRUTH", [this](const rpc::ground_truth_t& m) { on_truth(m); });
+    rpc::bus::subscribe<rpc::ground_truth_t>(bus(), "GROUND_TRUTH", [this](const rpc::ground_truth_t& m) { on_truth(m); },
+                                           rpc::bus::kOnePublisher);
   }
   if (cfg.contact.source == ContactSource::kSchedule) {
     rpc::bus::subscribe<rpc::locomotion_plan_t>(bus(), "LOCOMOTION_PLAN",

@@ -20,7 +20,7 @@ HwBridgeNode::HwBridgeNode(rpc::node::NodeContext& ctx, const HwBridgeConfig& cf
       s.gyro_I = Eigen::Vector3d(m.gyro[0], m.gyro[1], m.gyro[2]);
       s.accel_I = Eigen::Vector3d(m.accel[0], m.accel[1], m.accel[2]);
       if (!hw().on_imu(s, robot_now())) reject_input(bus().stats().channel(cfg_.imu.channel), "imu_t with NaN/Inf ignored");
-    });
+    }, rpc::bus::kOnePublisher);
   }
   if (cfg.foot_force.lcm) {
     rpc::bus::subscribe<rpc::sensors_t>(bus(), cfg.foot_force.channel, [this](const rpc::sensors_t& m) {
@@ -33,7 +33,7 @@ HwBridgeNode::HwBridgeNode(rpc::node::NodeContext& ctx, const HwBridgeConfig& cf
       if (!ok || !hw().on_foot_wrench(feet_, robot_now())) {
         reject_input(bus().stats().channel(cfg_.foot_force.channel), "foot force message refused (count or NaN)");
       }
-    });
+    }, rpc::bus::kOnePublisher);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "rpc/hw_bridge/motor_emulator_node.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -185,6 +186,7 @@ void MotorEmulatorNode::after_round() {
       static_cast<double>(robot_.utime()) * 1e-6 >= cfg_.silent_after_s) {
     set_silent(true);
   }
+  previous_streak_ = damping_streak_;
   damping_streak_ = round_all_damping() ? damping_streak_ + 1 : 0;
   if (silent_ && all_damping_round_ < 0 && last_round_ >= silent_from_round_) check_damping();
 }
@@ -226,7 +228,8 @@ void MotorEmulatorNode::publish_imu() {
 void MotorEmulatorNode::watch_special_frames() {
   const SpecialCounts c = special_counts(emulators_);
   if (c.exit_frames == exit_frames_seen_) return;
-  if (exit_frames_seen_ == 0) damping_before_exit_ = damping_streak_;  // the bridge's last rounds
+  // The bridge's damping rounds just before: the exit frames themselves close a (disabled) round.
+  if (exit_frames_seen_ == 0) damping_before_exit_ = std::max(damping_streak_, previous_streak_);
   exit_frames_seen_ = c.exit_frames;
   char buf[160];
   std::snprintf(buf, sizeof(buf), "exit-motor-mode received by %llu/%zu motors (%llu frames) at tick %lld",

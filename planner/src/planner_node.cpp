@@ -7,7 +7,8 @@ namespace rpc::planner {
 
 PlannerNode::PlannerNode(rpc::node::NodeContext& ctx, const PlannerConfig& cfg)
     : Node(ctx, "planner", 1000), builder_(cfg), requests_(&bus().stats().channel("PLAN_REQUEST")) {
-  rpc::bus::subscribe<rpc::plan_request_t>(bus(), "PLAN_REQUEST", [this](const rpc::plan_request_t& m) { on_request(m); });
+  rpc::bus::subscribe<rpc::plan_request_t>(bus(), "PLAN_REQUEST", [this](const rpc::plan_request_t& m) { on_request(m); },
+                                          rpc::bus::kOnePublisher);
 }
 
 std::unique_ptr<rpc::node::Node> PlannerNode::make(rpc::node::NodeContext& ctx) {

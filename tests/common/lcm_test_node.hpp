@@ -29,11 +29,12 @@ class LcmNode {
     rpc::bus::publish(bus_, channel, m);
   }
   template <class Msg>
-  void subscribe(const std::string& channel, std::function<void(const Msg&, const RxInfo&)> cb) {
+  void subscribe(const std::string& channel, std::function<void(const Msg&, const RxInfo&)> cb,
+                 rpc::bus::SourcePolicy policy = {}) {
     auto name = std::make_shared<std::string>(channel);
-    rpc::bus::subscribe<Msg>(bus_, channel, [cb, name](const Msg& m, const rpc::bus::RawMessage& raw) {
-      cb(m, RxInfo{name.get(), raw.recv_mono_us});
-    });
+    rpc::bus::subscribe<Msg>(
+        bus_, channel, [cb, name](const Msg& m, const rpc::bus::RawMessage& raw) { cb(m, RxInfo{name.get(), raw.recv_mono_us}); },
+        policy);
   }
   template <class Msg>
   rpc::bus::Latest<Msg>& subscribe_latest(const std::string& channel) {

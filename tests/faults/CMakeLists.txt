@@ -1,3 +1,6 @@
 # The fault campaign (issue 14): each fault class against the real processes.
 rpc_add_test(test_process_faults SOURCES test_process_faults.cpp LIBS rpc_bus rpc_runtime LABELS e2e TIMEOUT 600)
 add_dependencies(test_process_faults rpc_supervisor sim_bridge estimator controller)
+rpc_add_test(test_bus_faults SOURCES test_bus_faults.cpp LIBS rpc_bus rpc_runtime LABELS e2e TIMEOUT 600)
+add_dependencies(test_bus_faults rpc_supervisor sim_bridge estimator controller rpc_fuzz)
+rpc_add_test(test_mutator SOURCES test_mutator.cpp LIBS rpc_fuzz_lib rpc_schema TIMEOUT 60)

@@ -65,15 +65,15 @@ struct RobotWatch {
       base_z = g.base_pos[2];
       min_base_z = std::min(min_base_z, base_z);
       other_contacts = std::max(other_contacts, static_cast<int>(g.num_other_contacts));
-    });
+    }, rpc::bus::kOnePublisher);  // (the robot's own publishers: a fault run may add strays)
     node.subscribe<rpc::sensors_t>("SENSORS", [this](const rpc::sensors_t& s, const RxInfo&) {
       ++mode_ticks[s.bridge_mode];
       mode = s.bridge_mode;
-    });
+    }, rpc::bus::kOnePublisher);
     node.subscribe<rpc::controller_status_t>("CONTROLLER_STATUS", [this](const rpc::controller_status_t& c,
                                                                          const RxInfo&) {
       state = c.locomotion_state;
-    });
+    }, rpc::bus::kOnePublisher);
   }
   template <class Pred>
   bool spin_until(Pred pred, double timeout_s) {

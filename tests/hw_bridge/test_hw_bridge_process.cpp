@@ -166,15 +166,21 @@ TEST(HwBridgeProcess, HumanoidStandsOnEightBusesWithCoupledKnees) {
   }
   EXPECT_EQ(report.at("motors"), 25);
   EXPECT_EQ(report.at("exit_motor_mode_motors"), 25);
+  EXPECT_GE(report.at("damping_rounds_before_exit"), 250) << "0.3 s of damping on SIGTERM before exit-motor-mode";
+  // The run is ticks 1..3000; what follows is the bridge's shutdown damping (the robot sinks).
   ASSERT_FALSE(s.ground_truth.empty());
-  const auto& gt_end = s.ground_truth.rbegin()->second;  // (this test's subscriber may drop one)
+  auto gt_it = s.ground_truth.upper_bound(3000);
+  ASSERT_NE(gt_it, s.ground_truth.begin());
+  const auto& gt_end = (--gt_it)->second;  // (this test's subscriber may drop one)
   ASSERT_GE(gt_end.seq, 2900);
   const double z0 = s.ground_truth.begin()->second.base_pos[2], z1 = gt_end.base_pos[2];
   std::printf("  base height %.4f -> %.4f m after 3 s; other contacts %d\n", z0, z1,
               gt_end.num_other_contacts);
   EXPECT_GT(z1, z0 - 0.05) << "the humanoid sank or fell";
   EXPECT_EQ(gt_end.num_other_contacts, 0) << "a fall: non-foot ground contact";
-  const auto& last = s.sensors.rbegin()->second;
+  auto last_it = s.sensors.upper_bound(3000);
+  ASSERT_NE(last_it, s.sensors.begin());
+  const auto& last = (--last_it)->second;
   ASSERT_EQ(last.num_joints, 27);
   EXPECT_EQ(last.num_feet, 2);
   EXPECT_EQ(last.q[3], last.q[4]) << "l_knee_proximal reads its distal driver";
@@ -243,8 +249,14 @@ TEST(HwBridgeProcess, NanCommandRejectedAndEstopHonoured) {
   bool nan_named = false, estop_named = false;
   for (const auto& e : s.bridge_errors) {
     std::printf("  hw_bridge last_error: %s\n", e.c_str());
-    nan_named = nan_named || e.find("NaN") != std::string::npos;
     estop_named = estop_named || e.find("e-stop") != std::string::npos;
+  }
+  // The rejection is named in the status's breakdown (channel, reason), which keeps it: the
+  // last_error text may already be the e-stop's when a status goes out.
+  const auto& st = s.status.at("hw_bridge");
+  for (int i = 0; i < st.num_rejections; ++i) {
+    nan_named = nan_named || (st.rejection_channel[static_cast<std::size_t>(i)] == "JOINT_COMMAND" &&
+                              st.rejection_reason[static_cast<std::size_t>(i)] == "invalid");
   }
   EXPECT_TRUE(nan_named);
   EXPECT_TRUE(estop_named);

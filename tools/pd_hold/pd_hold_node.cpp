@@ -14,9 +14,9 @@ PdHoldNode::PdHoldNode(rpc::node::NodeContext& ctx)
       kd_(std::atof(ctx.args.get("kd", "5").c_str())),
       exit_after_(std::atoll(ctx.args.get("exit-after-ticks", "0").c_str())) {
   if (ctx.args.get("input", "SENSORS") == "STATE") {
-    rpc::bus::subscribe<rpc::state_t>(bus(), "STATE", [this](const rpc::state_t& m) { on_tick(m); });
+    rpc::bus::subscribe<rpc::state_t>(bus(), "STATE", [this](const rpc::state_t& m) { on_tick(m); }, rpc::bus::kOnePublisher);
   } else {
-    rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_tick(m); });
+    rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_tick(m); }, rpc::bus::kOnePublisher);
   }
 }
 

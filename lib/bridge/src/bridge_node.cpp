@@ -51,7 +51,7 @@ BridgeNode::BridgeNode(rpc::node::NodeContext& ctx, const char* kind, const rpc:
       accepted_seen_ = policy_.accepted();
       commands_digest_ = fnv1a(commands_digest_, raw.data, static_cast<std::size_t>(raw.size));
     }
-  });
+  }, rpc::bus::kOnePublisher);
   rpc::bus::subscribe<rpc::estop_t>(bus(), "ESTOP", [this](const rpc::estop_t& m) { on_estop(m); });
 }
 
@@ -96,6 +96,10 @@ void BridgeNode::stop() {
 // SENSORS still published so an observer sees the bridge go safe; then the caller stops the device.
 void BridgeNode::shutdown_damping() {
   policy_.begin_shutdown();
+  if (device_->fault()) {  // a faulted device already damps on its own (and may not answer)
+    log().info("stopping: the device is faulted (%s); no damping phase", device_->describe_fault().c_str());
+    return;
+  }
   const auto n = static_cast<int64_t>(std::ceil(settings_.shutdown_damping_s / robot_.servo_dt));
   log().info("stopping: damping for %.2f s (%lld ticks), then the device stops", settings_.shutdown_damping_s,
              static_cast<long long>(n));
@@ -104,7 +108,9 @@ void BridgeNode::shutdown_damping() {
     deadline += period_us_;
     const timespec ts{static_cast<time_t>(deadline / 1000000), static_cast<long>((deadline % 1000000) * 1000)};
     ::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+    bus().handle(0);  // the device's inputs (IMU, foot force) keep coming; commands change nothing now
     tick();
+    if (device_->fault()) break;  // (it went silent meanwhile: it damps on its own)
   }
   report_mode();
 }

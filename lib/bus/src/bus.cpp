@@ -12,6 +12,7 @@ const char* to_string(Reject r) {
     case Reject::kDecode: return "decode-error";
     case Reject::kHandler: return "handler-error";
     case Reject::kInvalid: return "invalid";
+    case Reject::kStray: return "stray-source";
     case Reject::kCount: break;
   }
   return "?";

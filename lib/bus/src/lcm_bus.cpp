@@ -319,16 +319,16 @@ class UdpmTransport final : public LcmBus::Transport {
       return 0;
     }
     if (!deliver_own_ && is_own(from)) return 0;
+    const uint64_t sender = (uint64_t{from.sin_addr.s_addr} << 16) | from.sin_port;
     if (d.kind == wire::Kind::kShort) {
       if (!wanted(d.channel)) return 0;
-      deliver(RawMessage{d.channel, d.data, d.size, now});
+      deliver(RawMessage{d.channel, d.data, d.size, now, sender});
       return 1;
     }
     if (d.fragment_no == 0 && !wanted(d.channel)) return 0;
     std::string_view ch;
     const uint8_t* payload = nullptr;
     int size = 0;
-    const uint64_t sender = (uint64_t{from.sin_addr.s_addr} << 16) | from.sin_port;
     const auto evicted = frags_.evicted();
     const auto r = frags_.add(sender, d, ch, payload, size);
     if (frags_.evicted() != evicted) reject(Reject::kBadFragment);
@@ -343,7 +343,7 @@ class UdpmTransport final : public LcmBus::Transport {
       return 0;
     }
     if (r != wire::FragmentAssembler::Result::kComplete) return 0;
-    deliver(RawMessage{ch, payload, size, now});
+    deliver(RawMessage{ch, payload, size, now, sender});
     return 1;
   }
 

@@ -22,7 +22,7 @@ void MemoryBus::reserve(Slot& s) {
   s.data.reserve(kDataCapacity);
 }
 
-void MemoryBus::push(std::string_view channel, const uint8_t* data, int size) {
+void MemoryBus::push(std::string_view channel, const uint8_t* data, int size, uint64_t source) {
   if (count_ == ring_.size()) {  // grow: unroll the ring into a larger one
     std::vector<Slot> bigger(ring_.size() * 2);
     for (std::size_t i = 0; i < count_; ++i) bigger[i] = std::move(ring_[(head_ + i) % ring_.size()]);
@@ -33,18 +33,19 @@ void MemoryBus::push(std::string_view channel, const uint8_t* data, int size) {
   Slot& s = ring_[(head_ + count_) % ring_.size()];
   s.channel.assign(channel.data(), channel.size());
   s.data.assign(data, data + size);
+  s.source = source;
   ++count_;
 }
 
 bool MemoryBus::publish_raw(std::string_view channel, const uint8_t* data, int size) {
   if (size < 0) return false;
-  push(channel, data, size);
+  push(channel, data, size, 0);
   if (mirror_ != nullptr && !mirror_->publish_raw(channel, data, size)) ++publish_errors_;
   return true;
 }
 
-void MemoryBus::inject(std::string_view channel, const uint8_t* data, int size) {
-  if (size >= 0) push(channel, data, size);
+void MemoryBus::inject(std::string_view channel, const uint8_t* data, int size, uint64_t source) {
+  if (size >= 0) push(channel, data, size, source);
 }
 
 int MemoryBus::handle(int64_t) {
@@ -54,10 +55,12 @@ int MemoryBus::handle(int64_t) {
     // not swaps, so every buffer keeps the capacity it grew to (steady traffic: no allocation).
     current_.channel.assign(ring_[head_].channel);
     current_.data.assign(ring_[head_].data.begin(), ring_[head_].data.end());
+    current_.source = ring_[head_].source;
     head_ = (head_ + 1) % ring_.size();
     --count_;
     if (wanted(current_.channel)) {
-      dispatch(RawMessage{current_.channel, current_.data.data(), static_cast<int>(current_.data.size()), mono_us()});
+      dispatch(RawMessage{current_.channel, current_.data.data(), static_cast<int>(current_.data.size()), mono_us(),
+                          current_.source});
       ++n;
     }
   }

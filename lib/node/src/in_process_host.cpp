@@ -19,7 +19,7 @@ InProcessHost::InProcessHost(const std::string& mirror_url) {
   bus_ = std::make_unique<rpc::bus::MemoryBus>(mirror_.get());
   if (mirror_) {
     rpc::bus::MemoryBus* mem = bus_.get();
-    mirror_->subscribe_raw("", [mem](const rpc::bus::RawMessage& m) { mem->inject(m.channel, m.data, m.size); });
+    mirror_->subscribe_raw("", [mem](const rpc::bus::RawMessage& m) { mem->inject(m.channel, m.data, m.size, m.source); });
   }
 }
 

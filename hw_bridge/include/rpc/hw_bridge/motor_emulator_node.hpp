@@ -65,6 +65,7 @@ class MotorEmulatorNode final : public rpc::node::Node {
   int64_t fingerprint_round_ = 0;
   long long fingerprint_ = -1;
   int64_t damping_streak_ = 0;       ///< consecutive rounds with every motor commanded damping
+  int64_t previous_streak_ = 0;      ///< the streak before the newest round
   int64_t damping_before_exit_ = -1;  ///< that streak when exit-motor-mode first arrived
   rpc::interface::SensorData true_;
   rpc::interface::GroundTruth truth_;

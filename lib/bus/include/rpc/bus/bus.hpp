@@ -32,6 +32,7 @@ enum class Reject : uint8_t {
   kDecode,       ///< the generated decode threw or consumed another length
   kHandler,      ///< the subscriber's handler threw (caught and counted)
   kInvalid,      ///< the node refused the content (NaN/Inf, sizes, stale, unauthenticated)
+  kStray,        ///< another publisher than the one a single-source channel is bound to
   kCount
 };
 constexpr std::size_t kNumRejects = static_cast<std::size_t>(Reject::kCount);
@@ -42,6 +43,7 @@ struct ChannelStats {
   std::string channel;
   int64_t received = 0;  ///< messages handed to subscribers
   std::array<int64_t, kNumRejects> rejected{};
+  int64_t source_changes = 0;  ///< single-source channels: rebinds to a new publisher
   int64_t total_rejected() const;
 };
 
@@ -72,6 +74,9 @@ struct RawMessage {
   const uint8_t* data = nullptr;
   int size = 0;
   int64_t recv_mono_us = 0;  ///< CLOCK_MONOTONIC at reception
+  /// The publisher: udpm, the IPv4 address and UDP port its datagrams leave from
+  /// ((addr << 16) | port, network order); 0 for this process's own bus or an unknown one.
+  uint64_t source = 0;
 };
 
 using RawHandler = std::function<void(const RawMessage&)>;

@@ -23,8 +23,8 @@ class MemoryBus final : public Bus {
   explicit MemoryBus(Bus* mirror = nullptr);
 
   bool publish_raw(std::string_view channel, const uint8_t* data, int size) override;
-  /// Queues a message without mirroring it.
-  void inject(std::string_view channel, const uint8_t* data, int size);
+  /// Queues a message without mirroring it (`source`: its publisher, RawMessage::source).
+  void inject(std::string_view channel, const uint8_t* data, int size, uint64_t source = 0);
   /// Delivers until the queue is empty; never waits (`timeout_us` is ignored).
   int handle(int64_t timeout_us) override;
   std::string url() const override { return mirror_ != nullptr ? "memory+" + mirror_->url() : "memory://"; }
@@ -35,8 +35,9 @@ class MemoryBus final : public Bus {
   struct Slot {
     std::string channel;
     std::vector<uint8_t> data;
+    uint64_t source = 0;
   };
-  void push(std::string_view channel, const uint8_t* data, int size);
+  void push(std::string_view channel, const uint8_t* data, int size, uint64_t source);
   static constexpr std::size_t kChannelCapacity = 64;  ///< LCM's longest channel name
   static constexpr std::size_t kDataCapacity = 2048;   ///< every servo-rate message fits
   static void reserve(Slot& s);

@@ -64,14 +64,55 @@ bool decode_checked(const RawMessage& raw, Msg& out, BusStats& stats, ChannelSta
   return true;
 }
 
-/// Calls `cb(msg, raw)` for every valid `Msg` on `channel`.
+/// Who may publish on a channel. `single`: the channel is bound to its first publisher (a servo
+/// input: SENSORS to the estimator, STATE to the controller, JOINT_COMMAND to the bridge);
+/// messages from any other source are rejected as kStray before they are even validated, while
+/// the bound publisher keeps talking. When it has been silent for `rebind_after_us` (a restarted
+/// bridge or controller comes back from a new socket), the next publisher is bound instead
+/// (counted in ChannelStats::source_changes).
+struct SourcePolicy {
+  bool single = false;
+  int64_t rebind_after_us = 100000;
+};
+
+/// The servo inputs' policy: one publisher, rebound after 100 ms of its silence.
+inline constexpr SourcePolicy kOnePublisher{true, 100000};
+
+/// The binding of a single-source channel (SourcePolicy::single). Allocation-free.
+class SourceLock {
+ public:
+  explicit SourceLock(SourcePolicy p) : p_(p) {}
+  /// True when `raw` may be used; false when it is stray (the caller counts it).
+  bool admit(const RawMessage& raw, ChannelStats& ch) {
+    if (!p_.single) return true;
+    if (bound_ && raw.source != source_ && raw.recv_mono_us - last_us_ <= p_.rebind_after_us) return false;
+    if (bound_ && raw.source != source_) ++ch.source_changes;
+    bound_ = true;
+    source_ = raw.source;
+    last_us_ = raw.recv_mono_us;
+    return true;
+  }
+
+ private:
+  SourcePolicy p_;
+  bool bound_ = false;
+  uint64_t source_ = 0;
+  int64_t last_us_ = 0;
+};
+
+/// Calls `cb(msg, raw)` for every valid `Msg` on `channel` (from its one publisher when
+/// `policy.single`).
 template <class Msg, class Callback>
-void subscribe(Bus& bus, const std::string& channel, Callback cb) {
+void subscribe(Bus& bus, const std::string& channel, Callback cb, SourcePolicy policy = {}) {
   auto holder = std::make_shared<Msg>();
   ChannelStats* ch = &bus.stats().channel(channel);
   BusStats* stats = &bus.stats();
   (void)schema_of<Msg>();  // fail at subscribe time, not in the loop
-  bus.subscribe_raw(channel, [holder, ch, stats, cb = std::move(cb)](const RawMessage& raw) mutable {
+  bus.subscribe_raw(channel, [holder, ch, stats, lock = SourceLock(policy), cb = std::move(cb)](const RawMessage& raw) mutable {
+    if (!lock.admit(raw, *ch)) {
+      stats->count(*ch, Reject::kStray);
+      return;
+    }
     if (!decode_checked(raw, *holder, *stats, *ch)) return;
     if constexpr (std::is_invocable_v<Callback&, const Msg&, const RawMessage&>) {
       cb(*holder, raw);
