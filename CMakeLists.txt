@@ -103,7 +103,7 @@ endfunction()
 # ---------------------------------------------------------------------------
 add_subdirectory(lcmtypes)
 foreach(dir
-    lib/config lib/schema lib/bus lib/interface lib/runtime lib/model lib/qp lib/interp lib/planning lib/mpc lib/codec
+    lib/config lib/schema lib/bus lib/auth lib/interface lib/runtime lib/model lib/qp lib/interp lib/planning lib/mpc lib/codec
     lib/robot lib/node lib/bridge lib/wbc lib/estimation lib/can
     lib/sim
     sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor tools/pd_hold tools/scenario tools/robot_check tools/fuzz

@@ -17,7 +17,7 @@ target_include_directories(rpc_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(rpc_controller PUBLIC rpc_wbc rpc_planning rpc_interp rpc_model rpc_robot rpc_config rpc_runtime)
 
 add_library(rpc_controller_node STATIC src/controller_node.cpp)
-target_link_libraries(rpc_controller_node PUBLIC rpc_controller rpc_node rpc_codec)
+target_link_libraries(rpc_controller_node PUBLIC rpc_controller rpc_node rpc_codec rpc_auth)
 
 add_executable(controller src/controller_main.cpp)
 target_link_libraries(controller PRIVATE rpc_controller_node)

@@ -13,7 +13,7 @@ add_library(rpc_operator
   src/message_factory.cpp
   src/request.cpp)
 target_include_directories(rpc_operator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rpc_operator PUBLIC rpc_runtime rpc_config rpc_lcmtypes)
+target_link_libraries(rpc_operator PUBLIC rpc_runtime rpc_config rpc_lcmtypes rpc_auth)
 
 add_executable(rpc_send src/rpc_send_main.cpp)
 target_link_libraries(rpc_send PRIVATE rpc_operator rpc_bus)

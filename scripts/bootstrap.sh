@@ -34,3 +34,11 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
 fi
 cmake --build "$build" -j "$jobs"
+
+# The key of authenticated commands (hardware launches sign and verify with it; lib/auth).
+key="${RPC_AUTH_KEY:-$HOME/.config/rpc/auth.key}"
+if [ ! -e "$key" ]; then
+  mkdir -p "$(dirname "$key")"
+  (umask 077 && head -c 32 /dev/urandom > "$key")
+  echo "bootstrap: made the command-authentication key $key (mode 0600)"
+fi

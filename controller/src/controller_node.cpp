@@ -1,7 +1,9 @@
 #include "rpc/controller/controller_node.hpp"
 
 #include <cmath>
+#include <cstdio>
 
+#include "rpc/auth/typed.hpp"
 #include "rpc/bus/typed.hpp"
 #include "rpc/codec/codec.hpp"
 #include "rpc/controller/manipulation_states.hpp"
@@ -43,14 +45,23 @@ ControllerNode::ControllerNode(rpc::node::NodeContext& ctx, const ControllerConf
     rpc::bus::subscribe<rpc::state_t>(bus(), "STATE", [this](const rpc::state_t& m) { on_state(m); },
                                       rpc::bus::kOnePublisher);
   }
-  rpc::bus::subscribe<rpc::operator_command_t>(bus(), "OPERATOR", [this](const rpc::operator_command_t& m) {
-    queue_or_apply(operators_, m, &ControllerNode::apply_operator);
+  if (ctx.args.has("auth-key")) {
+    const rpc::auth::Key key = rpc::auth::load_key(ctx.args.get("auth-key"));
+    signer_ = std::make_unique<rpc::auth::Signer>(key);
+    operator_auth_ = std::make_unique<rpc::auth::Verifier>(key);
+    gains_auth_ = std::make_unique<rpc::auth::Verifier>(key);
+    teleop_auth_ = std::make_unique<rpc::auth::Verifier>(key);
+  }
+  rpc::bus::subscribe<rpc::operator_command_t>(bus(), "OPERATOR", [this](const rpc::operator_command_t& m,
+                                                                         const rpc::bus::RawMessage& raw) {
+    if (authenticated(operator_auth_.get(), raw)) queue_or_apply(operators_, m, &ControllerNode::apply_operator);
   });
-  rpc::bus::subscribe<rpc::task_gains_t>(bus(), "GAINS", [this](const rpc::task_gains_t& m) {
-    queue_or_apply(gains_, m, &ControllerNode::apply_gains);
+  rpc::bus::subscribe<rpc::task_gains_t>(bus(), "GAINS", [this](const rpc::task_gains_t& m, const rpc::bus::RawMessage& raw) {
+    if (authenticated(gains_auth_.get(), raw)) queue_or_apply(gains_, m, &ControllerNode::apply_gains);
   });
-  rpc::bus::subscribe<rpc::teleop_target_t>(bus(), "TELEOP", [this](const rpc::teleop_target_t& m) {
-    queue_or_apply(teleops_, m, &ControllerNode::apply_teleop);
+  rpc::bus::subscribe<rpc::teleop_target_t>(bus(), "TELEOP", [this](const rpc::teleop_target_t& m,
+                                                                    const rpc::bus::RawMessage& raw) {
+    if (authenticated(teleop_auth_.get(), raw)) queue_or_apply(teleops_, m, &ControllerNode::apply_teleop);
   });
   rpc::bus::subscribe<rpc::locomotion_plan_t>(bus(), "LOCOMOTION_PLAN", [this](const rpc::locomotion_plan_t& m) { on_plan(m); },
                                                 rpc::bus::kOnePublisher);
@@ -87,7 +98,7 @@ void ControllerNode::on_state(const rpc::state_t& m) {
   }
   if (parked_) return;  // the held tick runs first (and this one is its repeat or its successor)
   if (last_utime_ >= 0 && state_.seq == last_seq_ && state_.utime == last_utime_) {
-    rpc::bus::publish(bus(), "JOINT_COMMAND", cmd_msg_);  // lockstep repeat of tick k: same answer
+    send_command();  // lockstep repeat of tick k: same answer
     return;
   }
   if (last_utime_ >= 0 && (state_.seq <= last_seq_ || state_.utime <= last_utime_)) {
@@ -119,7 +130,7 @@ void ControllerNode::on_truth(const rpc::ground_truth_t& m) {
 void ControllerNode::try_ground_truth_tick() {
   if (!have_sensors_ || !have_truth_ || sensors_.seq != truth_.seq || parked_) return;
   if (last_utime_ >= 0 && sensors_.seq == last_seq_ && sensors_.utime == last_utime_) {
-    rpc::bus::publish(bus(), "JOINT_COMMAND", cmd_msg_);
+    send_command();
     return;
   }
   if (last_utime_ >= 0 && sensors_.seq <= last_seq_) return;
@@ -181,7 +192,21 @@ void ControllerNode::publish_command(const rpc::interface::RobotState& s) {
   cmd_.kd = arch_.kd();
   cmd_.tau_ff = arch_.tau_ff();
   rpc::codec::to_msg(cmd_, cmd_msg_);
-  rpc::bus::publish(bus(), "JOINT_COMMAND", cmd_msg_);
+  send_command();
+}
+
+void ControllerNode::send_command() { rpc::auth::publish(bus(), "JOINT_COMMAND", cmd_msg_, signer_.get()); }
+
+bool ControllerNode::authenticated(rpc::auth::Verifier* v, const rpc::bus::RawMessage& raw) {
+  if (v == nullptr) return true;
+  const rpc::auth::Verdict verdict = v->verify(raw.channel, raw.data, raw.size);
+  if (verdict == rpc::auth::Verdict::kOk) return true;
+  char why[128];
+  std::snprintf(why, sizeof(why), "%.*s refused: %s", static_cast<int>(raw.channel.size()), raw.channel.data(),
+                rpc::auth::to_string(verdict));
+  reject_input(bus().stats().channel(raw.channel), why);
+  log().warn("%s", why);
+  return false;
 }
 
 void ControllerNode::poll(int64_t now_mono_us) {

@@ -6,4 +6,4 @@ target_include_directories(rpc_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(rpc_bridge PUBLIC rpc_interface rpc_robot rpc_config)
 
 add_library(rpc_bridge_node STATIC src/bridge_node.cpp)
-target_link_libraries(rpc_bridge_node PUBLIC rpc_bridge rpc_node rpc_codec)
+target_link_libraries(rpc_bridge_node PUBLIC rpc_bridge rpc_node rpc_codec rpc_auth)

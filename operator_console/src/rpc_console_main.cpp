@@ -39,7 +39,8 @@ class ConsoleProcess {
         bus_(args.lcm_url),
         view_(table_, cfg_, bus_.url()),
         factory_("console", MessageFactory::first_id_from_clock()),
-        status_(bus_, args.name, 200) {
+        status_(bus_, args.name, 200),
+        signer_(signer_from(args.get("auth-key"))) {
     using rpc::bus::RawMessage;
     rpc::bus::subscribe<rpc::process_status_t>(bus_, "PROCESS_STATUS", [this](const rpc::process_status_t& s, const RawMessage& rx) {
       state_.on_process_status(s, rx.recv_mono_us);
@@ -106,7 +107,7 @@ class ConsoleProcess {
       return;
     }
     const Outgoing out = factory_.make(r.request, state_.robot_utime());
-    publish_outgoing(bus_, out);
+    publish_outgoing(bus_, out, signer_.get());
     state_.on_sent(out, mono_us());
   }
 
@@ -119,6 +120,7 @@ class ConsoleProcess {
   MessageFactory factory_;
   ConsoleState state_;
   rpc::node::StatusReporter status_;
+  std::unique_ptr<rpc::auth::Signer> signer_;
 };
 
 }  // namespace

@@ -35,6 +35,7 @@ struct SendArgs {
   std::string lcm_url;
   std::string config = default_console_config_path();
   std::string source = "rpc_send";
+  std::string auth_key;
   bool wait_ack = false;
   double timeout_s = -1.0;
   bool list = false;
@@ -57,6 +58,8 @@ SendArgs parse_send_args(int argc, char** argv) {
       a.config = value();
     } else if (arg == "--source") {
       a.source = value();
+    } else if (arg == "--auth-key") {
+      a.auth_key = value();
     } else if (arg == "--timeout") {
       const std::string v = value();
       char* end = nullptr;
@@ -134,7 +137,8 @@ int run(const SendArgs& args) {
                                                  ack = match_controller_ack(out, s);
                                              });
   }
-  publish_outgoing(node, out);
+  const auto signer = signer_from(args.auth_key);
+  publish_outgoing(node, out, signer.get());
   std::printf("sent #%d %s %s\n", out.id, channel_name(out.channel), out.text.c_str());
   std::fflush(stdout);
   if (!args.wait_ack) return 0;

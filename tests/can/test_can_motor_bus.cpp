@@ -307,6 +307,37 @@ TEST_F(MotorBusTest, ForeignAndMalformedRepliesCounted) {
   EXPECT_EQ(bus_->stats().replies_unknown_motor, 1u);
 }
 
+// A babbling node floods the bus with garbage (20 frames per 1 ms tick: more than a 1 Mbit/s
+// CAN bus carries, ~8 per ms): frames with ids no motor replies on never pass the receive filter
+// (as SocketCAN's), those on a reply id with a wrong length are counted as malformed, every
+// motor's reply still gets through, nothing faults and the commands keep reaching the motors.
+TEST_F(MotorBusTest, GarbageFloodIsFilteredOrCountedAndTheMotorsStillAnswer) {
+  startAndRamp();
+  const auto malformed0 = bus_->stats().replies_malformed;
+  std::uint32_t x = 12345;
+  auto rnd = [&x] { return x = x * 1664525u + 1013904223u; };
+  int on_reply_id = 0;
+  for (int k = 0; k < 500; ++k) {
+    for (int j = 0; j < 20; ++j) {
+      can_frame f{};
+      f.can_id = 0x700 + (rnd() % 0x80);  // ids no motor uses
+      f.can_dlc = static_cast<std::uint8_t>(rnd() % 9);
+      for (auto& b : f.data) b = static_cast<std::uint8_t>(rnd());
+      if (j % 5 == 0) {  // a wrong-length frame on the motors' reply id
+        f.can_id = 0;
+        f.can_dlc = 3;
+        ++on_reply_id;
+      }
+      motor_ep_->send(f);
+    }
+    cycle();
+    ASSERT_EQ(bus_->mode(), CommandMode::kActive) << "tick " << k;
+  }
+  EXPECT_EQ(bus_->stats().replies_malformed - malformed0, static_cast<std::uint64_t>(on_reply_id));
+  EXPECT_EQ(bus_->faults(), rpc::can::kFaultNone);
+  for (std::size_t i = 0; i < kMotors; ++i) EXPECT_FALSE(motorDamped(i)) << "motor " << i << " still commanded";
+}
+
 TEST_F(MotorBusTest, TickIsAllocationFree) {
   startAndRamp();
   rpc::test::AllocGuard g;

@@ -2,7 +2,7 @@
 # user-space UDP CAN transport (this host has no SocketCAN).
 rpc_add_test(test_hw_bridge_config SOURCES test_hw_bridge_config.cpp LIBS rpc_hw_emulator)
 rpc_add_test(test_hw_bridge_process SOURCES test_hw_bridge_process.cpp hw_stack.cpp
-             LIBS rpc_hw_device rpc_bus rpc_model rpc_runtime TIMEOUT 300)
+             LIBS rpc_hw_device rpc_bus rpc_auth rpc_model rpc_runtime TIMEOUT 300)
 add_dependencies(test_hw_bridge_process hw_bridge motor_emulator)
 foreach(t rpc_pd_hold rpc_supervisor estimator controller rpc_scenario)
   if(TARGET ${t})

@@ -10,12 +10,15 @@
 //  - a NaN command is rejected and counted, the previous command stays; an e-stop damps every
 //    motor (MODE_ESTOP) until released.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 
 #include "../runtime/test_helpers.hpp"
 #include "hw_stack.hpp"
+#include "rpc/auth/typed.hpp"
 #include "rpc/estop_t.hpp"
 #include "rpc/model/data.hpp"
 #include "rpc/model/dynamics.hpp"
@@ -41,6 +44,15 @@ Eigen::VectorXd mean_q(const std::map<int64_t, rpc::sensors_t>& m, int64_t from,
 }
 
 bool exited_ok(int st) { return st != -1 && WIFEXITED(st) && WEXITSTATUS(st) == 0; }
+
+// Hardware launches authenticate their commands: a key of the test's own (RPC_AUTH_KEY, which the
+// supervisor prefers to ~/.config/rpc/auth.key).
+void use_test_key() {
+  const std::string key = testing::TempDir() + "/hw_launch_" + std::to_string(::getpid()) + ".key";
+  std::ofstream(key, std::ios::binary) << std::string(32, 'q');
+  ::chmod(key.c_str(), 0600);
+  ::setenv("RPC_AUTH_KEY", key.c_str(), 1);
+}
 
 }  // namespace
 
@@ -379,6 +391,7 @@ TEST(HwBridgeProcess, BridgeRefusesToStartWithoutMotors) {
 // The shipped launch file starts in order through the supervisor (readiness = first
 // PROCESS_STATUS of each) and stops cleanly. It uses the config's default UDP ports (47100..).
 TEST(HwBridgeProcess, ArmLaunchFileRunsUnderTheSupervisor) {
+  use_test_key();
   const pid_t sup = rpc::test::spawn({rpc::test::bin("rpc_supervisor"), "up", "arm_hw_emulated",
                                       "--launch-dir", kRoot + "/config/launch", "--lcm",
                                       rpc::test::unique_udpm_url(50), "--duration", "3"});
@@ -392,6 +405,7 @@ TEST(HwBridgeProcess, ArmLaunchFileRunsUnderTheSupervisor) {
 // configs of the sim launch, the bridge swapped for motor_emulator + hw_bridge (lockstep), 10 s of
 // robot time with a 50 N push and sway; rpc_scenario exits 0 only without a fall.
 TEST(HwBridgeProcess, HumanoidBalancesThroughTheHardwareStack) {
+  use_test_key();
   for (const char* b : {"estimator", "controller", "rpc_scenario", "rpc_supervisor"}) {
     if (::access(rpc::test::bin(b).c_str(), X_OK) != 0) GTEST_SKIP() << b << " not built";
   }
@@ -402,4 +416,86 @@ TEST(HwBridgeProcess, HumanoidBalancesThroughTheHardwareStack) {
   const int st = rpc::test::wait_for(sup, 240.0);
   if (st == -1) rpc::test::kill_and_reap(sup);
   EXPECT_TRUE(exited_ok(st)) << "the scenario saw a fall or no progress (raw status " << st << ")";
+}
+
+// Authenticated commands (--auth-key): the test is a hostile controller, then the real one.
+// Unsigned commands never reach a motor (the bridge stays in damping, the motors never see the
+// hostile kp), signed ones do; a replayed signed datagram is refused; an unsigned e-stop is
+// obeyed but its unsigned release is not; a signed release is.
+TEST(HwBridgeProcess, OnlyAuthenticatedCommandsReachTheMotors) {
+  const std::string key = testing::TempDir() + "/hw_auth_" + std::to_string(::getpid()) + ".key";
+  {
+    std::ofstream(key, std::ios::binary) << std::string(32, 'z');
+    ::chmod(key.c_str(), 0600);
+  }
+  // Real time: a rejected (unauthenticated) command does not advance a lockstep bridge.
+  HwStack s("arm", 49, {}, {"--auth-key", key, "--mode", "realtime"});
+  ASSERT_GT(s.status.count("hw_bridge"), 0u);
+  rpc::auth::Signer signer(rpc::auth::load_key(key));
+  const double kHostileKp = 77.0, kRealKp = 300.0;
+  std::map<int64_t, int> mode_at;
+  std::vector<uint8_t> replay;
+  rpc::joint_command_t cmd{};
+  auto send = [&](const rpc::sensors_t& m, double kp, bool sign) {
+    rpc::joint_command_t c = cmd;
+    c.seq = m.seq;
+    c.utime = m.utime;
+    c.kp.assign(m.q.size(), kp);
+    rpc::auth::publish(s.node.bus(), "JOINT_COMMAND", c, sign ? &signer : nullptr);
+    if (sign && m.seq == 300) replay.assign(s.node.bus().encode_buffer().begin(),
+                                            s.node.bus().encode_buffer().begin() + c.getEncodedSize());
+  };
+  s.node.subscribe<rpc::sensors_t>("SENSORS", [&](const rpc::sensors_t& m, const rpc::test::RxInfo&) {
+    if (mode_at.count(m.seq)) return;
+    mode_at[m.seq] = m.bridge_mode;
+    if (cmd.num_joints == 0) {
+      cmd.num_joints = m.num_joints;
+      cmd.q_des = m.q;
+      cmd.qd_des.assign(m.q.size(), 0.0);
+      cmd.kd.assign(m.q.size(), 5.0);
+      cmd.tau_ff.assign(m.q.size(), 0.0);
+    }
+    rpc::estop_t e{};
+    e.utime = m.utime;
+    e.seq = m.seq;
+    e.source = "test";
+    if (m.seq == 500) {  // an unsigned e-stop: obeyed
+      e.engaged = true;
+      rpc::auth::publish(s.node.bus(), "ESTOP", e, nullptr);
+    } else if (m.seq == 600) {  // its unsigned release: refused
+      rpc::auth::publish(s.node.bus(), "ESTOP", e, nullptr);
+    } else if (m.seq == 700) {  // a signed release
+      rpc::auth::publish(s.node.bus(), "ESTOP", e, &signer);
+    }
+    if (m.seq == 400 && !replay.empty()) s.node.bus().publish_raw("JOINT_COMMAND", replay.data(), static_cast<int>(replay.size()));
+    send(m, m.seq < 100 ? kHostileKp : kRealKp, m.seq >= 100);  // ticks 1..99 unsigned (hostile: the arm damps)
+  });
+  ASSERT_TRUE(s.spin_until([&] { return mode_at.size() >= 1000; }, 120.0));
+  ASSERT_TRUE(s.spin_until([&] { return s.status.at("hw_bridge").seq > 1000; }, 5.0));
+  ASSERT_TRUE(exited_ok(s.stop_bridge()));
+  s.stop_emulator();
+  int normal_before = 0, seen_before = 0;
+  for (const auto& [k, mode] : mode_at) {
+    if (k < 2 || k >= 100) continue;
+    ++seen_before;
+    normal_before += mode == +rpc::sensors_t::MODE_NORMAL;
+  }
+  auto mode_from = [&](int64_t k) {  // (this test's subscriber may miss a tick in real time)
+    const auto it = mode_at.lower_bound(k);
+    return it == mode_at.end() ? -1 : it->second;
+  };
+  const auto& st = s.status.at("hw_bridge");
+  long long unauth = 0;
+  for (int i = 0; i < st.num_rejections; ++i) {
+    if (st.rejection_channel[static_cast<std::size_t>(i)] == "JOINT_COMMAND") unauth += st.rejection_count[static_cast<std::size_t>(i)];
+  }
+  std::printf("  unsigned (kp %.0f): %d of %d ticks in normal mode (the others damping), JOINT_COMMAND rejected %lld\n",
+              kHostileKp, normal_before, seen_before, unauth);
+  EXPECT_EQ(normal_before, 0) << "no unsigned command was applied";
+  EXPECT_GE(unauth, seen_before + 1) << "every unsigned command and the replay were rejected and counted";
+  EXPECT_EQ(mode_from(350), +rpc::sensors_t::MODE_NORMAL) << "signed commands are applied";
+  EXPECT_EQ(mode_from(550), +rpc::sensors_t::MODE_ESTOP) << "an unsigned e-stop is obeyed";
+  EXPECT_EQ(mode_from(650), +rpc::sensors_t::MODE_ESTOP) << "its unsigned release is not";
+  EXPECT_EQ(mode_from(950), +rpc::sensors_t::MODE_NORMAL) << "a signed release is";
+  std::remove(key.c_str());
 }

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "rpc/auth/typed.hpp"
 #include "rpc/bus/typed.hpp"
 #include "rpc/sensors_t.hpp"
 #include "rpc/state_t.hpp"
@@ -13,6 +14,7 @@ PdHoldNode::PdHoldNode(rpc::node::NodeContext& ctx)
       kp_(std::atof(ctx.args.get("kp", "300").c_str())),
       kd_(std::atof(ctx.args.get("kd", "5").c_str())),
       exit_after_(std::atoll(ctx.args.get("exit-after-ticks", "0").c_str())) {
+  if (ctx.args.has("auth-key")) signer_ = std::make_unique<rpc::auth::Signer>(rpc::auth::load_key(ctx.args.get("auth-key")));
   if (ctx.args.get("input", "SENSORS") == "STATE") {
     rpc::bus::subscribe<rpc::state_t>(bus(), "STATE", [this](const rpc::state_t& m) { on_tick(m); }, rpc::bus::kOnePublisher);
   } else {
@@ -43,7 +45,7 @@ void PdHoldNode::on_tick(const Msg& m) {
   cmd_.seq = m.seq;
   cmd_.utime = m.utime;
   stats.tick_end();
-  rpc::bus::publish(bus(), "JOINT_COMMAND", cmd_);
+  rpc::auth::publish(bus(), "JOINT_COMMAND", cmd_, signer_.get());
   stats.set_robot_tick(cmd_.utime, cmd_.seq);
   if (exit_after_ > 0 && ticks_ >= exit_after_) finish(gaps_ == 0 ? 0 : 3);
 }

@@ -9,6 +9,7 @@
 
 #include <memory>
 
+#include "rpc/auth/auth.hpp"
 #include "rpc/joint_command_t.hpp"
 #include "rpc/node/node.hpp"
 
@@ -30,6 +31,7 @@ class PdHoldNode final : public rpc::node::Node {
   double kp_, kd_;
   int64_t exit_after_;
   int64_t last_seq_ = -1, gaps_ = 0, ticks_ = 0;
+  std::unique_ptr<rpc::auth::Signer> signer_;  ///< --auth-key: JOINT_COMMAND signed
 };
 
 }  // namespace rpc::tools

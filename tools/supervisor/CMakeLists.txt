@@ -1,7 +1,7 @@
 # rpc_supervisor: starts, watches and stops a launch file's processes (or runs its nodes in one
 # process, --in-process).
 add_executable(rpc_supervisor supervisor_main.cpp launch_file.cpp process_group.cpp process_monitor.cpp in_process.cpp)
-target_link_libraries(rpc_supervisor PRIVATE rpc_bus rpc_config rpc_runtime rpc_node
+target_link_libraries(rpc_supervisor PRIVATE rpc_bus rpc_auth rpc_config rpc_runtime rpc_node
   rpc_sim_bridge_node rpc_estimator_node rpc_planner_node rpc_controller_node rpc_scenario_node rpc_pd_hold_node)
 target_compile_definitions(rpc_supervisor PRIVATE RPC_BINARY_DIR="${CMAKE_BINARY_DIR}")
 

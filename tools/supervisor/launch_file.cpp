@@ -5,12 +5,19 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "rpc/config/config.hpp"
 
 namespace rpc::supervisor {
 namespace {
+std::string expand_home(const std::string& p) {
+  if (p.rfind("~/", 0) != 0) return p;
+  const char* home = std::getenv("HOME");
+  return std::string(home != nullptr ? home : "") + p.substr(1);
+}
+
 bool is_executable(const std::string& p) {
   struct stat st {};
   return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(p.c_str(), X_OK) == 0;
@@ -42,9 +49,21 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
   lf.name = name;
   lf.path = dir + "/" + name + ".yaml";
   const Config cfg = Config::load(lf.path);
-  cfg.check_keys({"description", "lcm_url", "processes"});
+  cfg.check_keys({"description", "lcm_url", "auth", "processes"});
   lf.description = cfg.get_or<std::string>("description", "");
   lf.lcm_url = cfg.get_or<std::string>("lcm_url", "");
+  const bool hardware = name.find("_hw") != std::string::npos;
+  if (cfg.has("auth") && cfg.node()["auth"].IsScalar()) {
+    const std::string a = cfg.get<std::string>("auth");
+    if (a != "none") cfg.fail("auth", "expected none or {key: FILE}, got '" + a + "'");
+  } else if (cfg.has("auth")) {
+    const Config a = cfg.child("auth");
+    a.check_keys({"key"});
+    lf.auth_key = expand_home(a.get<std::string>("key"));
+  } else if (hardware) {
+    const char* env = std::getenv("RPC_AUTH_KEY");
+    lf.auth_key = env != nullptr && env[0] != '\0' ? std::string(env) : expand_home("~/.config/rpc/auth.key");
+  }
   for (const Config& p : cfg.list("processes")) {
     p.check_keys({"name", "exec", "args", "wait_ready", "ready_timeout", "role", "realtime", "restart", "liveness"});
     ProcessSpec s;

@@ -3,6 +3,12 @@
 //   config/launch/<name>.yaml
 //   description: humanoid in MuJoCo, balancing      # optional
 //   lcm_url: udpm://239.255.76.67:7667?ttl=0         # optional
+//   auth: {key: ~/.config/rpc/auth.key}              # or `auth: none`. With a key, every process
+//                                   # gets --auth-key KEY (and RPC_AUTH_KEY in its environment):
+//                                   # commands that move the robot are signed and verified
+//                                   # (lib/auth). Default: on, with $RPC_AUTH_KEY or
+//                                   # ~/.config/rpc/auth.key, for launches whose name has "_hw";
+//                                   # none for the others (simulation)
 //   processes:
 //     - name: sim_bridge            # also the PROCESS_STATUS name it publishes
 //       exec: sim_bridge            # binary in <build>/bin, or a path relative to the repo
@@ -55,6 +61,7 @@ struct LaunchFile {
   std::string path;
   std::string description;
   std::string lcm_url;
+  std::string auth_key;  ///< "": no authentication
   std::vector<ProcessSpec> processes;
 };
 

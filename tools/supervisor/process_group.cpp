@@ -81,6 +81,7 @@ bool ProcessGroup::spawn(Child& c) {
   }
   c.pid = pid;
   c.running = true;
+  monitor_.expect(spec.name, pid);
   c.started_us = mono_us();
   c.hung = false;
   c.killed_as_hung = false;

@@ -9,18 +9,40 @@ namespace rpc::supervisor {
 ProcessMonitor::ProcessMonitor(rpc::bus::Bus& bus) {
   rpc::bus::subscribe<rpc::process_status_t>(bus, "PROCESS_STATUS", [this](const rpc::process_status_t& m,
                                                                             const rpc::bus::RawMessage& raw) {
-    on_status(m, raw.recv_mono_us);
+    on_status(m, raw.recv_mono_us, raw.source);
   });
 }
 
-void ProcessMonitor::on_status(const rpc::process_status_t& m, int64_t now) {
-  ProcessView& v = views_[m.name];
-  if (v.count > 0 && m.pid != v.last.pid) v.run = RunRecord{};  // a restarted instance: its own run
+void ProcessMonitor::expect(const std::string& name, int pid) {
+  expecting_ = true;
+  ProcessView& v = views_[name];
+  if (v.count > 0) v.run = RunRecord{};  // a restarted instance: its own run
+  v.expected_pid = pid;
+  v.bound = false;
+  v.count = 0;
+}
+
+bool ProcessMonitor::on_status(const rpc::process_status_t& m, int64_t now, uint64_t source) {
+  auto it = views_.find(m.name);
+  if (expecting_) {
+    if (it == views_.end() || m.pid != it->second.expected_pid || (it->second.bound && source != it->second.source)) {
+      ++stray_;
+      return false;
+    }
+  } else if (it == views_.end()) {
+    it = views_.emplace(m.name, ProcessView{}).first;
+  }
+  ProcessView& v = it->second;
+  if (!expecting_ && v.count > 0 && m.pid != v.last.pid) v.run = RunRecord{};  // a restarted instance
+  if (!v.bound) {
+    v.bound = true;
+    v.source = source;
+  }
   v.last_heard_us = now;
   ++v.count;
   v.last = m;
   RunRecord& r = v.run;
-  if (m.state != rpc::process_status_t::STATE_RUNNING || m.ticks <= 0) return;
+  if (m.state != rpc::process_status_t::STATE_RUNNING || m.ticks <= 0) return true;
   if (r.ticks0 < 0) {
     r.ticks0 = m.ticks;
     r.utime0 = m.utime;
@@ -34,6 +56,7 @@ void ProcessMonitor::on_status(const rpc::process_status_t& m, int64_t now) {
   r.p50_us.push_back(m.compute_p50_us);
   r.p99_us.push_back(m.compute_p99_us);
   r.max_us = std::max(r.max_us, m.compute_max_us);
+  return true;
 }
 
 namespace {
@@ -80,11 +103,14 @@ void ProcessMonitor::write_summary_yaml(std::FILE* out, const std::string& launc
   }
 }
 
-bool ProcessMonitor::ready(const std::string& name) const { return views_.count(name) > 0; }
+bool ProcessMonitor::ready(const std::string& name) const {
+  auto it = views_.find(name);
+  return it != views_.end() && it->second.count > 0;
+}
 
 bool ProcessMonitor::heard_from(const std::string& name, int pid) const {
   auto it = views_.find(name);
-  return it != views_.end() && it->second.last.pid == pid;
+  return it != views_.end() && it->second.count > 0 && it->second.last.pid == pid;
 }
 
 const ProcessView* ProcessMonitor::find(const std::string& name) const {

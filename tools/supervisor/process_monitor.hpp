@@ -37,6 +37,9 @@ struct RunRecord {
 struct ProcessView {
   int64_t last_heard_us = -1;  ///< CLOCK_MONOTONIC of the newest PROCESS_STATUS
   int64_t count = 0;
+  int expected_pid = 0;        ///< the pid the supervisor started under this name (0: any)
+  uint64_t source = 0;         ///< the publisher its statuses come from (bound on the first one)
+  bool bound = false;
   rpc::process_status_t last{};
   RunRecord run;
 };
@@ -50,8 +53,15 @@ class ProcessMonitor {
   /// new pid under the same name).
   bool heard_from(const std::string& name, int pid) const;
   const ProcessView* find(const std::string& name) const;
-  /// Feeds one status (what the subscription does; tests call it directly).
-  void on_status(const rpc::process_status_t& m, int64_t now_mono_us);
+  /// The supervisor started `name` as `pid`: from now on only that pid's statuses, from the
+  /// socket its first one came from, count for `name` (a stray or replayed PROCESS_STATUS cannot
+  /// fake a process alive, nor make it look hung). Without any expect(), every status counts (in
+  /// process, where all nodes share one pid and one bus).
+  void expect(const std::string& name, int pid);
+  /// Feeds one status (what the subscription does; tests call it directly). False when refused.
+  bool on_status(const rpc::process_status_t& m, int64_t now_mono_us, uint64_t source = 0);
+  /// Statuses refused as stray (unknown name or pid, another source).
+  int64_t stray() const { return stray_; }
   const std::map<std::string, ProcessView>& views() const { return views_; }
   /// The run summary: per process ticks, robot and wall seconds, real-time factor, median of the
   /// windowed compute p50 / p99. As a table for people, or as YAML (`--summary FILE`).
@@ -60,6 +70,8 @@ class ProcessMonitor {
 
  private:
   std::map<std::string, ProcessView> views_;
+  bool expecting_ = false;
+  int64_t stray_ = 0;
 };
 
 }  // namespace rpc::supervisor

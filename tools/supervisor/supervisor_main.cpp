@@ -28,6 +28,7 @@
 #include "launch_file.hpp"
 #include "process_group.hpp"
 #include "process_monitor.hpp"
+#include "rpc/auth/auth.hpp"
 #include "rpc/bus/lcm_bus.hpp"
 #include "rpc/bus/memory_bus.hpp"
 #include "rpc/bus/typed.hpp"
@@ -146,6 +147,16 @@ int run_up(const Options& o) {
     std::fprintf(stderr, "supervisor: %s\n", e.what());
     return 2;
   }
+  if (!launch.auth_key.empty()) {
+    try {
+      (void)rpc::auth::load_key(launch.auth_key);  // refuse a missing or group-readable key now
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "supervisor: launch '%s' authenticates its commands: %s\n", launch.name.c_str(), e.what());
+      return 2;
+    }
+    for (auto& p : launch.processes) p.args.insert(p.args.end(), {"--auth-key", launch.auth_key});
+    ::setenv("RPC_AUTH_KEY", launch.auth_key.c_str(), 1);
+  }
   const std::string url = rpc::bus::resolve_lcm_url(!o.lcm_url.empty() ? o.lcm_url : launch.lcm_url);
   const bool use_lcm = !o.in_process || o.mirror || !o.log_file.empty();
   if (o.in_process) {
@@ -169,8 +180,9 @@ int run_up(const Options& o) {
   }
   ProcessMonitor monitor(*node);
   ProcessGroup group(*node, monitor, o.stop_timeout_s);
-  std::printf("supervisor: launch '%s'%s%s on %s\n", launch.name.c_str(),
-              launch.description.empty() ? "" : ": ", launch.description.c_str(), url.c_str());
+  std::printf("supervisor: launch '%s'%s%s on %s%s%s\n", launch.name.c_str(),
+              launch.description.empty() ? "" : ": ", launch.description.c_str(), url.c_str(),
+              launch.auth_key.empty() ? "" : ", commands authenticated with ", launch.auth_key.c_str());
   if (!o.log_file.empty()) {
     rpc::supervisor::ProcessSpec logger;
     logger.name = "lcm-logger";

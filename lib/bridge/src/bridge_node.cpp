@@ -44,15 +44,42 @@ BridgeNode::BridgeNode(rpc::node::NodeContext& ctx, const char* kind, const rpc:
   description_.joint_names = robot.joint_names;
   description_.num_feet = static_cast<int8_t>(robot.num_feet());
   description_.foot_frames = robot.foot_frames();
+  if (ctx.args.has("auth-key")) {
+    const rpc::auth::Key key = rpc::auth::load_key(ctx.args.get("auth-key"));
+    command_auth_ = std::make_unique<rpc::auth::Verifier>(key);
+    estop_auth_ = std::make_unique<rpc::auth::Verifier>(key);
+  }
   rpc::bus::subscribe<rpc::joint_command_t>(bus(), "JOINT_COMMAND", [this](const rpc::joint_command_t& m,
                                                                             const rpc::bus::RawMessage& raw) {
+    if (command_auth_) {
+      const rpc::auth::Verdict v = command_auth_->verify(raw.channel, raw.data, raw.size);
+      if (v != rpc::auth::Verdict::kOk) {
+        char why[128];
+        std::snprintf(why, sizeof(why), "JOINT_COMMAND seq %lld rejected (%s)", static_cast<long long>(m.seq),
+                      rpc::auth::to_string(v));
+        reject_input(*command_ch_, why);
+        if (++unauthenticated_ <= 10) log().warn("%s", why);
+        return;
+      }
+    }
     on_command(m);
     if (policy_.accepted() != accepted_seen_) {
       accepted_seen_ = policy_.accepted();
       commands_digest_ = fnv1a(commands_digest_, raw.data, static_cast<std::size_t>(raw.size));
     }
   }, rpc::bus::kOnePublisher);
-  rpc::bus::subscribe<rpc::estop_t>(bus(), "ESTOP", [this](const rpc::estop_t& m) { on_estop(m); });
+  rpc::bus::subscribe<rpc::estop_t>(bus(), "ESTOP", [this](const rpc::estop_t& m, const rpc::bus::RawMessage& raw) {
+    if (estop_auth_) {
+      const rpc::auth::Verdict v = estop_auth_->verify(raw.channel, raw.data, raw.size);
+      if (v != rpc::auth::Verdict::kOk && !m.engaged) {
+        reject_input(bus().stats().channel("ESTOP"), "ESTOP release refused: not authenticated");
+        log().warn("ESTOP release by '%s' refused (%s)", m.source.c_str(), rpc::auth::to_string(v));
+        return;
+      }
+      if (v != rpc::auth::Verdict::kOk) log().warn("unauthenticated ESTOP from '%s' obeyed (anyone may stop)", m.source.c_str());
+    }
+    on_estop(m);
+  });
 }
 
 BridgeNode::~BridgeNode() { device_->stop(); }

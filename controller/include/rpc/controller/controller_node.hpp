@@ -26,6 +26,7 @@
 #include <memory>
 #include <string>
 
+#include "rpc/auth/auth.hpp"
 #include "rpc/controller/control_architecture.hpp"
 #include "rpc/controller/interrupt_handler.hpp"
 #include "rpc/controller_status_t.hpp"
@@ -85,6 +86,9 @@ class ControllerNode final : public rpc::node::Node {
   void publish_controller_status(int64_t utime, int64_t seq);
   template <class Msg>
   void queue_or_apply(rpc::node::EventQueue<Msg>& q, const Msg& m, void (ControllerNode::*apply)(const Msg&));
+  /// With --auth-key: false (counted, named) unless `raw` is authenticated for its channel.
+  bool authenticated(rpc::auth::Verifier* v, const rpc::bus::RawMessage& raw);
+  void send_command();
 
   ControlArchitecture arch_;
   InterruptHandler interrupts_;
@@ -93,6 +97,9 @@ class ControllerNode final : public rpc::node::Node {
   double omega_ = 0.0;
   rpc::bus::ChannelStats* state_ch_;
   rpc::bus::ChannelStats* events_ch_;
+  // --auth-key: JOINT_COMMAND signed, OPERATOR / GAINS / TELEOP verified (rpc::auth)
+  std::unique_ptr<rpc::auth::Signer> signer_;
+  std::unique_ptr<rpc::auth::Verifier> operator_auth_, gains_auth_, teleop_auth_;
   // inputs (sized once)
   rpc::interface::RobotState state_, parked_state_;
   rpc::interface::SensorData sensors_;

@@ -13,6 +13,10 @@
 //   real time: a tick every servo_dt on absolute deadlines (CLOCK_MONOTONIC): decide + step with
 //              the newest valid command, publish SENSORS; deadline misses are counted.
 // ESTOP: engaged latches the policy's e-stop (and the device's); released needs a new command.
+// --auth-key FILE (hardware launches, rpc::auth): JOINT_COMMAND must carry a valid MAC, a counter
+// larger than the last one and within the clock window, else it is rejected and counted (it
+// never reaches the device); an unauthenticated ESTOP may engage (anyone may stop the robot) but
+// never release.
 // ROBOT_DESCRIPTION (joint names and order, feet, servo_dt) is published at 1 Hz of wall time.
 // PROCESS_STATUS state: running in kNormal, degraded in damping / hold, fault on a device fault;
 // every mode change is logged once with its reason and robot time.
@@ -28,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "rpc/auth/auth.hpp"
 #include "rpc/bridge/bridge_device.hpp"
 #include "rpc/bridge/bridge_settings.hpp"
 #include "rpc/bridge/bridge_policy.hpp"
@@ -86,6 +91,8 @@ class BridgeNode : public rpc::node::Node {
   rpc::robot::RobotDescription robot_;
   BridgeSettings settings_;
   std::unique_ptr<BridgeDevice> device_;
+  std::unique_ptr<rpc::auth::Verifier> command_auth_, estop_auth_;
+  int64_t unauthenticated_ = 0;
   BridgePolicy policy_;
   bool wall_clock_;
   rpc::bus::ChannelStats* command_ch_;
