@@ -138,8 +138,10 @@ TEST(Schema, NegativeAndHugeCountsAndBadStrings) {
   zero[25] = zero[26] = zero[27] = zero[28] = 0;
   EXPECT_EQ(rpc::schema::validate(*r.find("estop_t"), zero.data(), static_cast<int>(zero.size())).fault,
             Fault::kBadString);
+  // The string's bytes follow its length: 7 characters of "console" and then its NUL at 29 + 7.
   auto no_nul = eb;
-  no_nul.back() = 'x';
+  ASSERT_EQ(no_nul[29 + 7], 0);
+  no_nul[29 + 7] = 'x';
   EXPECT_EQ(rpc::schema::validate(*r.find("estop_t"), no_nul.data(), static_cast<int>(no_nul.size())).fault,
             Fault::kBadString);
 }
