@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cstdio>
 #include <lcm/lcm-cpp.hpp>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -69,7 +70,7 @@ inline WalkLog run_walk_launch(const std::string& launch, int salt, double timeo
     else if (ev->channel == "TELEOP")
       decode_into(ev, r.teleop);
   }
-  std::remove(log.c_str());
+  if (!std::getenv("RPC_TEST_KEEP_LOGS")) std::remove(log.c_str());
   return r;
 }
 

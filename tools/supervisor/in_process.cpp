@@ -3,13 +3,16 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "../pd_hold/pd_hold_node.hpp"
 #include "../scenario/scenario_node.hpp"
 #include "rpc/controller/controller_node.hpp"
 #include "rpc/estimator/estimator_node.hpp"
+#include "rpc/bus/log_writer.hpp"
 #include "rpc/node/in_process_host.hpp"
 #include "rpc/node/run_process.hpp"
+#include "rpc/runtime/clock.hpp"
 #include "rpc/runtime/log.hpp"
 #include "rpc/planner/planner_node.hpp"
 #include "rpc/runtime/process_args.hpp"
@@ -63,9 +66,24 @@ bool in_process_capable(const LaunchFile& launch, std::string* why) {
 }
 
 int run_in_process(const LaunchFile& launch, const std::string& mirror_url, double duration_s,
-                   const std::function<void(const ProcessMonitor&)>& report) {
+                   const std::function<void(const ProcessMonitor&)>& report, const std::string& log_file) {
   rpc::node::InProcessHost host(mirror_url);
   ProcessMonitor monitor(host.bus());
+  std::optional<rpc::bus::LogWriter> log;
+  if (!log_file.empty()) {
+    try {
+      log.emplace(log_file);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "supervisor: %s\n", e.what());
+      return 1;
+    }
+    // Every message in publication order, the mirror's injected ones included.
+    rpc::bus::LogWriter* w = &*log;
+    host.bus().subscribe_raw("", [w](const rpc::bus::RawMessage& m) {
+      w->append(m.channel, m.data, m.size, rpc::runtime::wall_us());
+    });
+    std::printf("supervisor: logging every channel to %s (in process, lossless)\n", log_file.c_str());
+  }
   std::vector<bool> scenario;
   for (const auto& p : launch.processes) {
     std::vector<std::string> argv_s{p.exec};
@@ -76,7 +94,12 @@ int run_in_process(const LaunchFile& launch, const std::string& mirror_url, doub
     const rpc::runtime::ProcessArgs args =
         rpc::runtime::parse_process_args(static_cast<int>(argv.size()), argv.data(), p.name);
     rpc::node::NodeContext ctx = host.context(args);
-    host.add(factory_of(p.exec)(ctx));
+    try {
+      host.add(factory_of(p.exec)(ctx));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "supervisor: '%s' cannot start: %s\n", p.name.c_str(), e.what());
+      return 1;
+    }
     scenario.push_back(p.scenario);
     std::printf("supervisor: %-16s in process\n", p.name.c_str());
   }
@@ -85,6 +108,14 @@ int run_in_process(const LaunchFile& launch, const std::string& mirror_url, doub
   std::fflush(stdout);
   apply_launch_realtime(launch);
   const int code = host.run(duration_s);
+  if (log) {
+    log->close();
+    const auto st = log->stats();
+    std::printf("supervisor: log %s: %lld events, %.1f MB%s\n", log_file.c_str(), static_cast<long long>(st.events),
+                static_cast<double>(st.bytes) * 1e-6,
+                st.waits == 0 ? "" : (", the run waited for the disk " + std::to_string(st.waits) + " times (" +
+                                      std::to_string(st.waited_us / 1000) + " ms)").c_str());
+  }
   report(monitor);
   for (std::size_t i = 0; i < host.nodes().size(); ++i) {
     const auto& n = host.nodes()[i];

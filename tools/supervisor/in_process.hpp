@@ -21,7 +21,10 @@ bool in_process_capable(const LaunchFile& launch, std::string* why);
 /// published there (lcm-logger, lcm-spy, the console see it) and outside messages come in.
 /// Returns the supervisor's exit code (0: scenario succeeded / stop requested / duration; 1: a
 /// node failed or the scenario failed). `report` sees the nodes' statuses of the run at the end.
+/// `log_file` non-empty: every message of the memory bus goes to that LCM log (rpc::bus::LogWriter:
+/// lossless, where lcm-logger on the mirror loses what a faster-than-real-time run outpaces).
+/// A node that cannot be made (a config error) is reported naming it, exit code 1.
 int run_in_process(const LaunchFile& launch, const std::string& mirror_url, double duration_s,
-                   const std::function<void(const ProcessMonitor&)>& report);
+                   const std::function<void(const ProcessMonitor&)>& report, const std::string& log_file = "");
 
 }  // namespace rpc::supervisor

@@ -7,6 +7,8 @@
 // --in-process: the launch's nodes in this one process over the in-memory bus (sim launches);
 // --mirror (implied by --log): every message also published on LCM (lcm-logger, lcm-spy, the
 // console see everything, and the console's commands come in).
+// --log FILE: every channel into an LCM log: lcm-logger on the launch's URL, or, in process, the
+// memory bus written by the supervisor itself (lossless: a lockstep run outpaces a socket reader).
 // At the end it prints the run summary (per process: ticks, robot vs wall time, real-time factor,
 // tick compute p50 / p99 from PROCESS_STATUS); --summary FILE also writes it as YAML.
 //   rpc_supervisor list [--launch-dir DIR]
@@ -183,7 +185,7 @@ int run_up(const Options& o) {
   std::printf("supervisor: launch '%s'%s%s on %s%s%s\n", launch.name.c_str(),
               launch.description.empty() ? "" : ": ", launch.description.c_str(), url.c_str(),
               launch.auth_key.empty() ? "" : ", commands authenticated with ", launch.auth_key.c_str());
-  if (!o.log_file.empty()) {
+  if (!o.log_file.empty() && !o.in_process) {
     rpc::supervisor::ProcessSpec logger;
     logger.name = "lcm-logger";
     // The observer must not be the one that falls behind: a lockstep run goes as fast as the
@@ -200,7 +202,7 @@ int run_up(const Options& o) {
   }
   if (o.in_process) {
     const int code = run_in_process(launch, use_lcm ? url : std::string(), o.duration_s,
-                                    [&](const ProcessMonitor& m) { report(o, launch, m); });
+                                    [&](const ProcessMonitor& m) { report(o, launch, m); }, o.log_file);
     return group.stop_all(code);
   }
   for (const auto& spec : launch.processes) {
