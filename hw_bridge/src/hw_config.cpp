@@ -53,6 +53,11 @@ TransportConfig parse_transport(const Config& c, const rpc::can::BridgeConfig& c
   } else if (kind != "udp") {
     throw ConfigError(c.where("transport", "expected udp or socketcan, got '" + kind + "'"));
   }
+  if (c.has("socketcan")) {  // interface per bus: only the buses the file declares
+    std::vector<std::string> names;
+    for (const auto& bus : can.buses) names.push_back(bus.name);
+    c.child("socketcan").check_keys(names);
+  }
   for (const auto& bus : can.buses) {
     const std::string key = "socketcan." + bus.name;
     t.interfaces.push_back(c.has(key) ? c.get<std::string>(key) : bus.name);
