@@ -38,7 +38,16 @@ bool HwDevice::start(std::string* error) {
     }
     return true;
   };
-  while (!all() && rpc::runtime::mono_us() < end) bus_->collectReplies(2000);
+  // Motors that have not answered get enter-motor-mode again every 100 ms (a lost frame, motors
+  // powered, or an emulator started, after the bridge).
+  int64_t resend = rpc::runtime::mono_us() + 100000;
+  while (!all() && rpc::runtime::mono_us() < end) {
+    bus_->collectReplies(2000);
+    if (rpc::runtime::mono_us() >= resend) {
+      bus_->resendEnterMotorMode();
+      resend += 100000;
+    }
+  }
   if (all()) return true;
   if (error != nullptr) {
     char buf[96];

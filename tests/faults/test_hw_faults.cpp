@@ -46,6 +46,15 @@ std::map<std::string, long long> read_report(const std::string& path) {
   return r;
 }
 
+// Running (a zombie has exited: its reaper, init here, is not ours).
+bool alive(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  if (!std::getline(f, stat)) return false;
+  const auto paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
+}
+
 std::vector<pid_t> children_of(const Supervised& s) {
   std::vector<pid_t> pids;
   const std::string out = s.output();
@@ -92,11 +101,17 @@ TEST(HwFaults, SupervisorKilledLeavesNoChildAndTheBridgeDampsBeforeExit) {
   const std::string url = rpc::test::unique_udpm_url(812);
   const std::string report = testing::TempDir() + "/hw_faults_emu_" + std::to_string(::getpid()) + ".yaml";
   std::remove(report.c_str());
+  struct Reaper {
+    pid_t pid;
+    ~Reaper() { rpc::test::kill_and_reap(pid); }
+  };
   const pid_t emulator = rpc::test::spawn({rpc::test::bin("motor_emulator"), "--config",
                                            kRoot + "/config/hw/humanoid_emulator.yaml", "--lcm", url, "--name",
                                            "motor_emulator", "--udp-port-base", "47900", "--report", report});
+  const Reaper emulator_guard{emulator};
   RobotWatch robot(url);
   Supervised sup = rpc::test::start_launch(kLaunchDir, "humanoid_hw_control", url);
+  const Reaper sup_guard{sup.pid};
   ASSERT_TRUE(robot.spin_until([&] { return robot.state == "Balance" && robot.utime > 3000000; }, 120.0))
       << "never balanced\n" << sup.output();
   const std::vector<pid_t> children = children_of(sup);
@@ -107,7 +122,7 @@ TEST(HwFaults, SupervisorKilledLeavesNoChildAndTheBridgeDampsBeforeExit) {
   double gone_after = -1.0;
   while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1)) {
     bool any = false;
-    for (pid_t c : children) any = any || ::kill(c, 0) == 0;
+    for (pid_t c : children) any = any || alive(c);
     if (!any) {
       gone_after = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       break;

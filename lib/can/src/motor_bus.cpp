@@ -95,6 +95,22 @@ void MotorBus::start(std::int64_t now_us) noexcept {
   last_command_us_ = now_us;
 }
 
+int MotorBus::resendEnterMotorMode() noexcept {
+  int n = 0;
+  for (std::size_t i = 0; i < motors_.size(); ++i) {
+    if (status(i).ever_replied) continue;
+    can_frame f;
+    makeSpecialFrame(SpecialFrame::kEnterMotorMode, cfg_.motors[i].can_id, f);
+    if (transports_[motors_[i].bus]->send(f)) {
+      ++stats_.frames_sent;
+      ++n;
+    } else {
+      ++stats_.send_failures;
+    }
+  }
+  return n;
+}
+
 bool MotorBus::setCommand(const JointCommand* cmd, std::size_t n, std::int64_t now_us) noexcept {
   if (cmd == nullptr || n != motors_.size()) {
     ++stats_.commands_rejected_invalid;

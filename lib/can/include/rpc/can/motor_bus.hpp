@@ -68,6 +68,9 @@ class MotorBus {
 
   /// Sends enter-motor-mode to every motor. Commands are damping until a valid command arrives.
   void start(std::int64_t now_us) noexcept;
+  /// Enter-motor-mode again to every motor that never replied (a frame lost, a motor powered
+  /// after the bridge started); returns how many were sent. Start-up only.
+  int resendEnterMotorMode() noexcept;
   /// Validates and stores a full command set (n must equal size()). Returns false if rejected.
   bool setCommand(const JointCommand* cmd, std::size_t n, std::int64_t now_us) noexcept;
   /// E-stop input; engaging latches kFaultEstop.
