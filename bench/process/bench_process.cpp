@@ -25,7 +25,14 @@
 //     humanoid in MuJoCo in real time (bench/process/launch/humanoid_balance_rt.yaml), each for
 //     S wall seconds: ticks per second, deadline misses, bridge tick p50 / p99.
 //
-//   bench_process all    (all three)
+//   bench_process hogs [--seconds S]
+//     The real-time humanoid balance (multi-process, SCHED_FIFO servo path on CPU 1) for S wall
+//     seconds (default 60), first on the quiet host, then with two CPU hogs (busy loops at the
+//     normal priority, one per core): SENSORS -> JOINT_COMMAND latency p50 / p99 / max from the
+//     logger's stamps, ticks lost in the log, and each process's deadline misses, side by side.
+//     Reported, never asserted (issue 14).
+//
+//   bench_process all    (rtf, latency, rate)
 #include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
@@ -268,6 +275,37 @@ int bench_rate(double seconds) {
   return failures == 0 ? 0 : 1;
 }
 
+int bench_hogs(double seconds) {
+  std::printf("load before: %s\n\n", load_line().c_str());
+  std::printf("| host | wall s | SENSORS → JOINT_COMMAND p50 us | p99 us | max us | ticks without a command in the log | "
+              "deadline misses bridge / estimator / controller | bridge ticks/s | bridge tick p99 us |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
+  char dur[32];
+  std::snprintf(dur, sizeof(dur), "%.1f", seconds);
+  int failures = 0, salt = 80;
+  for (int hogs : {0, 2}) {
+    std::vector<pid_t> hog;
+    for (int i = 0; i < hogs; ++i) hog.push_back(rpc::test::spawn({"/bin/sh", "-c", "while :; do :; done"}));
+    const std::string log = "/tmp/bench_process_hogs_" + std::to_string(::getpid()) + ".lcm";
+    const Summary s = run_launch("bench/process/launch", "humanoid_balance_rt", false,
+                                 {"--duration", dur, "--log", log}, salt++);
+    for (pid_t h : hog) rpc::test::kill_and_reap(h);
+    const Stamps st = read_log(log);
+    std::remove(log.c_str());
+    std::size_t missing = 0;
+    const Percentiles p = percentiles(hop(st, "SENSORS", "JOINT_COMMAND", 2000000, &missing));
+    std::printf("| %s | %.1f | %.0f | %.0f | %.0f | %zu of %zu | %.0f / %.0f / %.0f | %.1f | %.0f |%s\n",
+                hogs == 0 ? "quiet" : "2 CPU hogs", s.get("sim_bridge", "wall_s"), p.p50, p.p99, p.max, missing,
+                p.n + missing, s.get("sim_bridge", "deadline_misses"), s.get("estimator", "deadline_misses"),
+                s.get("controller", "deadline_misses"), s.get("sim_bridge", "tick_rate_hz"),
+                s.get("sim_bridge", "compute_p99_us"), s.ok ? "" : " **run failed**");
+    std::fflush(stdout);
+    failures += !s.ok || p.n == 0;
+  }
+  std::printf("\nload after: %s\n", load_line().c_str());
+  return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -284,8 +322,9 @@ int main(int argc, char** argv) {
   if (what == "rtf" || what == "all") code |= bench_rtf(runs);
   if (what == "latency" || what == "all") code |= bench_latency(seconds);
   if (what == "rate" || what == "all") code |= bench_rate(std::min(seconds, 6.0));
-  if (what != "rtf" && what != "latency" && what != "rate" && what != "all") {
-    std::fprintf(stderr, "usage: bench_process [rtf|latency|rate|all] [--runs N] [--seconds S]\n");
+  if (what == "hogs") code |= bench_hogs(argc >= 4 ? seconds : 60.0);
+  if (what != "rtf" && what != "latency" && what != "rate" && what != "all" && what != "hogs") {
+    std::fprintf(stderr, "usage: bench_process [rtf|latency|rate|hogs|all] [--runs N] [--seconds S]\n");
     return 2;
   }
   return code;

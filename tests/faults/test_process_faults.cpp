@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -71,6 +72,44 @@ TEST_P(RestartWhileBalancing, RestartedAndStillStanding) {
   EXPECT_EQ(robot.state, "Balance");
   EXPECT_NEAR(z_after, z_before, 0.02) << "standing as before";
   EXPECT_EQ(robot.other_contacts, 0) << "nothing but the feet touched the ground";
+  ::kill(sup.pid, SIGINT);
+  EXPECT_NE(rpc::test::wait_for(sup.pid, 20.0), -1);
+}
+
+// A hung bridge (SIGSTOP): named by the supervisor within the liveness timeout (launch: sim_bridge
+// `liveness: {timeout: 0.15, on_hang: report}`: the robot is the bridge, nothing to restart);
+// the world stops with it. On SIGCONT 0.5 s later the servo loop resumes: the bridge skips the
+// missed deadlines (counted), estimator and controller follow, the humanoid still balances.
+TEST(HungBridge, NamedAndTheLoopResumesOnSigcont) {
+  const std::string url = rpc::test::unique_udpm_url(790);
+  RobotWatch robot(url);
+  Supervised sup = rpc::test::start_launch(kLaunchDir, "humanoid_rt_restart", url);
+  ASSERT_TRUE(robot.spin_until([&] { return robot.state == "Balance" && robot.utime > 3000000; }, 60.0))
+      << "never balanced\n" << sup.output();
+  const double z_before = robot.mean_base_z(0.5);
+  const pid_t bridge = sup.pid_of("sim_bridge");
+  ASSERT_GT(bridge, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(::kill(bridge, SIGSTOP), 0);
+  const std::string named = "'sim_bridge' (pid " + std::to_string(bridge) + ") is hung";
+  ASSERT_TRUE(robot.spin_until([&] { return sup.output().find(named) != std::string::npos; }, 10.0)) << sup.output();
+  const double t_named = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  robot.spin_for(std::max(0.0, 0.5 - t_named));
+  robot.reset_counts();
+  ASSERT_EQ(::kill(bridge, SIGCONT), 0);
+  robot.spin_for(5.0);
+  const double z_after = robot.mean_base_z(0.5);
+  std::printf("[faults] sim_bridge SIGSTOP: named after %.0f ms; SIGCONT at 0.5 s; then bridge ticks normal %lld hold %lld "
+              "damping %lld; base %.4f -> %.4f m (min %.4f); state %s\n",
+              1e3 * t_named, static_cast<long long>(robot.mode_ticks[+rpc::sensors_t::MODE_NORMAL]),
+              static_cast<long long>(robot.mode_ticks[+rpc::sensors_t::MODE_HOLD]),
+              static_cast<long long>(robot.mode_ticks[+rpc::sensors_t::MODE_DAMPING]), z_before, z_after,
+              robot.min_base_z, robot.state.c_str());
+  EXPECT_EQ(sup.output().find("restarted sim_bridge"), std::string::npos) << "the bridge is reported, not restarted";
+  EXPECT_EQ(robot.mode, +rpc::sensors_t::MODE_NORMAL);
+  EXPECT_EQ(robot.state, "Balance");
+  EXPECT_NEAR(z_after, z_before, 0.02);
+  EXPECT_EQ(robot.other_contacts, 0);
   ::kill(sup.pid, SIGINT);
   EXPECT_NE(rpc::test::wait_for(sup.pid, 20.0), -1);
 }

@@ -1,6 +1,9 @@
 description: "faults: humanoid balancing in MuJoCo in real time; estimator and controller restarted on failure or hang (bridge holds meanwhile)"
 processes:
-  - {name: sim_bridge, exec: sim_bridge, args: [--config, config/sim/humanoid_mujoco.yaml, --mode, realtime]}
+  - name: sim_bridge
+    exec: sim_bridge
+    args: [--config, config/sim/humanoid_mujoco.yaml, --mode, realtime]
+    liveness: {timeout: 0.15, on_hang: report}   # the robot: reported, never restarted
   - name: estimator
     exec: estimator
     args: [--config, config/estimator/humanoid.yaml]
