@@ -6,6 +6,15 @@ target_link_libraries(rpc_robot_report PUBLIC rpc_model rpc_sim PRIVATE rpc_sim_
 add_executable(rpc_robot_check src/main.cpp)
 target_link_libraries(rpc_robot_check PRIVATE rpc_robot_report)
 
+# rpc_robot_new: `./rpc robot new NAME --urdf PATH --kind humanoid|quadruped|arm` (issue 18): the
+# robot file, process configs and launch files from config/templates, derived from the URDF.
+add_library(rpc_robot_new_lib STATIC src/robot_new.cpp)
+target_include_directories(rpc_robot_new_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rpc_robot_new_lib PUBLIC rpc_model Eigen3::Eigen
+  PRIVATE rpc_robot rpc_config rpc_sim rpc_estimation rpc_controller rpc_planner_core urdfdom::urdfdom_model)
+add_executable(rpc_robot_new src/new_main.cpp)
+target_link_libraries(rpc_robot_new PRIVATE rpc_robot_new_lib)
+
 if(RPC_BUILD_TESTS)
   set(_u ${CMAKE_SOURCE_DIR}/tests/model/urdf)
   add_test(NAME robot_check_mimic_gripper COMMAND rpc_robot_check ${_u}/mimic_gripper.urdf --fixed)
