@@ -2,6 +2,7 @@
 
 #include "rpc/bus/typed.hpp"
 #include "rpc/codec/codec.hpp"
+#include "rpc/runtime/clock.hpp"
 
 namespace rpc::estimator {
 
@@ -28,6 +29,13 @@ EstimatorNode::EstimatorNode(rpc::node::NodeContext& ctx, const EstimatorConfig&
   if (cfg.mode == EstimatorMode::kCheater) {
     rpc::bus::subscribe<rpc::ground_truth_t>(bus(), "GROUND_TRUTH", [this](const rpc::ground_truth_t& m) { on_truth(m); },
                                            rpc::bus::kOnePublisher);
+  }
+  if (!ctx.in_process) {
+    // The instance we replace (a supervisor restart) left its last state here, written less
+    // than 2 s ago; the first update continues from it (StateEstimator::resume_at).
+    checkpoint_ = std::make_unique<rpc::node::Checkpoint<Resume>>(rpc::node::checkpoint_name(name(), bus().url()));
+    int64_t written = 0;
+    have_previous_ = checkpoint_->read(previous_, &written) && rpc::runtime::wall_us() - written < 2000000;
   }
   if (cfg.contact.source == ContactSource::kSchedule) {
     rpc::bus::subscribe<rpc::locomotion_plan_t>(bus(), "LOCOMOTION_PLAN",
@@ -77,6 +85,16 @@ void EstimatorNode::on_sensors(const rpc::sensors_t& m) {
   if (est_.config().mode == EstimatorMode::kCheater) {
     try_cheater_tick();
     return;
+  }
+  // A previous instance's state at most 0.5 s of robot time before this sample.
+  if (published_ == 0 && have_previous_ && sensors_.utime >= previous_.utime &&
+      sensors_.utime - previous_.utime < 500000) {
+    const Eigen::Vector3d p(previous_.pos[0], previous_.pos[1], previous_.pos[2]);
+    const Eigen::Vector3d v(previous_.vel[0], previous_.vel[1], previous_.vel[2]);
+    if (p.allFinite() && v.allFinite() && est_.resume_at(p, v)) {
+      log().info("resuming from the previous instance's last state (t = %.3f s): base (%.3f %.3f) m, velocity (%.3f %.3f) m/s",
+                 static_cast<double>(previous_.utime) * 1e-6, p.x(), p.y(), v.x(), v.y());
+    }
   }
   status().stats().tick_begin();
   if (est_.config().contact.source == ContactSource::kSchedule) schedule_.apply(sensors_.utime, est_.contacts());
@@ -131,7 +149,17 @@ void EstimatorNode::finish_tick(UpdateResult r) {
   if (r == UpdateResult::kPublished) rpc::codec::to_msg(state_, state_msg_);
   rpc::bus::publish(bus(), channel_, state_msg_);
   stats.set_robot_tick(state_.utime, state_.seq);
-  if (r == UpdateResult::kPublished) ++published_;
+  if (r == UpdateResult::kPublished) {
+    ++published_;
+    if (checkpoint_) {
+      Resume c{state_.utime, {}, {}};
+      for (int i = 0; i < 3; ++i) {
+        c.pos[i] = state_.base_pos_W[i];
+        c.vel[i] = state_.base_lin_vel_W[i];
+      }
+      checkpoint_->write(c);
+    }
+  }
 }
 
 }  // namespace rpc::estimator

@@ -63,6 +63,7 @@ struct RobotWatch {
     node.subscribe<rpc::ground_truth_t>("GROUND_TRUTH", [this](const rpc::ground_truth_t& g, const RxInfo&) {
       utime = g.utime;
       base_z = g.base_pos[2];
+      base_x = g.base_pos[0];
       min_base_z = std::min(min_base_z, base_z);
       other_contacts = std::max(other_contacts, static_cast<int>(g.num_other_contacts));
     }, rpc::bus::kOnePublisher);  // (the robot's own publishers: a fault run may add strays)
@@ -107,7 +108,7 @@ struct RobotWatch {
 
   LcmNode node;
   int64_t utime = -1;
-  double base_z = 0.0, min_base_z = 1e9;
+  double base_z = 0.0, base_x = 0.0, min_base_z = 1e9;
   int other_contacts = 0;
   int8_t mode = -1;
   std::map<int8_t, int64_t> mode_ticks;

@@ -11,6 +11,7 @@
 // assertions are the behaviour (restarted, standing), not wall-clock speeds.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -113,6 +114,46 @@ TEST(HungBridge, NamedAndTheLoopResumesOnSigcont) {
   ::kill(sup.pid, SIGINT);
   EXPECT_NE(rpc::test::wait_for(sup.pid, 20.0), -1);
 }
+
+// Mid-walk (lockstep: the world waits for the restarted process, so what is tested is the hand-over
+// in the middle of a step, not a race): the humanoid walks 2 x 4 steps (DCM planner, KF, IHWBC;
+// tests/faults/launch/humanoid_walk_restart.yaml) and one process is killed (-9) in the middle of
+// the first walk's second step. The scenario fails the run on a fall. Expected: the planner is
+// restarted and the walk goes on (the controller holds its plan; the second walk is answered
+// by the new planner); a restarted controller or estimator takes over from the bridge's hold in
+// Initialize -> StandUp -> Balance (the walk in progress is abandoned, the swing foot set down
+// by StandUp), and the second walk-forward walks.
+class RestartWhileWalking : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RestartWhileWalking, RestartedAndTheWalkFinishesOrStopsWithoutAFall) {
+  const std::string victim_name = GetParam();
+  const std::string url = rpc::test::unique_udpm_url(760 + static_cast<int>(victim_name[0]) % 37);
+  RobotWatch robot(url);
+  ::setenv("RPC_NO_REALTIME", "1", 1);
+  Supervised sup = rpc::test::start_launch(kLaunchDir, "humanoid_walk_restart", url);
+  // Plan start 2.05 s, 0.7 s steps after a first transfer: 3.3 s is the middle of the second step.
+  ASSERT_TRUE(robot.spin_until([&] { return robot.utime > 3300000; }, 120.0)) << "never walked\n" << sup.output();
+  const pid_t victim = sup.pid_of(victim_name);
+  ASSERT_GT(victim, 0) << sup.output();
+  robot.reset_counts();
+  const double x_kill = robot.base_x;
+  ASSERT_EQ(::kill(victim, SIGKILL), 0);
+  int st = -1;
+  robot.spin_until([&] { return ::waitpid(sup.pid, &st, WNOHANG) == sup.pid; }, 180.0);
+  const std::string out = sup.output();
+  std::printf("[faults] %s kill -9 mid-walk at base x %.3f m: bridge ticks hold %lld, damping %lld; min base z %.4f m; "
+              "final base x %.3f m; %s\n",
+              victim_name.c_str(), x_kill, static_cast<long long>(robot.mode_ticks[+rpc::sensors_t::MODE_HOLD]),
+              static_cast<long long>(robot.mode_ticks[+rpc::sensors_t::MODE_DAMPING]), robot.min_base_z, robot.base_x,
+              out.find("without a fall") != std::string::npos ? "no fall" : "FELL");
+  EXPECT_NE(out.find("restarted " + victim_name), std::string::npos) << out;
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << "the scenario saw a fall or a process failed\n" << out;
+  EXPECT_EQ(robot.mode_ticks[+rpc::sensors_t::MODE_DAMPING], 0);
+  EXPECT_GT(robot.base_x, x_kill + 0.2) << "the second walk (after the restart) walked";
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, RestartWhileWalking, ::testing::Values("controller", "estimator", "planner"),
+                         [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
 
 INSTANTIATE_TEST_SUITE_P(Faults, RestartWhileBalancing,
                          ::testing::Values(Fault{"controller", SIGKILL}, Fault{"controller", SIGSTOP},

@@ -49,6 +49,7 @@ void KfEstimator::initialize(const LegMeasurement& m, const ContactDetector& con
   for (int a = 0; a < 3; ++a) {
     KfVector x0 = KfVector::Zero(n_);
     x0[0] = p0[a];
+    x0[1] = v0_[a];
     for (int i = 0; i < nf_; ++i) x0[2 + i] = p0[a] + m.r_W[static_cast<std::size_t>(i)][a];
     kf_[static_cast<std::size_t>(a)].reset(x0, P0);
   }

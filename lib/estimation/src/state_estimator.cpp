@@ -73,6 +73,13 @@ UpdateResult StateEstimator::screen(const rpc::interface::SensorData& s, double&
   return UpdateResult::kPublished;
 }
 
+bool StateEstimator::resume_at(const Eigen::Vector3d& base_pos, const Eigen::Vector3d& base_vel) {
+  if (prev_utime_ >= 0 || kf_.initialized()) return false;
+  kf_.resume_at(base_pos, base_vel);
+  simple_.resume_at(base_pos);
+  return true;
+}
+
 UpdateResult StateEstimator::update(const rpc::interface::SensorData& s, rpc::interface::RobotState& out) {
   double dt = 0.0;
   const UpdateResult r = screen(s, dt);

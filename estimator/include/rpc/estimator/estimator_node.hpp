@@ -24,6 +24,7 @@
 #include "rpc/estimation/state_estimator.hpp"
 #include "rpc/ground_truth_t.hpp"
 #include "rpc/locomotion_plan_t.hpp"
+#include "rpc/node/checkpoint.hpp"
 #include "rpc/node/node.hpp"
 #include "rpc/planning/locomotion_plan.hpp"
 #include "rpc/sensors_t.hpp"
@@ -65,6 +66,16 @@ class EstimatorNode final : public rpc::node::Node {
   bool have_truth_ = false;
   int64_t published_ = 0;
   int warned_ = 0;
+  // What a restarted instance continues from: the base position and velocity of the last
+  // published state, in shared memory (own process only; in process there is no restart).
+  struct Resume {
+    int64_t utime;
+    double pos[3];
+    double vel[3];
+  };
+  std::unique_ptr<rpc::node::Checkpoint<Resume>> checkpoint_;
+  bool have_previous_ = false;
+  Resume previous_{};
 };
 
 }  // namespace rpc::estimator

@@ -40,6 +40,13 @@ class KfEstimator {
 
   void update(const LegMeasurement& m, const ContactDetector& contacts, double dt);
   void reset() { init_ = false; }
+  /// Before the first update: start at the base's horizontal position `p` and velocity `v`
+  /// (a restarted estimator resuming from the last state on the bus) instead of the configured
+  /// initial_base_xy at rest; the height still comes from the stance feet.
+  void resume_at(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+    base_xy0_ = p.head<2>();
+    v0_ = v;
+  }
 
   bool initialized() const { return init_; }
   Eigen::Vector3d position() const { return axis_state(0); }
@@ -56,6 +63,7 @@ class KfEstimator {
 
   KfConfig cfg_;
   Eigen::Vector2d base_xy0_;
+  Eigen::Vector3d v0_ = Eigen::Vector3d::Zero();
   double foot_ground_height_;
   int nf_;
   int n_;

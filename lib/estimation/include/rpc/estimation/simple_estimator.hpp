@@ -31,6 +31,8 @@ class SimpleEstimator {
 
   void update(const LegMeasurement& m, const ContactDetector& contacts, double dt);
   void reset();
+  /// Before the first update: start at the base's horizontal position `p` (see KfEstimator).
+  void resume_at(const Eigen::Vector3d& p) { base_xy0_ = p.head<2>(); }
 
   bool initialized() const { return init_; }
   const Eigen::Vector3d& position() const { return p_W_; }

@@ -53,6 +53,12 @@ class StateEstimator {
   /// Counts a sample the node refused before it reached update() (wrong counts in the message).
   void count_rejected(const char* why) { reject(why); }
 
+  /// A restarted estimator: before the first update, continue from the base position and
+  /// velocity of the last published state (world frame) rather than from the configured
+  /// initial_base_xy at rest, so the state the controller sees does not jump. False (ignored)
+  /// once the estimator has started.
+  bool resume_at(const Eigen::Vector3d& base_pos, const Eigen::Vector3d& base_vel);
+
   /// Modes kf and simple.
   UpdateResult update(const rpc::interface::SensorData& s, rpc::interface::RobotState& out);
   /// Mode cheater (any mode may call it): ground truth base, contacts from `gt`;
