@@ -35,6 +35,17 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 cmake --build "$build" -j "$jobs"
 
+# The browser-side packages (web/: @mcap/core for the MCAP read-back test), pinned by the
+# committed lockfile; reinstalled when the lockfile changes.
+if [ -f "$root/web/package-lock.json" ]; then
+  if ! command -v npm > /dev/null; then
+    echo "bootstrap: npm (Node 20) is needed for web/ (apt-get install nodejs npm)"; exit 1
+  fi
+  if [ ! -f "$root/web/node_modules/.package-lock.json" ] || [ "$root/web/package-lock.json" -nt "$root/web/node_modules/.package-lock.json" ]; then
+    npm ci --prefix "$root/web" --no-audit --no-fund
+  fi
+fi
+
 # The key of authenticated commands (hardware launches sign and verify with it; lib/auth).
 key="${RPC_AUTH_KEY:-$HOME/.config/rpc/auth.key}"
 if [ ! -e "$key" ]; then

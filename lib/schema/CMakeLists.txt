@@ -12,3 +12,8 @@ add_custom_command(
   VERBATIM)
 add_library(rpc_schema STATIC src/schema.cpp src/builtin.cpp ${_embedded})
 target_include_directories(rpc_schema PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# rpc_schema_json: messages as JSON and JSON schemas from the Registry (tools only).
+find_package(nlohmann_json 3 REQUIRED)
+add_library(rpc_schema_json STATIC src/json.cpp)
+target_link_libraries(rpc_schema_json PUBLIC rpc_schema nlohmann_json::nlohmann_json)
