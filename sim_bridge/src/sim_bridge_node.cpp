@@ -32,6 +32,10 @@ std::unique_ptr<rpc::node::Node> SimBridgeNode::make(rpc::node::NodeContext& ctx
     if (mode != "lockstep" && mode != "realtime") throw std::invalid_argument("--mode: expected lockstep or realtime");
     settings.lockstep = mode == "lockstep";
   }
+  if (ctx.args.has("max-rtf")) {  // --max-rtf R: lockstep, paced at R x real time at most
+    settings.max_rtf = std::stod(ctx.args.get("max-rtf"));
+    if (!(settings.max_rtf >= 0.0)) throw std::invalid_argument("--max-rtf: expected >= 0");
+  }
   return std::make_unique<SimBridgeNode>(ctx, robot, settings, rpc::sim::load_sim_config(c, robot));
 }
 

@@ -230,6 +230,8 @@ void BridgeNode::poll(int64_t now) {
         if (lag > 0) status().stats().add_deadline_misses(1);
         if (lag > kMaxLateTicksPerPoll * period_us_) next_deadline_us_ = rpc::runtime::mono_us() + period_us_;
       }
+    } else if (command_seq_ >= seq_ && now < paced_us()) {
+      // (paced lockstep: the command is here, the tick waits for its wall time)
     } else if (command_seq_ >= seq_) {
       if (waiting_reported_) {
         log().info("lockstep: commands arrive again (tick %lld)", static_cast<long long>(seq_));
@@ -263,12 +265,17 @@ void BridgeNode::poll(int64_t now) {
   Node::poll(now);
 }
 
+int64_t BridgeNode::paced_us() const {
+  if (settings_.max_rtf <= 0.0) return 0;
+  return t0_mono_us_ + static_cast<int64_t>(static_cast<double>(seq_ * period_us_) / settings_.max_rtf);
+}
+
 int64_t BridgeNode::wakeup_us() const {
   int64_t w = Node::wakeup_us();
   if (!started_) return w;
   w = std::min(w, next_description_us_);
   if (!settings_.lockstep) return std::min(w, next_deadline_us_);
-  if (command_seq_ >= seq_) return 0;
+  if (command_seq_ >= seq_) return std::min(w, paced_us());
   return std::min({w, next_republish_us_, waiting_since_us_ + static_cast<int64_t>(settings_.lockstep_timeout_s * 1e6)});
 }
 

@@ -64,6 +64,8 @@ class BridgeNode : public rpc::node::Node {
   int64_t seq() const { return seq_; }
   int64_t utime() const { return utime_; }
   int64_t lockstep_timeouts() const { return lockstep_timeouts_; }
+  /// Paced lockstep (settings.max_rtf > 0): the wall time before which tick seq_ + 1 waits.
+  int64_t paced_us() const;
   uint64_t sensors_digest() const { return sensors_digest_; }
   uint64_t commands_digest() const { return commands_digest_; }
   const rpc::interface::SensorData& sensors() const { return sensors_; }

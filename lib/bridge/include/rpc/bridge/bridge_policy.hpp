@@ -54,6 +54,9 @@ struct BridgeSettings {
   bool lockstep = true;               ///< lockstep (tests, benchmarks) or real time
   double lockstep_timeout_s = 2.0;    ///< [s wall] wait for JOINT_COMMAND(k), then tick anyway
   double republish_period_s = 0.1;    ///< [s wall] lockstep: re-send SENSORS(k) while waiting
+  /// Lockstep no faster than this multiple of real time (0: as fast as the loop goes). 1 keeps a
+  /// deterministic run watchable at the pace of the robot (the viewer, a demo).
+  double max_rtf = 0.0;
   double command_timeout_s = 0.05;    ///< [s robot] a command older than this is lost
   double hold_time_s = 0.0;           ///< [s robot] hold after the timeout, then damp (0: damp)
   double gain_ramp_time_s = 0.2;      ///< [s robot] damping -> command gain ramp

@@ -5,6 +5,7 @@
 //   bridge:
 //     mode: lockstep            # lockstep | realtime
 //     lockstep_timeout: 2.0     # [s wall] wait for JOINT_COMMAND(k), then tick anyway
+//     max_rtf: 0                # lockstep at most this x real time (0: unlimited; --max-rtf)
 //
 // Errors name the file and the key. See bridge_policy.hpp for what each number does.
 #pragma once

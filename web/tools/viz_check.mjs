@@ -1,0 +1,79 @@
+// Drives the viewer in headless Chromium (Debian's, through playwright-core) and prints JSON:
+//   node viz_check.mjs URL live     : silhouette vs the projected base; walk-forward from the
+//                                     page; silhouette again; a live plot series read back
+//   node viz_check.mjs URL replay T : seek to T s, silhouette vs the base at that time
+// The page is opened with ?test=1 (robot flat red on black, fixed camera) so pixels can be
+// counted: the silhouette is the red pixels of the rendered frame, its centroid compared with
+// the screen projection of the estimated base position.
+import { chromium } from 'playwright-core';
+
+const [url, mode, arg] = process.argv.slice(2);
+const out = { ok: true, errors: [] };
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
+});
+const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+page.on('pageerror', (e) => out.errors.push(String(e)));
+page.on('console', (m) => { if (m.type() === 'error' && !m.text().startsWith('Failed to load resource')) out.errors.push(m.text()); });
+page.on('response', (r) => { if (r.status() >= 400 && !r.url().endsWith('/favicon.ico')) out.errors.push(`${r.status()} ${r.url()}`); });
+try {
+await page.goto(url + (url.includes('?') ? '&' : '?') + 'test=1', { waitUntil: 'load' });
+await page.waitForFunction(() => window.rpcViz && window.rpcViz.robotLoaded && window.rpcViz.latest.STATE, null, { timeout: 60000 });
+
+async function silhouette(tag) {
+  await page.waitForTimeout(300);  // a few frames with the latest state
+  const r = await page.evaluate(() => {
+    const c = document.querySelector('#view canvas');
+    const g = document.createElement('canvas');
+    g.width = c.width; g.height = c.height;
+    const ctx = g.getContext('2d');
+    ctx.drawImage(c, 0, 0);
+    const d = ctx.getImageData(0, 0, g.width, g.height).data;
+    let n = 0, sx = 0, sy = 0, minx = 1e9, maxx = -1, miny = 1e9, maxy = -1;
+    for (let y = 0; y < g.height; ++y) for (let x = 0; x < g.width; ++x) {
+      const i = 4 * (y * g.width + x);
+      if (d[i] > 150 && d[i + 1] < 80 && d[i + 2] < 80) { ++n; sx += x; sy += y; minx = Math.min(minx, x); maxx = Math.max(maxx, x); miny = Math.min(miny, y); maxy = Math.max(maxy, y); }
+    }
+    const st = window.rpcViz.latest.STATE;
+    const p = st.base_pos;
+    const proj = window.rpcViz.project(p[0], p[1], p[2]);
+    const com = window.rpcViz.project(st.com_pos[0], st.com_pos[1], st.com_pos[2]);
+    return { pixels: n, cx: n ? sx / n : -1, cy: n ? sy / n : -1, bbox: [minx, miny, maxx, maxy], base: p, base_px: proj, com_px: com,
+             utime: st.utime, size: [g.width, g.height] };
+  });
+  // (a picture for people; the check above is on the rendered pixels)
+  await page.screenshot({ path: `/tmp/viz_${tag}.png`, timeout: 15000 }).catch(() => {});
+  return r;
+}
+
+if (mode === 'live') {
+  // Commands are taken from Balance on.
+  await page.waitForFunction(() => { const v = window.rpcViz.latest; return v.CONTROLLER_STATUS ? v.CONTROLLER_STATUS.locomotion_state === 'Balance' : v.STATE.utime > 4e6; }, null, { timeout: 60000 });
+  out.before = await silhouette('before');
+  await page.evaluate(() => window.rpcViz.addPlot('STATE.com_pos[2]'));
+  await page.evaluate(() => window.rpcViz.command('walk-forward'));
+  await page.waitForFunction(() => window.rpcViz.lastReply, null, { timeout: 10000 });
+  out.reply = await page.evaluate(() => window.rpcViz.lastReply);
+  const x0 = out.before.base[0];
+  await page.waitForFunction((x0) => window.rpcViz.latest.STATE.base_pos[0] > x0 + 0.3, x0, { timeout: 60000 });
+  await page.waitForTimeout(1500);
+  out.after = await silhouette('after');
+  out.plot = await page.evaluate(() => window.rpcViz.plotValues('STATE.com_pos[2]'));
+  out.status = await page.evaluate(() => ({ loco: document.getElementById('loco').textContent, mode: document.getElementById('mode').textContent, ack: document.getElementById('ack').textContent }));
+} else if (mode === 'replay') {
+  await page.evaluate(() => window.rpcViz.pause());
+  const t = Number(arg);
+  await page.evaluate((t) => window.rpcViz.seek(t), t);
+  await page.waitForFunction((t) => Math.abs(window.rpcViz.clock - t) < 1e-3, t, { timeout: 10000 });
+  out.at = await silhouette('replay');
+}
+out.frames = await page.evaluate(() => window.rpcViz.frames);
+} catch (e) {
+  out.ok = false;
+  out.errors.push(String(e));
+  try { out.page = await page.evaluate(() => ({ received: window.rpcViz.received, reply: window.rpcViz.lastReply, ack: document.getElementById('ack').textContent, loco: document.getElementById('loco').textContent })); } catch {}
+}
+await browser.close();
+console.log(JSON.stringify(out));
+process.exit(out.ok ? 0 : 1);
