@@ -1,11 +1,12 @@
-// Logs as other formats (issue 16 item 5): a real run's lcm-logger log (the humanoid in MuJoCo
-// under the supervisor) exported by `rpc_log mcap` and read back by @mcap/core, the reference
+// Logs as other formats (issue 16 item 5): a real run's log recorded by LCM's lcm-logger (the
+// humanoid in MuJoCo under the supervisor) exported by `rpc_log mcap` and read back by @mcap/core, the reference
 // TypeScript reader (web/tools/read_mcap.mjs): the same channels, the same message count per
 // channel, one JSON schema per type, every JSON message parses; the summary readable by the
 // indexed reader. The JSON decoder (rpc::schema::to_json, from the .lcm schema alone) agrees with
 // lcm-gen's decode on every STATE and SENSORS of the log; malformed and unknown messages are kept
 // raw, not dropped. `./rpc plot` writes a PNG.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -40,11 +41,15 @@ std::string run_capture(const std::string& cmd, int* code) {
 class LogExport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    // Recorded by LCM's own lcm-logger (the interoperability this checks), beside the run.
     log_ = testing::TempDir() + "/test_log_" + std::to_string(::getpid()) + ".lcm";
+    const std::string url = rpc::test::unique_udpm_url(905);
+    const pid_t logger = rpc::test::spawn({"/usr/bin/lcm-logger", "-q", "-f", "--lcm-url=" + url, log_});
     const pid_t sup = rpc::test::spawn({rpc::test::bin("rpc_supervisor"), "up", "humanoid_mujoco", "--launch-dir",
-                                        kRoot + "/config/launch", "--lcm", rpc::test::unique_udpm_url(905), "--log",
-                                        log_, "--duration", "2"});
+                                        kRoot + "/config/launch", "--lcm", url, "--duration", "2"});
     rpc::test::wait_for(sup, 60.0);
+    ::kill(logger, SIGINT);
+    rpc::test::wait_for(logger, 10.0);
   }
   static void TearDownTestSuite() { std::remove(log_.c_str()); }
   static std::string log_;

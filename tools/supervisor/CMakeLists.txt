@@ -9,3 +9,8 @@ target_compile_definitions(rpc_supervisor PRIVATE RPC_BINARY_DIR="${CMAKE_BINARY
 # stops cleanly on SIGTERM); used by supervisor tests and as a template.
 add_executable(rpc_heartbeat heartbeat_main.cpp)
 target_link_libraries(rpc_heartbeat PRIVATE rpc_node)
+
+# rpc_logger: the supervisor's lossless --log recorder (logger_main.cpp).
+add_executable(rpc_logger logger_main.cpp)
+target_link_libraries(rpc_logger PRIVATE rpc_bus rpc_runtime)
+add_dependencies(rpc_supervisor rpc_logger)

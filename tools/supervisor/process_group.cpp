@@ -37,7 +37,7 @@ bool ProcessGroup::spawn(Child& c) {
   const ProcessSpec& spec = c.spec;
   std::vector<std::string> args{spec.resolved};
   args.insert(args.end(), spec.args.begin(), spec.args.end());
-  if (spec.name != "lcm-logger") args.insert(args.end(), {"--name", spec.name});
+  args.insert(args.end(), {"--name", spec.name});
   if (spec.rt_priority > 0) args.insert(args.end(), {"--rt-priority", std::to_string(spec.rt_priority)});
   if (!spec.cpus.empty()) args.insert(args.end(), {"--cpus", spec.cpus});
   std::vector<char*> argv;
@@ -170,7 +170,7 @@ void ProcessGroup::run_pending_restarts(int64_t now) {
 
 bool ProcessGroup::check_liveness(int64_t now) {
   for (Child& c : children_) {
-    if (!c.running || c.spec.name == "lcm-logger" || !c.spec.wait_ready) continue;
+    if (!c.running || !c.spec.wait_ready) continue;
     const ProcessView* v = monitor_.find(c.spec.name);
     const bool heard = v != nullptr && v->last.pid == c.pid;
     // A (re)started process has ready_timeout for its first status; then liveness.timeout.

@@ -7,7 +7,7 @@
 // --in-process: the launch's nodes in this one process over the in-memory bus (sim launches);
 // --mirror (implied by --log): every message also published on LCM (lcm-logger, lcm-spy, the
 // console see everything, and the console's commands come in).
-// --log FILE: every channel into an LCM log: lcm-logger on the launch's URL, or, in process, the
+// --log FILE: every channel into an LCM log: rpc_logger (lossless, logger_main.cpp) on the launch's URL, or, in process, the
 // memory bus written by the supervisor itself (lossless: a lockstep run outpaces a socket reader).
 // At the end it prints the run summary (per process: ticks, robot vs wall time, real-time factor,
 // tick compute p50 / p99 from PROCESS_STATUS); --summary FILE also writes it as YAML.
@@ -187,15 +187,13 @@ int run_up(const Options& o) {
               launch.auth_key.empty() ? "" : ", commands authenticated with ", launch.auth_key.c_str());
   if (!o.log_file.empty() && !o.in_process) {
     rpc::supervisor::ProcessSpec logger;
-    logger.name = "lcm-logger";
+    logger.name = "logger";
     // The observer must not be the one that falls behind: a lockstep run goes as fast as the
-    // host allows, and a starved logger overflows its socket (loss in the log, not in the loop).
-    // So it runs at nice -10, every thread of it (without the privilege nice says so and runs it
-    // at the normal priority).
+    // host allows. rpc_logger (logger_main.cpp) reads from a 64 MiB socket buffer and drains it
+    // when stopped (it is stopped last); at nice -10, every thread of it (without the privilege
+    // nice says so and runs it at the normal priority).
     logger.resolved = "/usr/bin/nice";
-    // A 4 MiB socket buffer (liblcm's default 208 kB drops datagrams when the host is busy).
-    logger.args = {"-n", "-10", "/usr/bin/lcm-logger", "-q", "-f", "--lcm-url=" + url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304",
-                   o.log_file};
+    logger.args = {"-n", "-10", std::string(RPC_BINARY_DIR) + "/bin/rpc_logger", "--lcm", url, o.log_file};
     logger.wait_ready = false;
     if (!group.start(logger)) return group.stop_all(1);
     std::printf("supervisor: logging every channel to %s\n", o.log_file.c_str());
