@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -59,6 +60,11 @@ inline Supervised start_launch(const std::string& launch_dir, const std::string&
 
 /// What the robot does, seen over LCM.
 struct RobotWatch {
+  // The bridge's channels are bound to the first publisher for good: the bridge is never
+  // restarted in these runs, while a fuzzer, bound after a stall of the host (kOnePublisher
+  // rebinds after 100 ms of silence), would make the observer see its NaN heights and damping
+  // modes (CI, a loaded machine). The controller's status follows a restarted controller.
+  static constexpr rpc::bus::SourcePolicy kPinned{true, std::numeric_limits<int64_t>::max()};
   explicit RobotWatch(const std::string& url) : node(url) {
     node.subscribe<rpc::ground_truth_t>("GROUND_TRUTH", [this](const rpc::ground_truth_t& g, const RxInfo&) {
       utime = g.utime;
@@ -66,11 +72,11 @@ struct RobotWatch {
       base_x = g.base_pos[0];
       min_base_z = std::min(min_base_z, base_z);
       other_contacts = std::max(other_contacts, static_cast<int>(g.num_other_contacts));
-    }, rpc::bus::kOnePublisher);  // (the robot's own publishers: a fault run may add strays)
+    }, kPinned);
     node.subscribe<rpc::sensors_t>("SENSORS", [this](const rpc::sensors_t& s, const RxInfo&) {
       ++mode_ticks[s.bridge_mode];
       mode = s.bridge_mode;
-    }, rpc::bus::kOnePublisher);
+    }, kPinned);
     node.subscribe<rpc::controller_status_t>("CONTROLLER_STATUS", [this](const rpc::controller_status_t& c,
                                                                          const RxInfo&) {
       state = c.locomotion_state;
