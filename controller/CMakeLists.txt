@@ -6,6 +6,9 @@ add_library(rpc_controller STATIC
   src/interrupt_handler.cpp
   src/locomotion_states.cpp
   src/manipulation_states.cpp
+  src/mpc_coordinator.cpp
+  src/mpc_locomotion_config.cpp
+  src/mpc_locomotion_state.cpp
   src/state_machine.cpp
   src/swing_foot_manager.cpp
   src/task_gain_handler.cpp
@@ -14,7 +17,7 @@ add_library(rpc_controller STATIC
   src/walking_states.cpp
   src/wbc_solver.cpp)
 target_include_directories(rpc_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rpc_controller PUBLIC rpc_wbc rpc_planning rpc_interp rpc_model rpc_robot rpc_config rpc_runtime)
+target_link_libraries(rpc_controller PUBLIC rpc_mpc rpc_wbc rpc_planning rpc_interp rpc_model rpc_robot rpc_config rpc_runtime)
 
 add_library(rpc_controller_node STATIC src/controller_node.cpp)
 target_link_libraries(rpc_controller_node PUBLIC rpc_controller rpc_node rpc_codec rpc_auth)

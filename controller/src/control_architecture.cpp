@@ -5,6 +5,7 @@
 
 #include "rpc/controller/locomotion_states.hpp"
 #include "rpc/controller/manipulation_states.hpp"
+#include "rpc/controller/mpc_locomotion_state.hpp"
 #include "rpc/controller/walking_states.hpp"
 #include "rpc/runtime/clock.hpp"
 #include "rpc/config/config.hpp"
@@ -178,6 +179,10 @@ void ControlArchitecture::build_states() {
         locomotion_.add(std::make_unique<SingleSupportSwingState>(*this, *walking_, left));
         locomotion_.add(std::make_unique<ContactTransitionEndState>(*this, *walking_, left));
       }
+    }
+    if (cfg_.mpc.enabled()) {
+      mpc_ = std::make_unique<MpcCoordinator>(*this, cfg_.mpc);
+      locomotion_.add(std::make_unique<MpcLocomotionState>(*this, *mpc_));
     }
     locomotion_.set_initial("Initialize");
   } else if (posture_ != nullptr) {  // fixed base: posture only

@@ -115,7 +115,7 @@ void load_wbc(const Config& c, ControllerConfig& cfg) {
 ControllerConfig load_controller_config(const std::string& path) {
   const Config c = Config::load(path);
   c.check_keys({"robot", "wbc", "joint_gains", "contacts", "tasks", "locomotion", "manipulation", "ihwbc", "wbic",
-                "walking"});
+                "walking", "mpc"});
   ControllerConfig cfg;
   cfg.file = path;
   const rpc::robot::RobotDescription robot = rpc::robot::load_robot_of(c);
@@ -155,6 +155,18 @@ ControllerConfig load_controller_config(const std::string& path) {
   if (c.has("manipulation")) load_manipulation(c.child("manipulation"), cfg);
   load_wbc(c, cfg);
   if (c.has("walking")) load_walking_config(c.child("walking"), robot, cfg.walking);
+  if (c.has("mpc")) {
+    const Config m = c.child("mpc");
+    load_mpc_locomotion_config(m, robot, cfg.mpc);
+    for (const MpcFootSpec& f : cfg.mpc.feet) {
+      bool found = false;
+      for (const ContactSpec& k : cfg.contacts) found = found || k.name == f.contact;
+      if (!found) throw ConfigError(m.where("feet", "'" + f.contact + "' is not among contacts:"));
+      bool task = false;
+      for (const TaskSpec& t : cfg.tasks) task = task || (t.name == f.pos_task && t.type == "link_pos");
+      if (!task) throw ConfigError(m.where("feet", "pos_task '" + f.pos_task + "' is not a link_pos task of tasks:"));
+    }
+  }
   return cfg;
 }
 

@@ -36,6 +36,18 @@ ControllerNode::ControllerNode(rpc::node::NodeContext& ctx, const ControllerConf
   rpc::codec::to_msg(cmd_, cmd_msg_);
   if (arch_.walking() != nullptr) incoming_.reserve(cfg.walking.max_steps, 64 * cfg.walking.max_steps + 64);
   status_msg_.wbc = arch_.wbc().name();
+  if (const MpcCoordinator* mpc = arch_.mpc()) {
+    const int N = mpc->config().horizon, nc = mpc->num_feet();
+    auto& p = mpc_plan_msg_;
+    p.horizon = N;
+    p.dt = mpc->config().dt;
+    p.num_contacts = static_cast<int8_t>(nc);
+    p.force.assign(static_cast<std::size_t>(N), std::vector<std::vector<double>>(static_cast<std::size_t>(nc), std::vector<double>(3, 0.0)));
+    p.contact.assign(static_cast<std::size_t>(N), std::vector<int8_t>(static_cast<std::size_t>(nc), 0));
+    p.com_pos.assign(static_cast<std::size_t>(N), std::vector<double>(3, 0.0));
+    p.base_rpy.assign(static_cast<std::size_t>(N), std::vector<double>(3, 0.0));
+    p.foot_target.assign(static_cast<std::size_t>(nc), std::vector<double>(3, 0.0));
+  }
   if (input == Input::kGroundTruth) {
     rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_sensors(m); },
                                         rpc::bus::kOnePublisher);
@@ -160,6 +172,7 @@ void ControllerNode::tick(const rpc::interface::RobotState& s) {
     return;
   }
   if (walk != nullptr && s.num_feet() >= 2) walk->set_measured_contacts(s.foot_contact[0] != 0, s.foot_contact[1] != 0);
+  if (MpcCoordinator* mpc = arch_.mpc()) mpc->set_measured_contacts(s.foot_contact.data(), s.num_feet());
   if (!s.to_generalized(arch_.robot().model().floating_base(), q_, v_)) {
     reject_input(*state_ch_, "STATE rejected: NaN/Inf or a base quaternion that is not unit");
     return;
@@ -175,6 +188,7 @@ void ControllerNode::tick(const rpc::interface::RobotState& s) {
   ++ticks_;
   if (!ok) stats.set_error("WBC QP failed: previous command kept");
   publish_command(s);
+  if (arch_.mpc() != nullptr && arch_.mpc()->take_plan()) publish_mpc_plan(s);
   if (s.utime >= next_status_utime_) {
     publish_controller_status(s.utime, s.seq);
     next_status_utime_ = s.utime + kStatusPeriodUs;
@@ -251,7 +265,8 @@ void ControllerNode::apply_due_events(int64_t utime) {
 
 void ControllerNode::apply_operator(const rpc::operator_command_t& m) {
   const char* reason = "";
-  const bool ok = interrupts_.handle(m.command, now_, &reason);
+  const int n = std::min<int>(m.num_values, static_cast<int>(m.values.size()));
+  const bool ok = interrupts_.handle(m.command, m.values.data(), n, now_, &reason);
   status_msg_.last_operator_id = m.command_id;
   status_msg_.last_operator_command = m.command;
   status_msg_.last_operator_accepted = ok;
@@ -351,10 +366,54 @@ void ControllerNode::publish_controller_status(int64_t utime, int64_t seq) {
     st.dcm_act[k] = xi[k];
     st.dcm_des[k] = xi_des[k];
   }
+  // MPC: the operator's velocity target, and the measured heading-frame CoM velocity and yaw rate
+  const MpcCoordinator* mpc = arch_.mpc();
+  const Eigen::VectorXd& q = arch_.q();
+  if (q.size() >= 7 && arch_.robot().model().floating_base()) {
+    const Eigen::Matrix3d R = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+    const double yaw = std::atan2(R(1, 0), R(0, 0));
+    const Eigen::Vector3d vc = arch_.robot().com_velocity();
+    const Eigen::Vector3d w_W = R * arch_.v().segment<3>(3);
+    st.mpc_velocity_measured[0] = std::cos(yaw) * vc.x() + std::sin(yaw) * vc.y();
+    st.mpc_velocity_measured[1] = -std::sin(yaw) * vc.x() + std::cos(yaw) * vc.y();
+    st.mpc_velocity_measured[2] = w_W.z();
+  }
+  for (int k = 0; k < 3; ++k) st.mpc_velocity_command[k] = mpc != nullptr ? mpc->velocity_target()[k] : 0.0;
   st.qp_status = static_cast<int8_t>(arch_.wbc().status());
   st.qp_solve_us = arch_.last_solve_us();
   st.qp_failures = static_cast<int32_t>(arch_.wbc_failures());
   rpc::bus::publish(bus(), "CONTROLLER_STATUS", st);
+}
+
+// ---- MPC_PLAN -----------------------------------------------------------------------------------
+void ControllerNode::publish_mpc_plan(const rpc::interface::RobotState& s) {
+  const MpcCoordinator& mpc = *arch_.mpc();
+  const rpc::mpc::LocomotionMpc& loco = mpc.mpc();
+  const rpc::mpc::MpcSolution& sol = loco.solution();
+  const rpc::mpc::MpcProblem& pb = loco.problem();
+  auto& p = mpc_plan_msg_;
+  p.utime = s.utime;
+  p.seq = s.seq;
+  for (int k = 0; k < p.horizon; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    for (int c = 0; c < p.num_contacts; ++c) {
+      const auto cu = static_cast<std::size_t>(c);
+      for (int a = 0; a < 3; ++a) p.force[ku][cu][static_cast<std::size_t>(a)] = sol.wrench_at(k, c)[a];
+      p.contact[ku][cu] = pb.contact(k, c) ? 1 : 0;
+    }
+    for (int a = 0; a < 3; ++a) {
+      p.com_pos[ku][static_cast<std::size_t>(a)] = sol.states(rpc::mpc::kPos + a, k + 1);
+      p.base_rpy[ku][static_cast<std::size_t>(a)] = sol.states(rpc::mpc::kTheta + a, k + 1);
+    }
+  }
+  for (int c = 0; c < p.num_contacts; ++c) {
+    for (int a = 0; a < 3; ++a) p.foot_target[static_cast<std::size_t>(c)][static_cast<std::size_t>(a)] = loco.foot_target(c)[a];
+  }
+  for (int a = 0; a < 3; ++a) p.velocity_command[a] = mpc.velocity_command()[a];
+  p.solve_time_us = mpc.last_solve_us();
+  p.build_time_us = mpc.last_build_us();
+  p.status = static_cast<int8_t>(sol.status);
+  rpc::bus::publish(bus(), "MPC_PLAN", p);
 }
 
 }  // namespace rpc::controller

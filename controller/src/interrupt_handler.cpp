@@ -5,9 +5,16 @@
 
 namespace rpc::controller {
 
-bool InterruptHandler::handle(const std::string& c, double now, const char** reason) {
+bool InterruptHandler::handle(const std::string& c, const double* values, int n, double now, const char** reason) {
   *reason = "";
+  MpcCoordinator* mpc = arch_.mpc();
+  const bool in_mpc = mpc != nullptr && arch_.locomotion().current_name() == "MPCLocomotion";
   if (c == "sway") return arch_.locomotion().request("Swaying", reason);
+  if (c == "balance" && in_mpc) {
+    mpc->request_stop();
+    *reason = "MPC stop: feet down, then Balance";
+    return true;
+  }
   if (c == "balance") return arch_.locomotion().request("Balance", reason);
   if (c == "gripper-open" || c == "gripper-close") {
     if (!arch_.set_gripper(c == "gripper-close", now)) {
@@ -29,8 +36,30 @@ bool InterruptHandler::handle(const std::string& c, double now, const char** rea
     return arch_.walking()->request(walk, now, reason);
   }
   if (c.rfind("mpc-", 0) == 0) {
-    *reason = "MPC locomotion is not available yet";
-    return false;
+    if (mpc == nullptr) {
+      *reason = "this robot's controller config has no mpc section";
+      return false;
+    }
+    if (c == "mpc-start") {
+      if (in_mpc) {
+        *reason = "MPC locomotion is already running";
+        return false;
+      }
+      return arch_.locomotion().request("MPCLocomotion", reason);
+    }
+    if (c == "mpc-stop") {
+      if (!in_mpc || !mpc->running()) {
+        *reason = "MPC locomotion is not running";
+        return false;
+      }
+      mpc->request_stop();
+      return true;
+    }
+    if (c == "mpc-velocity") return mpc->set_velocity(values, n, false, reason);
+    if (c == "mpc-vx-up" || c == "mpc-vx-down" || c == "mpc-vy-up" || c == "mpc-vy-down" || c == "mpc-yaw-up" ||
+        c == "mpc-yaw-down") {
+      return mpc->set_velocity(values, n, true, reason);
+    }
   }
   *reason = "unknown command";
   return false;

@@ -1,6 +1,7 @@
 #include "rpc/controller/wbc_solver.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 
 namespace rpc::controller {
 namespace {
@@ -20,6 +21,16 @@ class WbcAdapter : public WbcSolver {
   rpc::qp::QpStatus status() const override { return w_.status(); }
   const rpc::wbc::Actuation& actuation() const override { return w_.actuation(); }
   const char* name() const override { return name_; }
+  bool set_wbic_weights(double w_floating, double w_rf) override {
+    if constexpr (std::is_same_v<Wbc, rpc::wbc::Wbic>) {
+      w_.set_weights(w_floating, w_rf);
+      return true;
+    } else {
+      (void)w_floating;
+      (void)w_rf;
+      return false;
+    }
+  }
 
  private:
   Wbc w_;

@@ -141,10 +141,12 @@ void ConsoleView::controller(Frame& f, const ConsoleState& s, int64_t now_us) co
                    c.qp_status, c.qp_solve_us, c.qp_failures,
                    age > config_.stale_after_s ? "   (STALE)" : ""),
         age > config_.stale_after_s ? Style::kAlert : Style::kTitle);
-  f.add("  " + contact_text(c) +
-        printf_str("   MPC cmd: vx %+.2f m/s  vy %+.2f m/s  yaw %+.2f rad/s",
+  f.add("  " + contact_text(c));
+  f.add(printf_str("  MPC cmd: vx %+.2f m/s  vy %+.2f m/s  yaw %+.2f rad/s   measured: vx %+.2f  vy %+.2f  "
+                   "yaw %+.2f",
                    c.mpc_velocity_command[0], c.mpc_velocity_command[1],
-                   c.mpc_velocity_command[2]));
+                   c.mpc_velocity_command[2], c.mpc_velocity_measured[0],
+                   c.mpc_velocity_measured[1], c.mpc_velocity_measured[2]));
   f.add("  " + error_line("CoM", c.com_des, c.com_act) + "   " +
         error_line("DCM", c.dcm_des, c.dcm_act));
   f.add(

@@ -1,4 +1,5 @@
 rpc_add_test(test_controller_unit SOURCES test_controller_unit.cpp LIBS rpc_controller rpc_test_alloc_counter)
+rpc_add_test(test_mpc_locomotion_unit SOURCES test_mpc_locomotion_unit.cpp LIBS rpc_controller rpc_test_alloc_counter)
 rpc_add_test(test_balance_e2e SOURCES test_balance_e2e.cpp LIBS rpc_lcmtypes PkgConfig::LCM Eigen3::Eigen TIMEOUT 1500)
 rpc_add_test(test_arm_e2e SOURCES test_arm_e2e.cpp LIBS rpc_model rpc_runtime rpc_config rpc_lcmtypes PkgConfig::LCM TIMEOUT 400)
 foreach(t test_balance_e2e test_arm_e2e)

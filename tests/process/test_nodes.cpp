@@ -295,6 +295,50 @@ TEST(ControllerNode, GroundTruthPairingTickDoesNotAllocate) {
   EXPECT_GE(loop.ctl->ticks(), 1800);
 }
 
+// The quadruped in MuJoCo, the KF estimator and the controller trotting with the convex MPC in its
+// tick (issue 15): the MPC ticks (solve, MPC_PLAN publication, lift-offs, touchdowns) allocate
+// nothing either.
+TEST(ControllerNode, MpcTrotTickDoesNotAllocate) {
+  Loop loop;
+  auto c1 = context(loop.bus, "sim_bridge", {"--config", "config/sim/quadruped_mujoco.yaml"});
+  auto& sim = loop.add<rpc::sim_bridge::SimBridgeNode>(rpc::sim_bridge::SimBridgeNode::make(c1));
+  auto c2 = context(loop.bus, "estimator", {"--config", "config/estimator/quadruped.yaml", "--mode", "kf"});
+  loop.add<rpc::estimator::EstimatorNode>(rpc::estimator::EstimatorNode::make(c2));
+  auto c3 = context(loop.bus, "controller", {"--config", "config/controller/quadruped.yaml"});
+  auto& ctl = loop.add<rpc::controller::ControllerNode>(rpc::controller::ControllerNode::make(c3));
+  int plans = 0;
+  rpc::bus::subscribe<rpc::mpc_plan_t>(loop.bus, "MPC_PLAN", [&](const rpc::mpc_plan_t&) { ++plans; });
+  loop.start();
+  auto run_to = [&](double t) {
+    ASSERT_TRUE(loop.step_until([&] { return sim.utime() >= static_cast<int64_t>(t * 1e6); }));
+  };
+  run_to(1.5);  // Balance
+  ASSERT_EQ(ctl.arch().locomotion().current_name(), "Balance");
+  rpc::operator_command_t op{};
+  op.command = "mpc-start";
+  op.command_id = 1;
+  op.source = "test";
+  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  run_to(1.6);
+  op.command = "mpc-velocity";
+  op.command_id = 2;
+  op.values = {0.3, 0.0, 0.0};
+  op.num_values = 3;
+  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  run_to(2.5);  // trotting, every buffer at its size
+  ASSERT_EQ(ctl.arch().locomotion().current_name(), "MPCLocomotion");
+  const int plans0 = plans;
+  std::size_t allocations = 0;
+  for (int k = 0; k < 600; ++k) {
+    rpc::test::AllocGuard g;
+    loop.step();  // bridge step, SENSORS, STATE, controller tick (+ MPC every 30 ms), JOINT_COMMAND
+    allocations += g.count();
+  }
+  EXPECT_EQ(allocations, 0u) << "trotting ticks with the MPC";
+  EXPECT_GE(plans - plans0, 15) << "MPC_PLAN at 33 Hz";
+  EXPECT_EQ(ctl.arch().mpc()->mpc_failures(), 0);
+}
+
 // ---- scenario ------------------------------------------------------------------------------------
 TEST(ScenarioNode, SendsEventsAheadWithTheirEffectTimeAndDetectsAFall) {
   rpc::bus::MemoryBus bus;

@@ -70,9 +70,9 @@ const LegMeasurement& LegKinematics::compute(const rpc::interface::SensorData& s
     const auto k = static_cast<std::size_t>(i);
     const rm::SE3& X_WF = data_.X_WF[static_cast<std::size_t>(foot_frame_[k])];
     m_.r_W[k] = X_WF.p;
-    m_.rdot_W[k] =
-        rm::frame_velocity(model_, data_, foot_frame_[k], rm::ReferenceFrame::kLocalWorldAligned)
-            .head<3>();
+    const auto vel = rm::frame_velocity(model_, data_, foot_frame_[k], rm::ReferenceFrame::kLocalWorldAligned);
+    m_.rdot_W[k] = vel.head<3>();
+    if (rolling_radius_ > 0.0) m_.rdot_W[k] -= rolling_radius_ * vel.tail<3>().cross(Eigen::Vector3d::UnitZ());
     m_.normal_force[k] = X_WF.R.row(2).dot(s.foot_wrench_S.col(i).head<3>());
   }
   return m_;

@@ -50,7 +50,10 @@ StateEstimator::StateEstimator(const EstimatorConfig& cfg)
                  static_cast<int>(cfg.foot_frames.size())),
       simple_(cfg),
       kf_(cfg, static_cast<int>(cfg.foot_frames.size())),
-      omega_(std::sqrt(cfg.gravity / cfg.com_height_nominal)) {}
+      omega_(std::sqrt(cfg.gravity / cfg.com_height_nominal)) {
+  // point feet are spheres (centre = foot frame, radius = its height above the ground in contact)
+  if (cfg.foot_type == FootType::kPoint) kin_.set_rolling_radius(cfg.foot_ground_height);
+}
 
 void StateEstimator::init_state(rpc::interface::RobotState& out) const { out.resize(num_joints(), num_feet()); }
 void StateEstimator::init_sensors(rpc::interface::SensorData& s) const { s.resize(num_joints(), num_feet()); }

@@ -1,6 +1,7 @@
 #include "rpc/mpc/convex_mpc.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace rpc::mpc {
@@ -36,8 +37,16 @@ bool ConvexMpc::build(const MpcProblem& problem) {
 }
 
 const MpcSolution& ConvexMpc::update(const MpcProblem& problem) {
-  if (!build(problem)) return fail(QpStatus::InvalidInput, "non-finite or inconsistent problem");
-  return solve();
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  const bool built = build(problem);
+  const Clock::time_point t1 = Clock::now();
+  last_build_us_ = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  last_solve_us_ = 0.0;
+  if (!built) return fail(QpStatus::InvalidInput, "non-finite or inconsistent problem");
+  const MpcSolution& s = solve();
+  last_solve_us_ = std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
+  return s;
 }
 
 const std::uint8_t* ConvexMpc::warm_guess() {

@@ -28,6 +28,7 @@
 #include "rpc/controller/hand_trajectory_manager.hpp"
 #include "rpc/controller/joint_posture_manager.hpp"
 #include "rpc/controller/max_normal_force_manager.hpp"
+#include "rpc/controller/mpc_coordinator.hpp"
 #include "rpc/controller/state_machine.hpp"
 #include "rpc/controller/task_gain_handler.hpp"
 #include "rpc/controller/task_weight_manager.hpp"
@@ -66,6 +67,7 @@ class ControlArchitecture {
   const StateMachine& manipulation() const { return manipulation_; }
   TaskGainHandler& gains() { return *gains_; }
   const WbcSolver& wbc() const { return *wbc_; }
+  WbcSolver& wbc_solver() { return *wbc_; }
 
   FloatingBaseManager* floating_base() { return floating_base_.get(); }
   JointPostureManager* posture() { return posture_.get(); }
@@ -75,6 +77,9 @@ class ControlArchitecture {
   /// Walking (DCM plans, swing feet); null when the config has no `walking:`.
   WalkingCoordinator* walking() { return walking_.get(); }
   const WalkingCoordinator* walking() const { return walking_.get(); }
+  /// Convex-MPC locomotion (MPCLocomotion state); null when the config has no `mpc:`.
+  MpcCoordinator* mpc() { return mpc_.get(); }
+  const MpcCoordinator* mpc() const { return mpc_.get(); }
   int hand_index(const std::string& frame_or_name) const;
   const std::string& hand_frame(int i) const { return hand_frames_[static_cast<std::size_t>(i)]; }
 
@@ -117,6 +122,7 @@ class ControlArchitecture {
   std::vector<std::unique_ptr<HandTrajectoryManager>> hands_;
   std::vector<std::string> hand_frames_;
   std::unique_ptr<WalkingCoordinator> walking_;
+  std::unique_ptr<MpcCoordinator> mpc_;
   StateMachine locomotion_{"locomotion"};
   StateMachine manipulation_{"manipulation"};
   rpc::wbc::Task* joint_task_ = nullptr;

@@ -27,6 +27,7 @@
 //           integrator: {vel_cutoff_hz: 2, pos_cutoff_hz: 1, max_pos_err: 0.2}}
 //   wbic: {w_floating: 1.0, w_rf: 1e-6}
 //   walking: {feet: [...], swing_height: 0.05, ...}   # optional, see walking_config.hpp
+//   mpc: {feet: [...], horizon: 10, dt: 0.03, gait: trot, ...}   # optional, mpc_locomotion_config.hpp
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +37,7 @@
 #include <vector>
 
 #include "rpc/model/joint_coupling.hpp"
+#include "rpc/controller/mpc_locomotion_config.hpp"
 #include "rpc/controller/walking_config.hpp"
 #include "rpc/wbc/ihwbc.hpp"
 #include "rpc/wbc/wbic.hpp"
@@ -84,6 +86,7 @@ struct ControllerConfig {
   std::string gripper_joint;
   double gripper_open = 0.0, gripper_closed = 0.0;
   WalkingConfig walking;  ///< `walking:` (walking_config.hpp); empty feet: no walking
+  MpcLocomotionConfig mpc;  ///< `mpc:` (mpc_locomotion_config.hpp); empty feet: no MPC locomotion
   rpc::wbc::IhwbcConfig ihwbc;
   rpc::wbc::WbicConfig wbic;
 };

@@ -17,7 +17,9 @@
 // passed (then the walk is refused and the tick runs in Balance). Every earlier tick runs
 // normally, so a run is reproducible whatever the planner's latency.
 // Measured foot contacts (STATE foot_contact[0] = left, [1] = right) feed early-touchdown
-// detection. A STATE that is stale, out of order, of the wrong size or not finite is refused and
+// detection; with `mpc:` every foot's contact feeds the MpcCoordinator's touchdown detection,
+// and MPC_PLAN (forces, schedule, predicted CoM / rpy, foot targets, build and solve times) is
+// published after every MPC update (at the MPC rate, inside the tick). A STATE that is stale, out of order, of the wrong size or not finite is refused and
 // counted (no command: in lockstep the bridge times out and applies its policy).
 // Real-time: the tick (decode, pairing, the architecture update, encode, publish) does not
 // allocate once warm (tests/controller: the node driven over a MemoryBus under an AllocGuard).
@@ -37,6 +39,7 @@
 #include "rpc/interface/sensor_data.hpp"
 #include "rpc/joint_command_t.hpp"
 #include "rpc/locomotion_plan_t.hpp"
+#include "rpc/mpc_plan_t.hpp"
 #include "rpc/node/event_queue.hpp"
 #include "rpc/node/node.hpp"
 #include "rpc/operator_command_t.hpp"
@@ -84,6 +87,7 @@ class ControllerNode final : public rpc::node::Node {
   void publish_plan_request();
   void publish_command(const rpc::interface::RobotState& s);
   void publish_controller_status(int64_t utime, int64_t seq);
+  void publish_mpc_plan(const rpc::interface::RobotState& s);
   template <class Msg>
   void queue_or_apply(rpc::node::EventQueue<Msg>& q, const Msg& m, void (ControllerNode::*apply)(const Msg&));
   /// With --auth-key: false (counted, named) unless `raw` is authenticated for its channel.
@@ -111,6 +115,7 @@ class ControllerNode final : public rpc::node::Node {
   rpc::joint_command_t cmd_msg_{};
   rpc::controller_status_t status_msg_{};
   rpc::plan_request_t request_msg_{};
+  rpc::mpc_plan_t mpc_plan_msg_{};  ///< sized once (MPC configs only)
   rpc::planning::PlanRequest request_;
   rpc::planning::LocomotionPlan incoming_;
   // timed events

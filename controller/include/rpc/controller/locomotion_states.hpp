@@ -5,7 +5,7 @@
 //   StandUp    — CoM to the centre of support at the configured height and the
 //                torso level, minimum-jerk.  -> Balance
 //   Balance    — holds the CoM target (after a sway, returns to it smoothly);
-//                accepts Swaying (and the walking states once they exist).
+//                accepts Swaying, the walking states and MPCLocomotion (mpc-start).
 //   Swaying    — CoM = centre + A sin(2 pi f t) per axis (A, f from config),
 //                with the analytic velocity and acceleration; accepts Balance.
 // Real-time safety: every callback is allocation-free.
@@ -53,7 +53,8 @@ class BalanceState : public State {
   bool end_of_state(double) const override { return false; }
   /// Swaying, or the first walking state of a plan (requested by the WalkingCoordinator).
   bool accepts_interrupt(const std::string& target) const override {
-    return target == "Swaying" || target == "LeftContactTransitionStart" || target == "RightContactTransitionStart";
+    return target == "Swaying" || target == "LeftContactTransitionStart" || target == "RightContactTransitionStart" ||
+           target == "MPCLocomotion";
   }
 
  private:

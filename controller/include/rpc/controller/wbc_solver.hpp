@@ -22,6 +22,9 @@ class WbcSolver {
   virtual rpc::qp::QpStatus status() const = 0;
   virtual const rpc::wbc::Actuation& actuation() const = 0;
   virtual const char* name() const = 0;
+  /// WBIC: the reaction-force QP weights (w_floating, w_rf); false (nothing changes) for IHWBC.
+  /// Allocation-free.
+  virtual bool set_wbic_weights(double /*w_floating*/, double /*w_rf*/) { return false; }
 };
 
 /// "ihwbc" or "wbic"; the container must be complete.

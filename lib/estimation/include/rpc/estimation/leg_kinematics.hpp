@@ -11,6 +11,10 @@
 // With the base at the origin, orientation R_WB and v = [0, w_B, qd]:
 //   r_i     = p_WF_i - p_WB = R_WB fk_i(q)       (world axes)
 //   rdot_i  = d/dt r_i = w_W x r_i + R_WB J_i(q) qd
+//             point feet (spheres of radius rho rigid on the shank, set_rolling_radius): the
+//             velocity of the foot's material point at the ground, rdot_i - rho (w_F x e_z),
+//             which is zero in stance when the sphere rolls (its centre moves with the shank's
+//             rotation: rho w_F, ~8 % of the speed of a trot at 0.5 m/s otherwise)
 //   fn_i    = e_z . (R_WF_i f_S,i)              (world-vertical ground force, from the
 //             sole-frame foot wrench of SENSORS)
 //   c_rel   = com_W - p_WB,  cdot_rel = vcom_W - v_WB    (CoM from the model)
@@ -69,6 +73,9 @@ class LegKinematics {
                                 const Eigen::Vector3d& omega_W);
 
   const LegMeasurement& measurement() const { return m_; }
+  /// Sphere radius of point feet (0: the foot frame's own velocity, surface feet).
+  void set_rolling_radius(double rho) { rolling_radius_ = rho; }
+  double rolling_radius() const { return rolling_radius_; }
   const rpc::model::Model& model() const { return model_; }
   int num_joints() const { return static_cast<int>(model_.joints().size()); }
   /// Constant placement of the IMU in the base frame.
@@ -78,6 +85,7 @@ class LegKinematics {
   const rpc::model::Model& model_;
   rpc::model::Data data_;
   rpc::model::SE3 X_BI_;
+  double rolling_radius_ = 0.0;
   std::vector<int> foot_frame_;
   Eigen::VectorXd q0_;
   Eigen::VectorXd v0_;

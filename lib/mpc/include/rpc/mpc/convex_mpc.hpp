@@ -61,6 +61,9 @@ class ConvexMpc {
   const MpcConfig& config() const { return config_; }
   const CondensedMpcQp& qp() const { return qp_; }
   const BlockRowQpResult& qp_result() const { return solver_.result(); }
+  /// Wall time of the last update()'s build() and solve() [us] (steady clock).
+  double last_build_us() const { return last_build_us_; }
+  double last_solve_us() const { return last_solve_us_; }
   /// Forgets the previous active set (the next solve starts cold).
   void reset_warm_start() { have_prev_ = false; }
 
@@ -77,6 +80,7 @@ class ConvexMpc {
   double time_ = 0.0;
   bool have_prev_ = false;
   double prev_time_ = 0.0;
+  double last_build_us_ = 0.0, last_solve_us_ = 0.0;
   std::vector<std::uint8_t> prev_active_;  // [(k nc + c) kMaxConeRows + r]
   std::vector<std::uint8_t> guess_;        // per row of the current build
 };

@@ -1,0 +1,129 @@
+// MpcCoordinator: convex-MPC locomotion inside the controller (issue 15). Owned by the
+// ControlArchitecture when the config has `mpc:`; driven by the MPCLocomotion state.
+//
+// Every control tick (step(t), 1 kHz):
+//  1. the operator's velocity target (mpc-velocity / mpc-v*-up|down) is clamped to the
+//     configured limits and the applied command ramps towards it at the configured rates;
+//  2. the gait: stand first, the configured gait from the first gait boundary after
+//     start_delay; on mpc-stop, once the command is below stop.speed, stand from the next
+//     touchdown (the swinging feet set down, nobody lifts off), and after stop.settle_time with
+//     every foot down the state returns to Balance;
+//  3. the MPC (rpc::mpc::LocomotionMpc) runs when robot time reaches the next multiple of dt
+//     (so gait boundaries and MPC steps coincide), from the measured state: base rpy, CoM,
+//     world angular velocity, CoM velocity, feet by forward kinematics, and the contacts as
+//     this coordinator sees them (estimator contact + touchdown detection below);
+//  4. feet: a scheduled lift-off starts a SwingTrajectory from the measured foot to the MPC's
+//     Raibert target (touchdown_depth below it), retargeted at every MPC update; the swing
+//     foot's link_pos task tracks it and its contact is inactive. Touchdown once the swing is
+//     past contact_events.early_min_progress and STATE.foot_contact is set or the foot is
+//     within touchdown_height of its ground (early contact: the swing stops there); a foot
+//     that has not landed by its scheduled touchdown keeps descending (late) until it does,
+//     or late_timeout after the scheduled touchdown;
+//  5. reaction forces: the MPC force of the current step for every stance contact as the
+//     WBC's desired force (ReactionForceManager, ramps at the switches); WBIC runs with the
+//     mpc.wbic weights (w_rf large: the forces follow the MPC);
+//  6. body: CoM task = integrated command (kept within position_error_max of the measured
+//     CoM), height above the stance feet, commanded velocity; torso orientation = level at the
+//     integrated heading (within yaw_error_max), commanded yaw rate.
+// Real-time safety: everything is allocated in the constructor; start/step/finish and the
+// operator calls never allocate or throw (tests/controller: MpcTicksDoNotAllocate).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "rpc/controller/mpc_locomotion_config.hpp"
+#include "rpc/controller/reaction_force_manager.hpp"
+#include "rpc/mpc/gait_table.hpp"
+#include "rpc/mpc/locomotion_mpc.hpp"
+#include "rpc/mpc/swing_trajectory.hpp"
+#include "rpc/wbc/task.hpp"
+
+namespace rpc::controller {
+
+class ControlArchitecture;
+
+class MpcCoordinator {
+ public:
+  /// Throws ConfigError (feet / tasks not found) or std::invalid_argument (MPC config).
+  MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionConfig& cfg);
+
+  // ---- operator (InterruptHandler) ----
+  /// Velocity target [vx, vy, yaw_rate] (heading frame); `increment`: added to the target.
+  /// Clamped to the limits (reason says so). False when not running or n != 3.
+  bool set_velocity(const double* values, int n, bool increment, const char** reason);
+  /// Target to zero, then feet down and back to Balance.
+  void request_stop();
+
+  // ---- inputs ----
+  /// STATE.foot_contact in the robot file's order (any length; missing feet read false).
+  void set_measured_contacts(const std::uint8_t* contacts, int n);
+
+  // ---- MPCLocomotion state ----
+  void start(double t);
+  void step(double t);
+  void finish(double t);
+  bool stopped(double t) const;
+  bool running() const { return running_; }
+  bool stopping() const { return stopping_; }
+
+  // ---- outputs (MPC_PLAN, status) ----
+  /// True once after every MPC update (the node publishes MPC_PLAN).
+  bool take_plan() {
+    const bool p = plan_ready_;
+    plan_ready_ = false;
+    return p;
+  }
+  const rpc::mpc::LocomotionMpc& mpc() const { return *loco_; }
+  double plan_time() const { return t_plan_; }
+  int num_feet() const { return nc_; }
+  const Eigen::Vector3d& velocity_target() const { return target_; }
+  const Eigen::Vector3d& velocity_command() const { return command_; }
+  /// Heading-frame CoM velocity (x, y) and world yaw rate of the last tick.
+  const Eigen::Vector3d& measured_velocity() const { return measured_; }
+  double last_build_us() const { return build_us_; }
+  double last_solve_us() const { return solve_us_; }
+  int64_t mpc_updates() const { return updates_; }
+  int64_t mpc_failures() const { return failures_; }
+  bool foot_in_contact(int c) const { return contact_[static_cast<std::size_t>(c)] != 0; }
+  const MpcLocomotionConfig& config() const { return cfg_; }
+
+ private:
+  void measure();
+  void run_mpc(double t);
+  void update_feet(double t);
+  void update_body(double t, double dt);
+  void ramp_command(double dt);
+
+  ControlArchitecture& arch_;
+  MpcLocomotionConfig cfg_;
+  int nc_ = 0;
+  double height_ = 0.0;
+  rpc::mpc::GaitTable stand_, gait_;
+  std::unique_ptr<rpc::mpc::LocomotionMpc> loco_;
+  rpc::mpc::LocomotionInput in_;
+  std::vector<int> contact_index_;   // MPC foot -> controller contact
+  std::vector<int> frame_index_;     // MPC foot -> tracked frame
+  std::vector<rpc::wbc::Task*> swing_task_;
+  std::vector<std::unique_ptr<ReactionForceManager>> rf_;
+  std::vector<rpc::mpc::SwingTrajectory> swing_;
+  std::vector<std::uint8_t> contact_, measured_contact_, scheduled_;
+  std::vector<double> ground_z_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> foot_pos_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> force_;  // MPC force of every foot, first step of the last good plan
+  Eigen::Vector3d target_ = Eigen::Vector3d::Zero(), command_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d measured_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_des_ = Eigen::Vector3d::Zero();
+  double yaw_des_ = 0.0, yaw_ = 0.0, ground_ = 0.0;
+  bool running_ = false, stopping_ = false, standing_gait_ = true;
+  int64_t next_mpc_us_ = 0, gait_start_us_ = 0, dt_us_ = 30000;
+  double t_prev_ = 0.0, t_plan_ = 0.0, t_all_down_ = 0.0;
+  bool plan_ready_ = false;
+  double build_us_ = 0.0, solve_us_ = 0.0;
+  int64_t updates_ = 0, failures_ = 0;
+};
+
+}  // namespace rpc::controller

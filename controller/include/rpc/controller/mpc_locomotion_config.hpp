@@ -1,0 +1,88 @@
+// MpcLocomotionConfig: the `mpc:` section of config/controller/<robot>.yaml (convex-MPC
+// locomotion, issue 15; the MPCLocomotion state and the MpcCoordinator). Validated at start-up;
+// every error names the file and the key path (lib/config).
+//
+//   mpc:
+//     feet:                          # MPC contacts in the gait table's order (quadruped: fl, fr, hl, hr)
+//       - {contact: fl_foot, pos_task: fl_foot_pos}   # a contact of `contacts:` and its swing task
+//     horizon: 10                    # N steps
+//     dt: 0.03                       # [s] MPC step = MPC rate (the MPC runs every dt of robot time)
+//     gait: trot                     # stand | trot | walk | bound
+//     gait_period: 0.3               # [s]
+//     height: 0.0                    # [m] CoM above the feet; 0 = the robot file's com_height
+//     start_delay: 0.1               # [s] standing MPC before the first lift-off
+//     state_weight: [12 values]      # Q: [rpy, CoM, omega, v]
+//     terminal_weight_scale: 1.0
+//     input_weight: 1.0e-5           # R [1/N^2]
+//     wbic: {w_floating: 0.1, w_rf: 1.0}    # reaction-force QP weights while the MPC runs
+//     force_ramp: 0.01               # [s] max-normal-force ramp after touchdown / before lift-off
+//     swing: {apex_height: 0.06, liftoff_speed: 0, touchdown_speed: 0.2, search_speed: 0.3,
+//             max_search_depth: 0.04, touchdown_depth: 0.01, touchdown_height: 0.002}
+//     foot_placement: {k_velocity: 0.03, k_capture: 0.0, k_centrifugal: 0.5, max_reach: 0.15}
+//     contact_events: {early_min_progress: 0.5, late_timeout: 0.1}
+//     velocity: {max: [1.0, 0.5, 1.0], accel: [1.0, 1.0, 2.0]}   # limits and ramps of the
+//                                    # operator's (vx m/s, vy m/s, yaw rate rad/s) [and per s]
+//     position_error_max: 0.05       # [m] CoM task target kept this close to the measured CoM (xy)
+//     yaw_error_max: 0.2             # [rad] likewise for the heading
+//     stop: {speed: 0.05, settle_time: 0.3}   # mpc-stop: feet down once |command| < speed, then
+//                                    # stand this long before Balance
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "rpc/mpc/contact_event.hpp"
+#include "rpc/mpc/foot_placement.hpp"
+#include "rpc/mpc/srbd.hpp"
+#include "rpc/mpc/swing_trajectory.hpp"
+
+namespace rpc::config {
+class Config;
+}
+namespace rpc::robot {
+struct RobotDescription;
+}
+
+namespace rpc::controller {
+
+struct MpcFootSpec {
+  std::string contact;   ///< foot name (= the controller contact's name)
+  std::string pos_task;  ///< its swing task (link_pos)
+  int state_index = -1;  ///< index of the foot in STATE.foot_contact (robot file order)
+};
+
+struct MpcLocomotionConfig {
+  std::vector<MpcFootSpec> feet;
+  int horizon = 10;
+  double dt = 0.03;
+  std::string gait = "trot";
+  double gait_period = 0.3;
+  double height = 0.0;
+  double start_delay = 0.1;
+  rpc::mpc::Vector12d state_weight = (rpc::mpc::Vector12d() << 2.5, 2.5, 10, 2, 2, 50, 0.1, 0.1, 0.3, 2, 2, 1).finished();
+  double terminal_weight_scale = 1.0;
+  double input_weight = 1e-5;
+  double w_floating = 0.1, w_rf = 1.0;
+  double force_ramp = 0.01;
+  rpc::mpc::SwingConfig swing;
+  double touchdown_depth = 0.01;   ///< swing target below the last contact height [m]
+  double touchdown_height = 0.002; ///< a swing foot this close above its ground has landed [m]
+  rpc::mpc::FootPlacementConfig foot_placement;
+  rpc::mpc::ContactEventConfig contact_events;
+  Eigen::Vector3d max_velocity = Eigen::Vector3d(1.0, 0.5, 1.0);
+  Eigen::Vector3d max_accel = Eigen::Vector3d(1.0, 1.0, 2.0);
+  double position_error_max = 0.05;
+  double yaw_error_max = 0.2;
+  double stop_speed = 0.05;
+  double settle_time = 0.3;
+
+  bool enabled() const { return !feet.empty(); }
+};
+
+/// Loads `mpc:` (`m`); contact names are checked against the robot file here, task names and
+/// the contacts list by the ControlArchitecture.
+void load_mpc_locomotion_config(const rpc::config::Config& m, const rpc::robot::RobotDescription& robot,
+                                MpcLocomotionConfig& cfg);
+
+}  // namespace rpc::controller

@@ -1,0 +1,375 @@
+#include "rpc/controller/mpc_coordinator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "rpc/config/config.hpp"
+#include "rpc/controller/control_architecture.hpp"
+#include "rpc/model/kinematics.hpp"
+#include "rpc/mpc/srbd.hpp"
+
+namespace rpc::controller {
+
+using rpc::config::ConfigError;
+
+namespace {
+
+rpc::mpc::GaitTable make_gait(const MpcLocomotionConfig& cfg) {
+  if (cfg.gait == "stand") return rpc::mpc::GaitTable::stand(static_cast<int>(cfg.feet.size()), cfg.gait_period);
+  return rpc::mpc::GaitTable::quadruped(cfg.gait, cfg.gait_period);
+}
+
+// Gait boundaries (lift-offs) of the periodic gaits: every period / 2 (trot, bound), / 4 (walk).
+int64_t boundary_us(const MpcLocomotionConfig& cfg) {
+  const double div = cfg.gait == "walk" ? 4.0 : 2.0;
+  return std::max<int64_t>(1000, std::llround(cfg.gait_period / div * 1e6));
+}
+
+}  // namespace
+
+MpcCoordinator::MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionConfig& cfg)
+    : arch_(arch),
+      cfg_(cfg),
+      nc_(static_cast<int>(cfg.feet.size())),
+      stand_(rpc::mpc::GaitTable::stand(static_cast<int>(cfg.feet.size()), cfg.gait_period)),
+      gait_(make_gait(cfg)),
+      in_(static_cast<int>(cfg.feet.size())) {
+  const ControllerConfig& cc = arch.config();
+  const std::string where = cc.file + ": mpc";
+  height_ = cfg.height > 0.0 ? cfg.height : cc.com_height;
+  if (!(height_ > 0.0)) throw ConfigError(where + ".height: 0 and the robot file has no com_height");
+  if (arch.floating_base() == nullptr) throw ConfigError(where + ": needs a com task (floating base)");
+  dt_us_ = std::llround(cfg.dt * 1e6);
+  rpc::model::RobotSystem& robot = arch.robot();
+  for (const MpcFootSpec& f : cfg.feet) {
+    int i = -1;
+    for (std::size_t k = 0; k < cc.contacts.size(); ++k) {
+      if (cc.contacts[k].name == f.contact) i = static_cast<int>(k);
+    }
+    if (i < 0) throw ConfigError(where + ".feet: '" + f.contact + "' is not among contacts:");
+    contact_index_.push_back(i);
+    frame_index_.push_back(robot.tracked_index(cc.contacts[static_cast<std::size_t>(i)].frame));
+    rpc::wbc::Task* t = arch.tci().find_task(f.pos_task);
+    if (t == nullptr || t->dim() != 3) {
+      throw ConfigError(where + ".feet." + f.contact + ".pos_task: '" + f.pos_task + "' is not a link_pos task");
+    }
+    t->set_enabled(false);
+    swing_task_.push_back(t);
+    rf_.push_back(std::make_unique<ReactionForceManager>(*arch.force_managers()[static_cast<std::size_t>(i)],
+                                                         cfg.force_ramp));
+  }
+  // The single rigid body and the nominal footholds of the standing robot (nominal posture,
+  // base at the origin, level).
+  const auto& model = robot.model();
+  Eigen::VectorXd q = rpc::model::neutral_configuration(model);
+  for (const auto& [name, value] : cc.nominal_posture) {
+    q[model.joints()[static_cast<std::size_t>(model.joint_index(name))].idx_q] = value;
+  }
+  robot.update(q, Eigen::VectorXd::Zero(model.nv()));
+  const Eigen::Vector3d com = robot.com();
+  rpc::mpc::LocomotionMpcConfig lc;
+  lc.mpc.horizon = cfg.horizon;
+  lc.mpc.dt = cfg.dt;
+  lc.mpc.mass = robot.data().mass;
+  lc.mpc.body_inertia = robot.centroidal_inertia().bottomRightCorner<3, 3>();
+  lc.mpc.gravity = Eigen::Vector3d(0.0, 0.0, -cc.gravity);
+  lc.mpc.state_weight = cfg.state_weight;
+  lc.mpc.terminal_weight_scale = cfg.terminal_weight_scale;
+  lc.mpc.input_weight.setConstant(cfg.input_weight);
+  for (int c = 0; c < nc_; ++c) {
+    const ContactSpec& k = cc.contacts[static_cast<std::size_t>(contact_index_[static_cast<std::size_t>(c)])];
+    rpc::mpc::ContactSpec s;
+    s.name = k.name;
+    s.type = k.type == "surface" ? rpc::mpc::ContactType::Surface : rpc::mpc::ContactType::Point;
+    s.mu = k.mu;
+    s.fz_max = k.max_fz;
+    s.half_length = k.half_length;
+    s.half_width = k.half_width;
+    lc.mpc.contacts.push_back(s);
+    const Eigen::Vector3d p = robot.frame_pose(frame_index_[static_cast<std::size_t>(c)]).p;
+    lc.hip_H.emplace_back(p.x() - com.x(), p.y() - com.y(), 0.0);
+  }
+  lc.height = height_;
+  lc.foot_placement = cfg.foot_placement;
+  lc.foot_placement.height = height_;
+  lc.foot_placement.gravity = cc.gravity;
+  lc.contact_events = cfg.contact_events;
+  try {
+    loco_ = std::make_unique<rpc::mpc::LocomotionMpc>(lc, stand_);
+    if (gait_.num_feet() != nc_) throw std::invalid_argument("gait '" + cfg.gait + "' does not have one entry per foot");
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(where + ": " + e.what());
+  }
+  swing_.assign(static_cast<std::size_t>(nc_), rpc::mpc::SwingTrajectory(cfg.swing));
+  contact_.assign(static_cast<std::size_t>(nc_), 1);
+  measured_contact_.assign(static_cast<std::size_t>(nc_), 0);
+  scheduled_.assign(static_cast<std::size_t>(nc_), 1);
+  ground_z_.assign(static_cast<std::size_t>(nc_), 0.0);
+  foot_pos_.setZero(3, nc_);
+  force_.setZero(3, nc_);
+}
+
+// ---- operator ------------------------------------------------------------------------------
+bool MpcCoordinator::set_velocity(const double* values, int n, bool increment, const char** reason) {
+  if (!running_) {
+    *reason = "MPC locomotion is not running (mpc-start first)";
+    return false;
+  }
+  if (stopping_) {
+    *reason = "MPC locomotion is stopping";
+    return false;
+  }
+  if (n != 3 || values == nullptr) {
+    *reason = "expects 3 values [vx m/s, vy m/s, yaw_rate rad/s]";
+    return false;
+  }
+  const Eigen::Vector3d v(values[0], values[1], values[2]);
+  if (!v.allFinite()) {
+    *reason = "NaN/Inf velocity";
+    return false;
+  }
+  const Eigen::Vector3d wanted = increment ? Eigen::Vector3d(target_ + v) : v;
+  target_ = wanted.cwiseMax(-cfg_.max_velocity).cwiseMin(cfg_.max_velocity);
+  *reason = target_ != wanted ? "clamped to the configured limits (mpc.velocity.max)" : "";
+  return true;
+}
+
+void MpcCoordinator::request_stop() {
+  target_.setZero();
+  stopping_ = true;
+  t_all_down_ = -1.0;
+}
+
+void MpcCoordinator::set_measured_contacts(const std::uint8_t* contacts, int n) {
+  for (int c = 0; c < nc_; ++c) {
+    const int i = cfg_.feet[static_cast<std::size_t>(c)].state_index;
+    measured_contact_[static_cast<std::size_t>(c)] = (i >= 0 && i < n && contacts[i] != 0) ? 1 : 0;
+  }
+}
+
+// ---- state ---------------------------------------------------------------------------------
+void MpcCoordinator::start(double t) {
+  running_ = true;
+  stopping_ = false;
+  standing_gait_ = true;
+  target_.setZero();
+  command_.setZero();
+  loco_->set_gait(stand_);
+  loco_->reset(t);
+  measure();
+  p_des_ = in_.x0.segment<3>(rpc::mpc::kPos);
+  yaw_des_ = yaw_;
+  double z = 0.0;
+  for (int c = 0; c < nc_; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    contact_[cu] = 1;
+    scheduled_[cu] = 1;
+    ground_z_[cu] = foot_pos_(2, c);
+    z += foot_pos_(2, c);
+    swing_task_[cu]->set_enabled(false);
+    rf_[cu]->release(t, 1e-6);
+  }
+  ground_ = z / nc_;
+  force_.setZero();
+  for (int c = 0; c < nc_; ++c) force_(2, c) = -loco_->config().mpc.mass * loco_->config().mpc.gravity.z() / nc_;
+  arch_.wbc_solver().set_wbic_weights(cfg_.w_floating, cfg_.w_rf);
+  const int64_t t_us = std::llround(t * 1e6);
+  next_mpc_us_ = t_us;  // the first MPC update now
+  const int64_t b = boundary_us(cfg_);
+  const int64_t earliest = t_us + std::llround(cfg_.start_delay * 1e6);
+  gait_start_us_ = ((earliest + b - 1) / b) * b;
+  t_prev_ = t;
+  t_plan_ = t;
+  t_all_down_ = -1.0;
+}
+
+void MpcCoordinator::finish(double t) {
+  running_ = false;
+  stopping_ = false;
+  target_.setZero();
+  command_.setZero();
+  const double ramp = arch_.config().contact_ramp_duration;
+  for (int c = 0; c < nc_; ++c) {
+    swing_task_[static_cast<std::size_t>(c)]->set_enabled(false);
+    rf_[static_cast<std::size_t>(c)]->release(t, ramp);
+  }
+  arch_.wbc_solver().set_wbic_weights(arch_.config().wbic.w_floating, arch_.config().wbic.w_rf);
+  FloatingBaseManager* fb = arch_.floating_base();
+  Eigen::Vector3d to = arch_.support_center();
+  to.z() += height_;
+  const Eigen::Quaterniond ori(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ()));
+  fb->plan(t, 0.5, p_des_, to, ori, arch_.level_heading());
+}
+
+bool MpcCoordinator::stopped(double t) const {
+  return stopping_ && standing_gait_ && t_all_down_ >= 0.0 && t - t_all_down_ >= cfg_.settle_time;
+}
+
+void MpcCoordinator::ramp_command(double dt) {
+  for (int a = 0; a < 3; ++a) {
+    const double step = cfg_.max_accel[a] * dt;
+    command_[a] += std::clamp(target_[a] - command_[a], -step, step);
+  }
+}
+
+void MpcCoordinator::measure() {
+  const Eigen::VectorXd& q = arch_.q();
+  const Eigen::VectorXd& v = arch_.v();
+  const rpc::model::RobotSystem& robot = arch_.robot();
+  const Eigen::Matrix3d R = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  const Eigen::Vector3d rpy = rpc::mpc::rpy_from_rotation(R);
+  const Eigen::Vector3d w_W = R * v.segment<3>(3);
+  yaw_ = rpy.z();
+  in_.x0.segment<3>(rpc::mpc::kTheta) = rpy;
+  in_.x0.segment<3>(rpc::mpc::kPos) = robot.com();
+  in_.x0.segment<3>(rpc::mpc::kOmega) = w_W;
+  in_.x0.segment<3>(rpc::mpc::kVel) = robot.com_velocity();
+  for (int c = 0; c < nc_; ++c) foot_pos_.col(c) = robot.frame_pose(frame_index_[static_cast<std::size_t>(c)]).p;
+  const Eigen::Vector3d v_H = rpc::mpc::rotation_z(yaw_).transpose() * robot.com_velocity();
+  measured_ = Eigen::Vector3d(v_H.x(), v_H.y(), w_W.z());
+}
+
+void MpcCoordinator::run_mpc(double t) {
+  in_.time = t;
+  in_.foot_pos = foot_pos_;
+  for (int c = 0; c < nc_; ++c) {
+    in_.foot_yaw(c) = yaw_;
+    in_.measured_contact[static_cast<std::size_t>(c)] = contact_[static_cast<std::size_t>(c)];
+  }
+  in_.command = rpc::mpc::VelocityCommand{command_.x(), command_.y(), command_.z()};
+  const rpc::mpc::MpcSolution& s = loco_->update(in_);
+  build_us_ = loco_->mpc().last_build_us();
+  solve_us_ = loco_->mpc().last_solve_us();
+  ++updates_;
+  if (s.ok()) {
+    for (int c = 0; c < nc_; ++c) force_.col(c) = s.wrench_at(0, c).head<3>();
+  } else {
+    ++failures_;  // the previous forces stay
+  }
+  t_plan_ = t;
+  plan_ready_ = true;
+  for (int c = 0; c < nc_; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    if (contact_[cu] || !swing_[cu].active()) continue;
+    Eigen::Vector3d target = loco_->foot_target(c);
+    target.z() = ground_z_[cu] - cfg_.touchdown_depth;
+    swing_[cu].retarget(t, target);
+  }
+}
+
+void MpcCoordinator::update_feet(double t) {
+  const rpc::mpc::GaitTable& gait = loco_->gait();
+  for (int c = 0; c < nc_; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    const bool sched = gait.in_stance(c, t);
+    if (contact_[cu]) {
+      if (!sched && scheduled_[cu]) {  // scheduled lift-off
+        Eigen::Vector3d target = loco_->foot_target(c);
+        target.z() = ground_z_[cu] - cfg_.touchdown_depth;
+        if (swing_[cu].start(t, gait.next_touchdown(c, t), foot_pos_.col(c), target)) {
+          contact_[cu] = 0;
+          rf_[cu]->lift_off(t);
+          swing_task_[cu]->set_enabled(true);
+        }
+      }
+    } else {
+      const rpc::mpc::SwingTrajectory& sw = swing_[cu];
+      const double progress = (t - sw.t0()) / std::max(sw.t1() - sw.t0(), 1e-6);
+      bool landed = progress >= cfg_.contact_events.early_min_progress &&
+                    (measured_contact_[cu] != 0 || foot_pos_(2, c) <= ground_z_[cu] + cfg_.touchdown_height);
+      if (!landed && t > sw.t1() + cfg_.contact_events.late_timeout) landed = true;  // assume stance
+      if (landed) {
+        contact_[cu] = 1;
+        rf_[cu]->touch_down(t);
+        swing_task_[cu]->set_enabled(false);
+      } else {
+        Eigen::Vector3d p, v, a;
+        sw.evaluate(t, p, v, a);
+        swing_task_[cu]->set_desired_pos(p);
+        swing_task_[cu]->set_desired_vel(v);
+        swing_task_[cu]->set_desired_acc(a);
+      }
+    }
+    scheduled_[cu] = sched ? 1 : 0;
+    if (contact_[cu]) ground_z_[cu] = foot_pos_(2, c);
+  }
+}
+
+void MpcCoordinator::update_body(double /*t*/, double dt) {
+  // heading: integrated command, kept within yaw_error_max of the measured heading
+  yaw_des_ += command_.z() * dt;
+  const double e = std::clamp(std::remainder(yaw_des_ - yaw_, 2.0 * M_PI), -cfg_.yaw_error_max, cfg_.yaw_error_max);
+  yaw_des_ = yaw_ + e;
+  const Eigen::Matrix3d Rz = rpc::mpc::rotation_z(yaw_des_);
+  Eigen::Vector3d v_des = Rz * Eigen::Vector3d(command_.x(), command_.y(), 0.0);
+  const Eigen::Vector3d com = in_.x0.segment<3>(rpc::mpc::kPos);
+  p_des_.head<2>() += v_des.head<2>() * dt;
+  Eigen::Vector2d d = p_des_.head<2>() - com.head<2>();
+  const double n = d.norm();
+  if (n > cfg_.position_error_max) p_des_.head<2>() = com.head<2>() + d * (cfg_.position_error_max / n);
+  double z = 0.0;
+  int k = 0;
+  for (int c = 0; c < nc_; ++c) {
+    if (!contact_[static_cast<std::size_t>(c)]) continue;
+    z += ground_z_[static_cast<std::size_t>(c)];
+    ++k;
+  }
+  if (k > 0) ground_ = z / k;
+  p_des_.z() = ground_ + height_;
+  FloatingBaseManager* fb = arch_.floating_base();
+  fb->set_com(p_des_, v_des, Eigen::Vector3d::Zero());
+  fb->set_ori(Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ())),
+              Eigen::Vector3d(0.0, 0.0, command_.z()), Eigen::Vector3d::Zero());
+}
+
+void MpcCoordinator::step(double t) {
+  const double dt = std::clamp(t - t_prev_, 0.0, 0.01);
+  t_prev_ = t;
+  const int64_t t_us = std::llround(t * 1e6);
+  ramp_command(dt);
+  measure();
+  // gait switches
+  if (standing_gait_ && !stopping_ && cfg_.gait != "stand" && t_us >= gait_start_us_) {
+    loco_->set_gait(gait_);
+    standing_gait_ = false;
+    next_mpc_us_ = t_us;
+  }
+  if (!standing_gait_ && stopping_ && command_.cwiseAbs().maxCoeff() < cfg_.stop_speed) {
+    bool touchdown = false;  // a scheduled touchdown now (a gait boundary: nobody lifts off after it)
+    for (int c = 0; c < nc_; ++c) {
+      if (gait_.in_stance(c, t) && !scheduled_[static_cast<std::size_t>(c)]) touchdown = true;
+    }
+    if (touchdown) {
+      loco_->set_gait(stand_);
+      standing_gait_ = true;
+      next_mpc_us_ = t_us;
+    }
+  }
+  if (t_us >= next_mpc_us_) {
+    run_mpc(t);
+    while (next_mpc_us_ <= t_us) next_mpc_us_ += dt_us_;
+  }
+  update_feet(t);
+  // reaction forces of the stance feet
+  const rpc::mpc::GaitTable& gait = loco_->gait();
+  bool all_down = true;
+  for (int c = 0; c < nc_; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    if (!contact_[cu]) {
+      all_down = false;
+      continue;
+    }
+    const double ttl = standing_gait_ || !gait.in_stance(c, t) ? ReactionForceManager::kNoLiftOff
+                                                                : gait.time_to_liftoff(c, t);
+    rf_[cu]->update(t, force_.col(c), ttl);
+  }
+  if (stopping_ && standing_gait_ && all_down) {
+    if (t_all_down_ < 0.0) t_all_down_ = t;
+  } else {
+    t_all_down_ = -1.0;
+  }
+  update_body(t, dt);
+}
+
+}  // namespace rpc::controller

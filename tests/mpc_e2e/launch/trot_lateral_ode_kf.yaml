@@ -1,0 +1,6 @@
+description: "quadruped, ode, KF estimator, WBIC + convex MPC on STATE: trot lateral (tests/mpc_e2e/scripts/trot_lateral.yaml)"
+processes:
+  - {name: sim_bridge, exec: sim_bridge, args: [--config, config/sim/quadruped_ode.yaml]}
+  - {name: estimator, exec: estimator, args: [--config, config/estimator/quadruped.yaml, --mode, kf]}
+  - {name: controller, exec: controller, args: [--config, config/controller/quadruped.yaml]}
+  - {name: scenario, exec: rpc_scenario, args: [--script, tests/mpc_e2e/scripts/trot_lateral.yaml], role: scenario}

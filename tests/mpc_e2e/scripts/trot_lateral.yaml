@@ -1,0 +1,8 @@
+# 0.3 m/s to the left, measured over [5, 15] s, then mpc-stop.
+duration: 17.5
+min_base_height: 0.15
+max_other_contacts: 0
+events:
+  - {t: 2.0, operator: mpc-start}
+  - {t: 3.0, operator: mpc-velocity, values: [0, 0.3, 0]}
+  - {t: 15.0, operator: mpc-stop}

@@ -1,0 +1,193 @@
+// Convex-MPC trot end to end (lockstep, real processes through the supervisor: sim_bridge, the
+// KF estimator (--mode kf), controller on STATE running the MPC in its tick, rpc_scenario; the
+// lcm-logger log is read back). Bounds are issue 15's:
+//   forward 0.5 m/s and lateral 0.3 m/s: mean heading-frame CoM velocity over 10 s within 10 %
+//     of the command; turning 0.5 rad/s: mean yaw rate within 15 %; no fall (scenario: base
+//     above 0.15 m, no non-foot contact);
+//   a 30 N x 0.2 s lateral push while trotting at 0.5 m/s is survived;
+//   mpc-stop: back to Balance, every foot down, standing still.
+// MuJoCo and ODE, every case. Every case prints one [mpc] line (and the
+// forward runs the MPC's build / solve split and the controller tick, docs/performance.md).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mpc_log.hpp"
+
+using namespace rpc::test;
+
+namespace {
+
+constexpr double kMeasureFrom = 5.0, kMeasureTo = 15.0;  // [s] 10 s of steady trotting
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())));
+  return v[i];
+}
+
+void expect_ran(const MpcLog& r, double duration) {
+  ASSERT_TRUE(r.exited_ok()) << "scenario exit status " << r.exit_status << " (4: fell)";
+  ASSERT_FALSE(r.truth.empty());
+  ASSERT_GT(seconds(r.truth.back().utime), duration - 0.1)
+      << "the lcm-logger log ends early (an overloaded machine: the logger fell behind)";
+  ASSERT_FALSE(r.plans.empty()) << "no MPC_PLAN";
+  int failed = 0;
+  for (const auto& p : r.plans) failed += p.status != 0;
+  EXPECT_EQ(failed, 0) << "MPC solves that failed out of " << r.plans.size();
+  bool trotted = false;
+  for (const auto& s : r.status) trotted = trotted || s.locomotion_state == "MPCLocomotion";
+  EXPECT_TRUE(trotted) << "never in MPCLocomotion";
+}
+
+/// After mpc-stop (at t_stop): Balance, four feet down, standing still over the last 0.5 s.
+void expect_stood(const MpcLog& r, double t_stop) {
+  ASSERT_FALSE(r.status.empty());
+  const auto& last = r.status.back();
+  EXPECT_EQ(last.locomotion_state, "Balance") << "after mpc-stop";
+  for (int c = 0; c < last.num_feet; ++c) EXPECT_TRUE(last.contact[static_cast<std::size_t>(c)]) << "foot " << c;
+  const double t_end = seconds(r.truth.back().utime);
+  const MeanVelocity m = mean_velocity(r, t_end - 0.5, t_end);
+  double vmax = 0.0;
+  for (const auto& g : r.truth) {
+    if (seconds(g.utime) >= t_end - 0.5) vmax = std::max(vmax, std::hypot(g.com_vel[0], g.com_vel[1]));
+  }
+  double t_balance = -1.0;
+  for (const auto& s : r.status) {
+    if (seconds(s.utime) > t_stop && s.locomotion_state == "Balance") {
+      t_balance = seconds(s.utime);
+      break;
+    }
+  }
+  std::printf("[mpc] stop at %.1f s -> Balance at %.2f s, last 0.5 s: mean |v| %.3f m/s, max %.3f m/s\n", t_stop,
+              t_balance, std::hypot(m.vx, m.vy), vmax);
+  EXPECT_GT(t_balance, t_stop);
+  EXPECT_LT(vmax, 0.05);
+}
+
+/// Mean of CONTROLLER_STATUS's measured velocity (the controller's, from the estimated state).
+Eigen::Vector3d status_velocity(const MpcLog& r, double t0, double t1) {
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const auto& s : r.status) {
+    if (seconds(s.utime) < t0 || seconds(s.utime) > t1) continue;
+    m += Eigen::Vector3d(s.mpc_velocity_measured[0], s.mpc_velocity_measured[1], s.mpc_velocity_measured[2]);
+    ++n;
+  }
+  return n > 0 ? Eigen::Vector3d(m / n) : m;
+}
+
+void report_timing(const MpcLog& r, const char* what) {
+  std::vector<double> build, solve, total;
+  for (const auto& p : r.plans) {
+    const double t = seconds(p.utime);
+    if (t < kMeasureFrom || t > kMeasureTo) continue;
+    build.push_back(p.build_time_us);
+    solve.push_back(p.solve_time_us);
+    total.push_back(p.build_time_us + p.solve_time_us);
+  }
+  double p50 = 0.0, p99 = 0.0, mx = 0.0;
+  for (const auto& ps : r.process) {
+    if (ps.name != "controller" || seconds(ps.utime) < kMeasureFrom + 2.5 || seconds(ps.utime) > kMeasureTo) continue;
+    p50 = std::max(p50, ps.compute_p50_us);
+    p99 = std::max(p99, ps.compute_p99_us);
+    mx = std::max(mx, ps.compute_max_us);
+  }
+  std::printf(
+      "[mpc] %s MPC (%zu updates while trotting): build p50 %.1f us p99 %.1f us, solve p50 %.1f us p99 %.1f us, "
+      "build+solve p50 %.1f us p99 %.1f us\n",
+      what, total.size(), percentile(build, 0.5), percentile(build, 0.99), percentile(solve, 0.5),
+      percentile(solve, 0.99), percentile(total, 0.5), percentile(total, 0.99));
+  double b50 = 0.0, b99 = 0.0;
+  for (const auto& ps : r.process) {
+    if (ps.name != "controller" || seconds(ps.utime) < 1.2 || seconds(ps.utime) > 1.95) continue;
+    b50 = std::max(b50, ps.compute_p50_us);
+    b99 = std::max(b99, ps.compute_p99_us);
+  }
+  std::printf("[mpc] %s controller tick while trotting (worst PROCESS_STATUS window): p50 %.0f us, p99 %.0f us, "
+              "max %.0f us; before mpc-start (stand-up, balance): p50 %.0f us, p99 %.0f us\n",
+              what, p50, p99, mx, b50, b99);
+}
+
+class MpcTrotMujoco : public ::testing::TestWithParam<LaunchMode> {};
+class MpcTrotOde : public ::testing::TestWithParam<LaunchMode> {};
+
+void forward(const char* launch, int salt, const char* what, LaunchMode mode) {
+  const MpcLog r = run_mpc_launch(launch, salt, 600.0, mode);
+  expect_ran(r, 17.5);
+  const MeanVelocity m = mean_velocity(r, kMeasureFrom, kMeasureTo);
+  std::printf("[mpc] %s forward 0.5 m/s: mean vx %.3f m/s, vy %.3f m/s, yaw rate %.3f rad/s, min base z %.3f m, "
+              "max tilt %.3f rad\n",
+              what, m.vx, m.vy, m.yaw_rate, m.min_base_z, m.max_tilt);
+  const Eigen::Vector3d e = status_velocity(r, kMeasureFrom, kMeasureTo);
+  std::printf("[mpc] %s CONTROLLER_STATUS measured (estimated state): vx %.3f m/s, vy %.3f m/s, yaw rate %.3f rad/s\n",
+              what, e.x(), e.y(), e.z());
+  EXPECT_NEAR(m.vx, 0.5, 0.05);
+  EXPECT_NEAR(m.vy, 0.0, 0.05);
+  report_timing(r, what);
+  expect_stood(r, 15.0);
+}
+
+void lateral(const char* launch, int salt, const char* what, LaunchMode mode) {
+  const MpcLog r = run_mpc_launch(launch, salt, 600.0, mode);
+  expect_ran(r, 17.5);
+  const MeanVelocity m = mean_velocity(r, kMeasureFrom, kMeasureTo);
+  std::printf("[mpc] %s lateral 0.3 m/s: mean vx %.3f m/s, vy %.3f m/s, yaw rate %.3f rad/s, max tilt %.3f rad\n",
+              what, m.vx, m.vy, m.yaw_rate, m.max_tilt);
+  EXPECT_NEAR(m.vy, 0.3, 0.03);
+  EXPECT_NEAR(m.vx, 0.0, 0.05);
+  expect_stood(r, 15.0);
+}
+
+void turn(const char* launch, int salt, const char* what, LaunchMode mode) {
+  const MpcLog r = run_mpc_launch(launch, salt, 600.0, mode);
+  expect_ran(r, 17.5);
+  const MeanVelocity m = mean_velocity(r, kMeasureFrom, kMeasureTo);
+  std::printf("[mpc] %s turn 0.5 rad/s: mean yaw rate %.3f rad/s, vx %.3f m/s, vy %.3f m/s, max tilt %.3f rad\n",
+              what, m.yaw_rate, m.vx, m.vy, m.max_tilt);
+  EXPECT_NEAR(m.yaw_rate, 0.5, 0.075);
+  expect_stood(r, 15.0);
+}
+
+void push(const char* launch, int salt, const char* what, LaunchMode mode) {
+  const MpcLog r = run_mpc_launch(launch, salt, 600.0, mode);
+  expect_ran(r, 14.0);
+  // lateral velocity and tilt after the push at 8 s
+  double vy_max = 0.0, tilt_max = 0.0;
+  for (const auto& g : r.truth) {
+    const double t = seconds(g.utime);
+    if (t < 8.0 || t > 10.0) continue;
+    const double yaw = yaw_of(g.base_quat);
+    vy_max = std::max(vy_max, std::abs(-std::sin(yaw) * g.com_vel[0] + std::cos(yaw) * g.com_vel[1]));
+    const Eigen::Quaterniond Q(g.base_quat[0], g.base_quat[1], g.base_quat[2], g.base_quat[3]);
+    tilt_max = std::max(tilt_max, std::acos(std::min(1.0, (Q * Eigen::Vector3d::UnitZ()).z())));
+  }
+  const MeanVelocity after = mean_velocity(r, 10.0, 12.0);
+  std::printf("[mpc] %s 30 N x 0.2 s push at 8 s: max |vy| %.3f m/s, max tilt %.3f rad; 10-12 s mean vx %.3f m/s, "
+              "vy %.3f m/s\n",
+              what, vy_max, tilt_max, after.vx, after.vy);
+  EXPECT_NEAR(after.vx, 0.5, 0.1) << "back to the commanded trot";
+  expect_stood(r, 12.0);
+}
+
+}  // namespace
+
+TEST_P(MpcTrotMujoco, ForwardHalfAMetrePerSecondThenStop) {
+  forward("trot_forward_mujoco_kf", 921, "MuJoCo", GetParam());
+}
+TEST_P(MpcTrotMujoco, LateralPointThreeMetresPerSecond) { lateral("trot_lateral_mujoco_kf", 922, "MuJoCo", GetParam()); }
+TEST_P(MpcTrotMujoco, TurningHalfARadianPerSecond) { turn("trot_turn_mujoco_kf", 923, "MuJoCo", GetParam()); }
+TEST_P(MpcTrotMujoco, SurvivesALateralPushWhileTrotting) { push("trot_push_mujoco_kf", 924, "MuJoCo", GetParam()); }
+TEST_P(MpcTrotOde, LateralPointThreeMetresPerSecond) { lateral("trot_lateral_ode_kf", 926, "ODE", GetParam()); }
+TEST_P(MpcTrotOde, TurningHalfARadianPerSecond) { turn("trot_turn_ode_kf", 927, "ODE", GetParam()); }
+TEST_P(MpcTrotOde, SurvivesALateralPushWhileTrotting) { push("trot_push_ode_kf", 928, "ODE", GetParam()); }
+
+TEST_P(MpcTrotOde, ForwardHalfAMetrePerSecondThenStop) {
+  forward("trot_forward_ode_kf", 925, "ODE", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotMujoco, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotOde, kBothModes, mode_name);
