@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -18,6 +19,19 @@ namespace rpc::test {
 
 /// A udpm URL on loopback with a port of its own, so concurrently running
 /// tests never hear each other.
+/// Runs `cmd` through the shell; its stdout, and its exit code in `*code` (-1 if it did not exit).
+inline std::string run_capture(const std::string& cmd, int* code) {
+  std::string out;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
+  const int st = ::pclose(p);
+  *code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return out;
+}
+
 inline std::string unique_udpm_url(int salt) {
   const int port = 20000 + (static_cast<int>(::getpid()) * 7 + salt * 131) % 30000;
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";

@@ -22,20 +22,10 @@
 
 namespace {
 
+using rpc::test::run_capture;
+
 const std::string kRoot = RPC_SOURCE_DIR;
 using rpc::schema::Json;
-
-std::string run_capture(const std::string& cmd, int* code) {
-  std::string out;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
-  const int st = ::pclose(p);
-  *code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return out;
-}
 
 Json check(const std::string& args) {
   int code = -1;
