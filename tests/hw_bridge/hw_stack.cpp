@@ -74,15 +74,11 @@ HwStack::HwStack(const std::string& robot, int salt, const std::vector<std::stri
   emu.insert(emu.end(), emulator_extra.begin(), emulator_extra.end());
   emulator = spawn(emu);
   spin_until([this] { return status.count("motor_emulator") > 0; }, 20.0);
-  std::vector<std::string> hwb{bin("hw_bridge"),
-                               "--config",
-                               root + "/config/hw/" + robot + ".yaml",
-                               "--lcm",
-                               url,
-                               "--name",
-                               "hw_bridge",
-                               "--udp-port-base",
+  std::vector<std::string> hwb{bin("hw_bridge"), "--lcm", url, "--name", "hw_bridge", "--udp-port-base",
                                std::to_string(port_base)};
+  // A test may bring its own bridge config (--config in bridge_extra); the shipped one otherwise.
+  if (std::find(bridge_extra.begin(), bridge_extra.end(), "--config") == bridge_extra.end())
+    hwb.insert(hwb.end(), {"--config", root + "/config/hw/" + robot + ".yaml"});
   hwb.insert(hwb.end(), bridge_extra.begin(), bridge_extra.end());
   bridge = spawn(hwb);
   spin_until([this] { return status.count("hw_bridge") > 0; }, 20.0);

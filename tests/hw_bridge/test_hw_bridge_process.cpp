@@ -15,6 +15,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "../runtime/test_helpers.hpp"
 #include "hw_stack.hpp"
@@ -428,8 +429,24 @@ TEST(HwBridgeProcess, OnlyAuthenticatedCommandsReachTheMotors) {
     std::ofstream(key, std::ios::binary) << std::string(32, 'z');
     ::chmod(key.c_str(), 0600);
   }
-  // Real time: a rejected (unauthenticated) command does not advance a lockstep bridge.
-  HwStack s("arm", 49, {}, {"--auth-key", key, "--mode", "realtime"});
+  // Real time: a rejected (unauthenticated) command does not advance a lockstep bridge. Without
+  // real-time priorities (RPC_NO_REALTIME, a loaded CI host) the emulator's replies can miss the
+  // 0.5 ms reply window for several ticks in a row, and the silent-motor fault is then the right
+  // answer (RealTimeModeNeverRunsAheadOfTheClock); this test is about authentication, so its
+  // bridge config tolerates late replies (max_missed_replies 1000 instead of 3).
+  const std::string cfg = testing::TempDir() + "/hw_auth_arm_" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ifstream in(kRoot + "/config/hw/arm.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const std::string from = "max_missed_replies: 3";
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << "config/hw/arm.yaml changed: update this test";
+    yaml.replace(at, from.size(), "max_missed_replies: 1000");
+    std::ofstream(cfg) << yaml;
+  }
+  HwStack s("arm", 49, {}, {"--config", cfg, "--auth-key", key, "--mode", "realtime"});
   ASSERT_GT(s.status.count("hw_bridge"), 0u);
   rpc::auth::Signer signer(rpc::auth::load_key(key));
   const double kHostileKp = 77.0, kRealKp = 300.0;
@@ -498,4 +515,5 @@ TEST(HwBridgeProcess, OnlyAuthenticatedCommandsReachTheMotors) {
   EXPECT_EQ(mode_from(650), +rpc::sensors_t::MODE_ESTOP) << "its unsigned release is not";
   EXPECT_EQ(mode_from(950), +rpc::sensors_t::MODE_NORMAL) << "a signed release is";
   std::remove(key.c_str());
+  std::remove(cfg.c_str());
 }
