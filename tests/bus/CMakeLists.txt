@@ -1,4 +1,4 @@
-rpc_add_test(test_bus SOURCES test_bus.cpp LIBS rpc_bus)
+rpc_add_test(test_bus SOURCES test_bus.cpp LIBS rpc_bus rpc_test_alloc_counter)
 add_executable(rpc_test_publisher publisher_main.cpp)
 target_link_libraries(rpc_test_publisher PRIVATE rpc_bus rpc_runtime)
 set_target_properties(rpc_test_publisher PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

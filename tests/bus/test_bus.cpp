@@ -1,6 +1,8 @@
 // rpc::bus: LcmBus interoperates with liblcm in both directions (small and fragmented messages),
 // survives any datagram (counted per reason), validates typed payloads before decoding, and the
-// MemoryBus delivers in publication order (nested publications included) and mirrors.
+// MemoryBus delivers in publication order (nested publications included) and mirrors; the
+// AsyncPublisher (the mirror's sender thread) keeps order, loses nothing it accepted, never
+// blocks or allocates on the publishing thread, and counts what a full queue refused.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <lcm/lcm.h>
@@ -9,7 +11,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <mutex>
 #include <cstring>
 #include <random>
 #include <string>
@@ -17,6 +21,8 @@
 #include <vector>
 
 #include "../runtime/test_helpers.hpp"
+#include "alloc_counter.hpp"
+#include "rpc/bus/async_publisher.hpp"
 #include "rpc/bus/lcm_bus.hpp"
 #include "rpc/bus/lcm_wire.hpp"
 #include "rpc/bus/memory_bus.hpp"
@@ -342,6 +348,93 @@ TEST(MemoryBus, TypedRoundTripAndRingGrowth) {
   bus.handle(0);
   ASSERT_EQ(seqs.size(), 500u);
   for (int i = 0; i < 500; ++i) EXPECT_EQ(seqs[static_cast<std::size_t>(i)], i);
+}
+
+// A target that records what it is sent, and can be made to stall (a slow socket).
+class RecordingBus final : public rpc::bus::Bus {
+ public:
+  bool publish_raw(std::string_view channel, const uint8_t* data, int size) override {
+    while (stall.load()) std::this_thread::sleep_for(std::chrono::microseconds(100));
+    std::lock_guard<std::mutex> l(mu);
+    got.push_back(Received{std::string(channel), std::vector<uint8_t>(data, data + size)});
+    return true;
+  }
+  int handle(int64_t) override { return 0; }
+  std::string url() const override { return "recording://"; }
+  std::size_t count() {
+    std::lock_guard<std::mutex> l(mu);
+    return got.size();
+  }
+  std::atomic<bool> stall{false};
+  std::mutex mu;
+  std::vector<Received> got;
+};
+
+TEST(AsyncPublisher, SendsEverythingInOrderWithoutAllocatingOnThePublisher) {
+  RecordingBus target;
+  rpc::bus::AsyncPublisher pub(target, 1 << 16);
+  const int n = 20000;
+  std::size_t allocations = 0;
+  int accepted = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto d = pattern(static_cast<std::size_t>(i % 1500), i);
+    const std::string ch = "CH" + std::to_string(i % 7);
+    rpc::test::AllocGuard g;
+    if (pub.publish_raw(ch, d.data(), static_cast<int>(d.size()))) {
+      ++accepted;
+    } else {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));  // let the sender catch up
+      --i;
+    }
+    allocations += g.count();
+  }
+  pub.close();
+  EXPECT_EQ(allocations, 0u) << "publish_raw allocated";
+  ASSERT_EQ(accepted, n);
+  ASSERT_EQ(target.got.size(), static_cast<std::size_t>(n)) << "close() sends everything accepted";
+  EXPECT_EQ(pub.sent(), n);
+  for (int i = 0; i < n; ++i) {
+    const auto& r = target.got[static_cast<std::size_t>(i)];
+    ASSERT_EQ(r.channel, "CH" + std::to_string(i % 7)) << "message " << i;
+    ASSERT_EQ(r.data, pattern(static_cast<std::size_t>(i % 1500), i)) << "message " << i;
+  }
+}
+
+TEST(AsyncPublisher, AFullQueueDropsAndCountsButNeverBlocks) {
+  RecordingBus target;
+  target.stall = true;  // the sender is stuck in its first send
+  rpc::bus::AsyncPublisher pub(target, 4096);
+  const auto d = pattern(1000, 3);
+  int accepted = 0, refused = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 100; ++i) (pub.publish_raw("X", d.data(), 1000) ? accepted : refused)++;
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_GT(refused, 90);
+  EXPECT_EQ(pub.dropped(), refused);
+  EXPECT_LT(ms, 1000.0) << "publish_raw waited for the stalled sender";  // (it would wait forever)
+  target.stall = false;
+  pub.close();
+  EXPECT_EQ(target.count(), static_cast<std::size_t>(accepted));
+}
+
+TEST(AsyncPublisher, MirrorOfAMemoryBusReachesLcm) {
+  const std::string url = rpc::test::unique_udpm_url(507);
+  rpc::bus::LcmBusOptions quiet;
+  quiet.deliver_own = false;
+  LcmBus lcm(url, quiet), observer(url);
+  rpc::bus::AsyncPublisher sender(lcm);
+  MemoryBus bus(&sender);
+  std::vector<int> seen;
+  observer.subscribe_raw("M", [&](const RawMessage& m) { seen.push_back(m.data[0]); });
+  for (int i = 0; i < 50; ++i) {
+    const uint8_t b = static_cast<uint8_t>(i);
+    bus.publish_raw("M", &b, 1);
+  }
+  bus.handle(0);
+  sender.flush();
+  pump(observer, [&] { return seen.size() >= 50; });
+  ASSERT_EQ(seen.size(), 50u);
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(seen[static_cast<std::size_t>(i)], i);
 }
 
 }  // namespace

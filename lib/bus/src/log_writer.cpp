@@ -31,7 +31,7 @@ void sleep_us(long us) {
 
 }  // namespace
 
-LogWriter::LogWriter(const std::string& path, std::size_t ring_bytes) : path_(path), ring_(ring_bytes, 0) {
+LogWriter::LogWriter(const std::string& path, std::size_t ring_bytes) : path_(path), ring_(ring_bytes) {
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) throw std::runtime_error(path + ": cannot write the log: " + std::strerror(errno));
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
@@ -42,12 +42,11 @@ LogWriter::~LogWriter() { close(); }
 
 void LogWriter::append(std::string_view channel, const uint8_t* data, int size, int64_t utime) {
   const std::size_t need = kHeader + channel.size() + static_cast<std::size_t>(size);
-  if (file_ == nullptr || need > ring_.size()) return;
-  const uint64_t head = head_.load(std::memory_order_relaxed);
-  if (head + need - tail_.load(std::memory_order_acquire) > ring_.size()) {
+  if (file_ == nullptr || need > ring_.capacity()) return;
+  if (ring_.free_bytes() < need) {
     const int64_t t0 = mono_us();
     ++waits_;
-    while (head + need - tail_.load(std::memory_order_acquire) > ring_.size()) sleep_us(200);
+    while (ring_.free_bytes() < need) sleep_us(200);
     waited_us_ += mono_us() - t0;
   }
   uint8_t hdr[kHeader];
@@ -56,37 +55,25 @@ void LogWriter::append(std::string_view channel, const uint8_t* data, int size, 
   be64(hdr + 12, static_cast<uint64_t>(utime));
   be32(hdr + 20, static_cast<uint32_t>(channel.size()));
   be32(hdr + 24, static_cast<uint32_t>(size));
-  // Copy across the ring's end where needed.
-  uint64_t pos = head;
-  auto put = [&](const uint8_t* p, std::size_t n) {
-    while (n > 0) {
-      const std::size_t at = static_cast<std::size_t>(pos % ring_.size());
-      const std::size_t k = std::min(n, ring_.size() - at);
-      std::memcpy(ring_.data() + at, p, k);
-      p += k;
-      n -= k;
-      pos += k;
-    }
-  };
-  put(hdr, kHeader);
-  put(reinterpret_cast<const uint8_t*>(channel.data()), channel.size());
-  if (size > 0) put(data, static_cast<std::size_t>(size));
+  uint64_t pos = ring_.head();
+  ring_.put(pos, hdr, kHeader);
+  ring_.put(pos, channel.data(), channel.size());
+  if (size > 0) ring_.put(pos, data, static_cast<std::size_t>(size));
   ++events_;
-  head_.store(pos, std::memory_order_release);
+  ring_.commit(pos);
 }
 
 std::size_t LogWriter::drain_once() {
-  const uint64_t head = head_.load(std::memory_order_acquire);
-  uint64_t tail = tail_.load(std::memory_order_relaxed);
-  const std::size_t n = static_cast<std::size_t>(head - tail);
+  const std::size_t n = ring_.used_bytes();
+  uint64_t tail = ring_.tail();
   std::size_t left = n;
   while (left > 0) {
-    const std::size_t at = static_cast<std::size_t>(tail % ring_.size());
-    const std::size_t k = std::min(left, ring_.size() - at);
-    std::fwrite(ring_.data() + at, 1, k, file_);
+    std::size_t k = 0;
+    const uint8_t* p = ring_.span(tail, left, &k);
+    std::fwrite(p, 1, k, file_);
     tail += k;
     left -= k;
-    tail_.store(tail, std::memory_order_release);
+    ring_.release(tail);
   }
   written_.fetch_add(static_cast<int64_t>(n), std::memory_order_relaxed);
   return n;

@@ -15,8 +15,9 @@ InProcessHost::InProcessHost(const std::string& mirror_url) {
     rpc::bus::LcmBusOptions o;
     o.deliver_own = false;
     mirror_ = std::make_unique<rpc::bus::LcmBus>(mirror_url, o);
+    mirror_sender_ = std::make_unique<rpc::bus::AsyncPublisher>(*mirror_);
   }
-  bus_ = std::make_unique<rpc::bus::MemoryBus>(mirror_.get());
+  bus_ = std::make_unique<rpc::bus::MemoryBus>(mirror_sender_.get());
   if (mirror_) {
     rpc::bus::MemoryBus* mem = bus_.get();
     mirror_->subscribe_raw("", [mem](const rpc::bus::RawMessage& m) { mem->inject(m.channel, m.data, m.size, m.source); });
@@ -48,6 +49,8 @@ int InProcessHost::run(double duration_s) {
           break;
         }
       }
+      // The servo chain of this round is delivered: now the mirror may send it.
+      if (mirror_sender_) mirror_sender_->flush();
       if (finished || rpc::runtime::shutdown_requested() || now >= end) break;
       if (bus_->queued() > 0) continue;
       int64_t wake = end;
@@ -68,6 +71,13 @@ int InProcessHost::run(double duration_s) {
   }
   for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it) (*it)->stop();
   bus_->handle(0);
+  if (mirror_sender_) {
+    mirror_sender_->close();  // everything published so far is on LCM when run() returns
+    if (mirror_sender_->dropped() > 0)
+      log.warn("mirror: %lld of %lld messages not mirrored on LCM (its send queue was full)",
+               static_cast<long long>(mirror_sender_->dropped()),
+               static_cast<long long>(mirror_sender_->dropped() + mirror_sender_->queued_total()));
+  }
   return code;
 }
 

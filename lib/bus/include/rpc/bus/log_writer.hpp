@@ -22,6 +22,8 @@
 #include <thread>
 #include <vector>
 
+#include "rpc/bus/byte_ring.hpp"
+
 namespace rpc::bus {
 
 class LogWriter {
@@ -52,9 +54,7 @@ class LogWriter {
 
   std::string path_;
   std::FILE* file_ = nullptr;
-  std::vector<uint8_t> ring_;
-  std::atomic<uint64_t> head_{0};  ///< bytes produced (monotonic; position = head % size)
-  std::atomic<uint64_t> tail_{0};  ///< bytes consumed
+  ByteRing ring_;
   std::atomic<bool> closing_{false};
   std::atomic<int64_t> written_{0};
   int64_t events_ = 0, waits_ = 0, waited_us_ = 0;

@@ -4,7 +4,9 @@
 // names the robot time at which it takes effect.
 // With a mirror URL every publication also goes out on that LCM URL (lcm-logger, lcm-spy and
 // the console see everything), and messages from outside (the console's OPERATOR, ESTOP ...)
-// are injected into the memory bus; the host's own datagrams are not heard back.
+// are injected into the memory bus; the host's own datagrams are not heard back. The mirror's
+// sends happen on a thread of their own (rpc::bus::AsyncPublisher): the servo thread makes no
+// system call for them.
 // run(): start() every node in order, then loop { deliver all; poll every node } until a node
 // finishes (its exit code), the wall duration passes, or a stop is requested; stop() in reverse.
 #pragma once
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "rpc/bus/async_publisher.hpp"
 #include "rpc/bus/lcm_bus.hpp"
 #include "rpc/bus/memory_bus.hpp"
 #include "rpc/node/node.hpp"
@@ -26,6 +29,8 @@ class InProcessHost {
   ~InProcessHost();
 
   rpc::bus::MemoryBus& bus() { return *bus_; }
+  /// The mirror's sender (nullptr without a mirror): sent / dropped counts.
+  const rpc::bus::AsyncPublisher* mirror_sender() const { return mirror_sender_.get(); }
   /// A context for a node of this host.
   NodeContext context(const rpc::runtime::ProcessArgs& args) { return NodeContext{*bus_, args, true}; }
   void add(std::unique_ptr<Node> node);
@@ -36,6 +41,7 @@ class InProcessHost {
 
  private:
   std::unique_ptr<rpc::bus::LcmBus> mirror_;
+  std::unique_ptr<rpc::bus::AsyncPublisher> mirror_sender_;  ///< sends on mirror_, off the servo thread
   std::unique_ptr<rpc::bus::MemoryBus> bus_;
   std::vector<std::unique_ptr<Node>> nodes_;
 };
