@@ -5,6 +5,9 @@
 // appears on screen, a PROCESS_STATUS that stops arriving is shown STALE, and
 // the console publishes its own PROCESS_STATUS as "operator_console".
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "../runtime/test_helpers.hpp"
 #include "lcm_pump.hpp"
@@ -191,7 +194,7 @@ TEST(DemoInTmux, QuitInTheConsoleStopsTheSupervisor) {
     ++beats;
     if (m.state == rpc::process_status_t::STATE_STOPPING) ++stopping;
   });
-  const std::string cmd = "RPC_NO_BOOTSTRAP=1 RPC_BUILD_DIR=" + TmuxSession::quote(std::string(RPC_BINARY_DIR)) + " " +
+  const std::string cmd = "RPC_NO_BOOTSTRAP=1 RPC_DEMO_VIZ=0 RPC_BUILD_DIR=" + TmuxSession::quote(std::string(RPC_BINARY_DIR)) + " " +
                           TmuxSession::quote(std::string(RPC_SOURCE_DIR) + "/rpc") + " demo --launch-dir " +
                           TmuxSession::quote(dir) + " --lcm " + TmuxSession::quote(url);
   TmuxSession tmux("rpc_demo_in_tmux", cmd);
@@ -207,6 +210,62 @@ TEST(DemoInTmux, QuitInTheConsoleStopsTheSupervisor) {
   // reaps the child seconds late); the STOPPING above says it stopped its process in order.
   EXPECT_TRUE(rpc::test::pump_until(node, [&] { return tmux.pane_state("main.0").rfind("1", 0) == 0; }, 10.0))
       << "the supervisor is still running: " << tmux.pane_state("main.0") << "\n" << tmux.capture("main.0");
+  std::system(("rm -rf " + dir).c_str());
+}
+
+// `./rpc demo` without a terminal (no tmux): it starts the 3D viewer, prints its address, the
+// viewer serves the page, and it ends with the demo's supervisor (the shell became the
+// supervisor; the viewer runs --exit-with-parent). The launch is the heartbeat stand-in.
+TEST(Demo, StartsTheViewerAndPrintsItsAddress) {
+  const std::string url = rpc::test::unique_udpm_url(503);
+  const std::string dir = testing::TempDir() + "/demo_viz_" + std::to_string(::getpid());
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  {
+    FILE* f = std::fopen((dir + "/humanoid_demo.yaml").c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, "description: stand-in for the demo\nprocesses:\n  - {name: beat, exec: rpc_heartbeat}\n");
+    std::fclose(f);
+  }
+  const int port = 19000 + ::getpid() % 1000;
+  const std::string out = dir + "/demo.out";
+  // `sh -c 'exec ...'` so that the pid we get is the rpc script's, which becomes the supervisor.
+  const pid_t demo = rpc::test::spawn(
+      {"/bin/sh", "-c",
+       "exec env RPC_NO_BOOTSTRAP=1 RPC_BUILD_DIR=" + TmuxSession::quote(std::string(RPC_BINARY_DIR)) +
+           " RPC_VIZ_PORT=" + std::to_string(port) + " " + TmuxSession::quote(std::string(RPC_SOURCE_DIR) + "/rpc") +
+           " demo --launch-dir " + TmuxSession::quote(dir) + " --lcm " + TmuxSession::quote(url) + " < /dev/null > " +
+           TmuxSession::quote(out) + " 2>&1"});
+  ASSERT_GT(demo, 0);
+  const std::string address = "http://localhost:" + std::to_string(port) + "/";
+  auto printed = [&] {
+    int code = -1;
+    return rpc::test::run_capture("cat " + TmuxSession::quote(out), &code).find("viewer: " + address) !=
+           std::string::npos;
+  };
+  auto page = [&] {  // the app's HTML over HTTP (bash's /dev/tcp: no HTTP client needed)
+    int code = -1;
+    return rpc::test::run_capture("timeout 2 bash -c 'exec 3<>/dev/tcp/127.0.0.1/" + std::to_string(port) +
+                                      "; printf \"GET / HTTP/1.1\\r\\nHost: localhost\\r\\nConnection: close\\r\\n\\r\\n\" >&3; cat <&3' 2>/dev/null",
+                                  &code);
+  };
+  bool ok = false;
+  for (int i = 0; i < 100 && !ok; ++i) {
+    ok = printed() && page().find("200 OK") != std::string::npos;
+    if (!ok) ::usleep(100000);
+  }
+  int cat_code = -1;
+  EXPECT_TRUE(ok) << "no viewer address printed or no page served:\n"
+                  << rpc::test::run_capture("cat " + TmuxSession::quote(out), &cat_code);
+  ::kill(demo, SIGINT);  // Ctrl-C: the supervisor stops; the viewer follows
+  const int st = rpc::test::wait_for(demo, 15.0);
+  if (st == -1) rpc::test::kill_and_reap(demo);
+  EXPECT_TRUE(st != -1 && WIFEXITED(st) && WEXITSTATUS(st) == 0) << "raw status " << st;
+  bool gone = false;
+  for (int i = 0; i < 50 && !gone; ++i) {
+    gone = page().empty();
+    if (!gone) ::usleep(100000);
+  }
+  EXPECT_TRUE(gone) << "the viewer outlived the demo";
   std::system(("rm -rf " + dir).c_str());
 }
 

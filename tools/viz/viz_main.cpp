@@ -1,5 +1,11 @@
 // rpc_viz [--port 8080] [--lcm URL] [--log FILE.lcm] [--robot NAME] [--rate HZ] [--auth-key FILE]
+//         [--exit-with-parent]
 // The robot's 3D view, replay, plots and commands in a browser (viz_server.hpp).
+// --exit-with-parent: SIGTERM when the parent process ends (`./rpc demo` starts the viewer and
+// then becomes the supervisor: the viewer goes when the demo does).
+#include <signal.h>
+#include <sys/prctl.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -10,6 +16,7 @@
 
 int main(int argc, char** argv) {
   rpc::viz::VizOptions o;
+  bool exit_with_parent = false;
   o.web_root = std::string(RPC_SOURCE_DIR) + "/web";
   o.config_root = RPC_SOURCE_DIR;
   if (const char* k = std::getenv("RPC_AUTH_KEY")) o.auth_key = k;
@@ -22,14 +29,19 @@ int main(int argc, char** argv) {
     else if (a == "--robot" && has) o.robot = argv[++i];
     else if (a == "--rate" && has) o.rate_hz = std::atof(argv[++i]);
     else if (a == "--auth-key" && has) o.auth_key = argv[++i];
+    else if (a == "--exit-with-parent") exit_with_parent = true;
     else {
-      std::fprintf(stderr, "usage: rpc_viz [--port 8080] [--lcm URL] [--log FILE.lcm] [--robot NAME] [--rate HZ] [--auth-key FILE]\n");
+      std::fprintf(stderr, "usage: rpc_viz [--port 8080] [--lcm URL] [--log FILE.lcm] [--robot NAME] [--rate HZ] [--auth-key FILE] [--exit-with-parent]\n");
       return 2;
     }
   }
   if (o.port <= 0 || o.port > 65535 || o.rate_hz <= 0.0) {
     std::fprintf(stderr, "rpc_viz: --port 1..65535, --rate > 0\n");
     return 2;
+  }
+  if (exit_with_parent) {
+    const pid_t parent = getppid();
+    if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) return 0;  // (already gone)
   }
   try {
     if (chdir(o.config_root.c_str()) != 0) throw std::runtime_error("cannot enter " + o.config_root);
