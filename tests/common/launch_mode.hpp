@@ -14,6 +14,11 @@ namespace rpc::test {
 enum class LaunchMode { kMultiProcess, kInProcess };
 
 inline const auto kBothModes = ::testing::Values(LaunchMode::kMultiProcess, LaunchMode::kInProcess);
+// The ODE humanoid steps at ~2x real time (its Dantzig LCP, docs/performance.md), so its
+// scenarios run in process only: the process plumbing is engine-independent and is covered by
+// the MuJoCo cases in both modes, and the two modes give the same bytes (test_determinism).
+// (Running the ODE cases multi-process too cost the suite ~2 minutes.)
+inline const auto kInProcessOnly = ::testing::Values(LaunchMode::kInProcess);
 
 inline std::string mode_name(const ::testing::TestParamInfo<LaunchMode>& info) {
   return info.param == LaunchMode::kInProcess ? "InProcess" : "MultiProcess";

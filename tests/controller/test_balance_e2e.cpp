@@ -90,6 +90,7 @@ void check_humanoid_balance(const std::string& launch, int salt, rpc::test::Laun
 }
 
 class BalanceE2E : public ::testing::TestWithParam<rpc::test::LaunchMode> {};
+class BalanceE2EOde : public ::testing::TestWithParam<rpc::test::LaunchMode> {};  // in process (launch_mode.hpp)
 
 }  // namespace
 
@@ -98,8 +99,8 @@ TEST_P(BalanceE2E, HumanoidMujocoWbic) { check_humanoid_balance("humanoid_mujoco
 // ODE needs the sim's joint armature (0.01 kg m^2, as MuJoCo's dof_armature): without it the
 // wrist joints' explicit 1 kHz PD (kd 1 on ~1e-4 kg m^2) chattered at the effort limit and the
 // humanoid sagged 2.5 cm over 30 s with IHWBC. See OdeBackend.ArmatureAndDampingMatchMujocosEulerStep.
-TEST_P(BalanceE2E, HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43, GetParam()); }
-TEST_P(BalanceE2E, HumanoidOdeWbic) { check_humanoid_balance("humanoid_ode_wbic_gt", 44, GetParam()); }
+TEST_P(BalanceE2EOde, HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43, GetParam()); }
+TEST_P(BalanceE2EOde, HumanoidOdeWbic) { check_humanoid_balance("humanoid_ode_wbic_gt", 44, GetParam()); }
 
 TEST_P(BalanceE2E, QuadrupedWbicBothEngines) {
   int salt = 45;
@@ -146,3 +147,4 @@ TEST_P(BalanceE2E, GainChangeIsEchoedAndStiffensTheCoM) {
 TEST_P(BalanceE2E, HumanoidMujocoIhwbcOnKfEstimator) { check_humanoid_balance("humanoid_mujoco_ihwbc_kf", 49, GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Modes, BalanceE2E, rpc::test::kBothModes, rpc::test::mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, BalanceE2EOde, rpc::test::kInProcessOnly, rpc::test::mode_name);

@@ -190,4 +190,4 @@ TEST_P(MpcTrotOde, ForwardHalfAMetrePerSecondThenStop) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotMujoco, kBothModes, mode_name);
-INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotOde, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotOde, kInProcessOnly, mode_name);  // (launch_mode.hpp)

@@ -190,4 +190,4 @@ TEST_P(WalkingOde, TenStepsForward) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujoco, kBothModes, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKf, kBothModes, mode_name);
-INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kInProcessOnly, mode_name);  // (launch_mode.hpp)
