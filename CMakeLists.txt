@@ -115,3 +115,15 @@ foreach(dir
     endif()
   endif()
 endforeach()
+
+# Code off the servo path (start-up parsing of YAML / URDF / meshes, the supervisor, operator and
+# developer tools) builds at -O1, as the test drivers do: a third less compile time (the viewer's
+# server, websocketpp + asio: 47 -> 31 s) and no effect on a control tick. The servo path (bus,
+# schema validation, nodes, model, WBC, MPC, simulators, estimators, CAN) stays at -O3.
+foreach(t rpc_config rpc_robot rpc_sim_mesh rpc_schema_json rpc_robot_report rpc_robot_check rpc_robot_new_lib
+          rpc_robot_new rpc_supervisor rpc_heartbeat rpc_log rpc_viz_server rpc_viz rpc_foxglove_server
+          rpc_foxglove rpc_console rpc_send)
+  if(TARGET ${t})
+    target_compile_options(${t} PRIVATE -O1)
+  endif()
+endforeach()
