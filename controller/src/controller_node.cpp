@@ -36,6 +36,15 @@ ControllerNode::ControllerNode(rpc::node::NodeContext& ctx, const ControllerConf
   rpc::codec::to_msg(cmd_, cmd_msg_);
   if (arch_.walking() != nullptr) incoming_.reserve(cfg.walking.max_steps, 64 * cfg.walking.max_steps + 64);
   status_msg_.wbc = arch_.wbc().name();
+  {  // hands: sized once (the status is published every tick without allocating)
+    const std::size_t nh = arch_.hands().size();
+    status_msg_.num_hands = static_cast<int8_t>(nh);
+    status_msg_.hand_frame.resize(nh);
+    for (std::size_t i = 0; i < nh; ++i) status_msg_.hand_frame[i] = arch_.hand_frame(static_cast<int>(i));
+    status_msg_.hand_target_pos.assign(nh, std::vector<double>(3, 0.0));
+    status_msg_.hand_target_quat.assign(nh, std::vector<double>(4, 0.0));
+    status_msg_.hand_pos.assign(nh, std::vector<double>(3, 0.0));
+  }
   if (const MpcCoordinator* mpc = arch_.mpc()) {
     const int N = mpc->config().horizon, nc = mpc->num_feet();
     auto& p = mpc_plan_msg_;
@@ -297,7 +306,25 @@ void ControllerNode::apply_teleop(const rpc::teleop_target_t& m) {
     reject_input(bus().stats().channel("TELEOP"), "TELEOP refused: NaN/Inf");
     return;
   }
-  if (!reach_to(arch_, hand, p, q, duration, now_, &reason)) {
+  if (m.reference != "world" && m.reference != "torso" && !m.reference.empty()) {
+    reject_input(bus().stats().channel("TELEOP"), "TELEOP refused: reference must be world or torso");
+    return;
+  }
+  // The target's frame (TELEOP.reference; empty: the hand's own) to the hand's reference frame.
+  Eigen::Vector3d p_ref = p;
+  Eigen::Quaterniond q_ref = q;
+  if (hand >= 0 && hand < static_cast<int>(arch_.hands().size()) && !m.reference.empty()) {
+    const bool hand_torso = arch_.hands()[static_cast<std::size_t>(hand)]->torso_reference();
+    const Eigen::Quaterniond q_WT = arch_.torso_orientation();
+    if (hand_torso && m.reference == "world") {
+      p_ref = q_WT.conjugate() * (p - arch_.torso_position());
+      q_ref = q_WT.conjugate() * q;
+    } else if (!hand_torso && m.reference == "torso") {
+      p_ref = arch_.torso_position() + q_WT * p;
+      q_ref = q_WT * q;
+    }
+  }
+  if (!reach_to(arch_, hand, p_ref, q_ref, duration, now_, &reason)) {
     reject_input(bus().stats().channel("TELEOP"), reason);
     log().warn("TELEOP for '%s' refused: %s", m.frame.c_str(), reason);
   }
@@ -379,6 +406,31 @@ void ControllerNode::publish_controller_status(int64_t utime, int64_t seq) {
     st.mpc_velocity_measured[2] = w_W.z();
   }
   for (int k = 0; k < 3; ++k) st.mpc_velocity_command[k] = mpc != nullptr ? mpc->velocity_target()[k] : 0.0;
+  for (int i = 0; i < static_cast<int>(arch_.hands().size()); ++i) {
+    const HandTrajectoryManager& h = *arch_.hands()[static_cast<std::size_t>(i)];
+    Eigen::Vector3d p = h.target_pos();
+    Eigen::Quaterniond o = h.target_ori();
+    if (h.torso_reference()) {  // torso -> world at the current torso pose
+      const Eigen::Quaterniond q_WT = arch_.torso_orientation();
+      p = arch_.torso_position() + q_WT * p;
+      o = q_WT * o;
+    }
+    Eigen::Vector3d hand_p;  // measured, in the hand's reference frame
+    Eigen::Quaterniond hand_q;
+    hand_pose(arch_, i, hand_p, hand_q);
+    if (h.torso_reference()) hand_p = arch_.torso_position() + arch_.torso_orientation() * hand_p;
+    auto& tp = st.hand_target_pos[static_cast<std::size_t>(i)];
+    auto& tq = st.hand_target_quat[static_cast<std::size_t>(i)];
+    auto& hp = st.hand_pos[static_cast<std::size_t>(i)];
+    for (int k = 0; k < 3; ++k) {
+      tp[static_cast<std::size_t>(k)] = p[k];
+      hp[static_cast<std::size_t>(k)] = hand_p[k];
+    }
+    tq[0] = o.w();
+    tq[1] = o.x();
+    tq[2] = o.y();
+    tq[3] = o.z();
+  }
   st.qp_status = static_cast<int8_t>(arch_.wbc().status());
   st.qp_solve_us = arch_.last_solve_us();
   st.qp_failures = static_cast<int32_t>(arch_.wbc_failures());

@@ -11,6 +11,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <lcm/lcm-cpp.hpp>
@@ -118,3 +119,40 @@ TEST(Viz, SilhouetteFollowsTheRobotLiveAndInReplay) {
 }
 
 }  // namespace
+
+// The hand handle: a real mouse drag on the handle in the page (the arm's end effector) sends
+// TELEOP through rpc_viz; the controller takes the target (CONTROLLER_STATUS hand_target_pos is
+// where the handle was left) and the simulated hand gets there within 1 cm. (The arm's state is
+// the simulator's joint angles, so the controller's hand position is the simulated hand's, by
+// the URDF both use.)
+TEST(Viz, DraggingTheHandHandleMovesTheHand) {
+  ASSERT_EQ(::access("/usr/bin/chromium", X_OK), 0) << "Debian's chromium (scripts/packages.txt)";
+  const std::string url = rpc::test::unique_udpm_url(933);
+  const int port = 18500 + ::getpid() % 400;
+  const pid_t sup = rpc::test::spawn({rpc::test::bin("rpc_supervisor"), "up", "arm_viz", "--launch-dir",
+                                      kRoot + "/tests/viz/launch", "--lcm", url});
+  const pid_t viz = rpc::test::spawn({rpc::test::bin("rpc_viz"), "--port", std::to_string(port), "--lcm", url});
+  const Json r = check("http://127.0.0.1:" + std::to_string(port) + "/ drag");
+  rpc::test::kill_and_reap(viz);
+  ::kill(sup, SIGINT);
+  rpc::test::wait_for(sup, 30.0);
+  ASSERT_TRUE(r.contains("before") && r.contains("after") && r.contains("target")) << r.dump();
+  auto v3 = [](const Json& a) { return std::array<double, 3>{a[0].get<double>(), a[1].get<double>(), a[2].get<double>()}; };
+  auto d3 = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  };
+  const auto t0 = v3(r["before"]["target"]), t1 = v3(r["target"]);
+  const auto hand = v3(r["after"]["pos"]), status_target = v3(r["after"]["target"]);
+  std::printf("[viz] drag: %s handle (%.3f %.3f %.3f) -> (%.3f %.3f %.3f), %.1f cm, %d TELEOP sent; controller target "
+              "(%.3f %.3f %.3f); hand 3 s later (%.3f %.3f %.3f): %.1f mm from the handle; reply %s\n",
+              r["after"]["frame"].get<std::string>().c_str(), t0[0], t0[1], t0[2], t1[0], t1[1], t1[2], 100 * d3(t0, t1),
+              r["teleops"].get<int>(), status_target[0], status_target[1], status_target[2], hand[0], hand[1], hand[2],
+              1e3 * d3(hand, t1), r["reply"].dump().c_str());
+  EXPECT_TRUE(r["errors"].empty()) << r["errors"].dump();
+  EXPECT_FALSE(r["dragging_after"].get<bool>());
+  EXPECT_GT(d3(t0, t1), 0.05) << "the drag moved the handle (so the test means something)";
+  EXPECT_GE(r["teleops"].get<int>(), 2) << "streamed while dragging, and the release";
+  EXPECT_EQ(r["reply"]["type"], "sent");
+  EXPECT_LT(d3(status_target, t1), 1e-3) << "the controller's target is where the handle was left";
+  EXPECT_LT(d3(hand, t1), 0.01) << "the simulated hand is within 1 cm of the handle";
+}

@@ -21,6 +21,8 @@
 #include "rpc/operator_console/console_config.hpp"
 #include "rpc/operator_console/message_factory.hpp"
 #include "rpc/operator_console/outgoing_publisher.hpp"
+#include "rpc/runtime/clock.hpp"
+#include "rpc/teleop_target_t.hpp"
 #include "rpc/robot/robot_description.hpp"
 #include "rpc/runtime/clock.hpp"
 #include "rpc/schema/json.hpp"
@@ -89,7 +91,7 @@ struct VizServer::Impl {
   std::unique_ptr<rpc::operator_console::CommandParser> parser;
   std::unique_ptr<rpc::operator_console::MessageFactory> factory;
   std::unique_ptr<rpc::auth::Signer> signer;
-  int64_t sent = 0, dropped_decode = 0;
+  int64_t sent = 0, dropped_decode = 0, teleop_seq = 0;
 
   explicit Impl(const VizOptions& opt) : o(opt) {
     console = rpc::operator_console::load_console_config(rpc::operator_console::default_console_config_path());
@@ -230,6 +232,13 @@ struct VizServer::Impl {
       const auto out = factory->make(parsed.request);
       rpc::operator_console::publish_outgoing(*bus, out, signer.get());
       send(c, Json({{"type", "sent"}, {"line", line}, {"id", out.id}, {"text", out.text}}).dump());
+    } else if (op == "teleop") {  // the page's hand handle: {frame, reference, pos[3], quat[4] (w x y z), duration}
+      std::string error = teleop(j);
+      if (!error.empty()) {
+        send(c, Json({{"type", "refused"}, {"line", "teleop"}, {"error", error}}).dump());
+        return;
+      }
+      send(c, Json({{"type", "sent"}, {"line", "teleop"}, {"id", teleop_seq}, {"text", "TELEOP " + j.value("frame", "")}}).dump());
     } else if (op == "seek" && !o.log_file.empty()) {
       advance_to(std::clamp(j.value("t", 0.0), 0.0, duration_s));
       for (auto& [n, ch] : channels) ch.fresh = !ch.latest.empty();  // the state at t, whole
@@ -246,6 +255,32 @@ struct VizServer::Impl {
     } else {
       send(c, Json({{"type", "error"}, {"error", "unknown op '" + op + "'"}}).dump());
     }
+  }
+
+  /// Publishes TELEOP from a page's request; returns the reason when it is refused.
+  std::string teleop(const Json& j) {
+    if (!o.log_file.empty()) return "replay: nothing is sent";
+    rpc::teleop_target_t t{};
+    t.frame = j.value("frame", "");
+    t.reference = j.value("reference", "world");
+    if (t.frame.empty()) return "teleop: no frame";
+    if (t.reference != "world" && t.reference != "torso") return "teleop: reference must be world or torso";
+    const Json pos = j.value("pos", Json::array()), quat = j.value("quat", Json::array());
+    if (!pos.is_array() || pos.size() != 3 || !quat.is_array() || quat.size() != 4) return "teleop: pos[3] and quat[4] (w x y z)";
+    for (int k = 0; k < 3; ++k) {
+      if (!pos[k].is_number()) return "teleop: pos must be numbers";
+      t.target.pos[k] = pos[k].get<double>();
+    }
+    for (int k = 0; k < 4; ++k) {
+      if (!quat[k].is_number()) return "teleop: quat must be numbers";
+      t.target.quat[k] = quat[k].get<double>();
+    }
+    t.duration = j.value("duration", 0.5);
+    t.gripper = -1.0;
+    t.utime = rpc::runtime::wall_us();
+    t.seq = ++teleop_seq;
+    rpc::auth::publish(*bus, "TELEOP", t, signer.get());
+    return "";
   }
 
   void on_http(const Hdl& h) {

@@ -2,6 +2,9 @@
 //   node viz_check.mjs URL live     : silhouette vs the projected base; walk-forward from the
 //                                     page; silhouette again; a live plot series read back
 //   node viz_check.mjs URL replay T : seek to T s, silhouette vs the base at that time
+//   node viz_check.mjs URL drag     : drags the hand handle with the mouse (no test=1: the
+//                                     handle is shown), prints where the target went and where
+//                                     the hand is 3 s later
 // The page is opened with ?test=1 (robot flat red on black, fixed camera) so pixels can be
 // counted: the silhouette is the red pixels of the rendered frame, its centroid compared with
 // the screen projection of the estimated base position.
@@ -18,8 +21,13 @@ page.on('pageerror', (e) => out.errors.push(String(e)));
 page.on('console', (m) => { if (m.type() === 'error' && !m.text().startsWith('Failed to load resource')) out.errors.push(m.text()); });
 page.on('response', (r) => { if (r.status() >= 400 && !r.url().endsWith('/favicon.ico')) out.errors.push(`${r.status()} ${r.url()}`); });
 try {
-await page.goto(url + (url.includes('?') ? '&' : '?') + 'test=1', { waitUntil: 'load' });
-await page.waitForFunction(() => window.rpcViz && window.rpcViz.robotLoaded && window.rpcViz.latest.STATE, null, { timeout: 60000 });
+const flags = mode === 'drag' ? 'camera=fixed' : 'test=1';
+await page.goto(url + (url.includes('?') ? '&' : '?') + flags, { waitUntil: 'load' });
+if (mode === 'drag') {
+  await page.waitForFunction(() => window.rpcViz && window.rpcViz.robotLoaded && window.rpcViz.hand, null, { timeout: 60000 });
+} else {
+  await page.waitForFunction(() => window.rpcViz && window.rpcViz.robotLoaded && window.rpcViz.latest.STATE, null, { timeout: 60000 });
+}
 
 async function silhouette(tag) {
   await page.waitForTimeout(300);  // a few frames with the latest state
@@ -61,6 +69,25 @@ if (mode === 'live') {
   out.after = await silhouette('after');
   out.plot = await page.evaluate(() => window.rpcViz.plotValues('STATE.com_pos[2]'));
   out.status = await page.evaluate(() => ({ loco: document.getElementById('loco').textContent, mode: document.getElementById('mode').textContent, ack: document.getElementById('ack').textContent }));
+} else if (mode === 'drag') {
+  await page.waitForTimeout(1000);  // the hand at rest on its hold target
+  out.before = await page.evaluate(() => ({ hand: window.rpcViz.hand, target: window.rpcViz.handleTarget() }));
+  const t = out.before.target;
+  const [left, top] = await page.evaluate(() => window.rpcViz.viewRect());
+  const [sx, sy] = await page.evaluate((t) => window.rpcViz.project(t[0], t[1], t[2]), t);
+  out.grab_px = [left + sx, top + sy];
+  // A real pointer drag on the handle's centre (free translation in the view plane).
+  await page.mouse.move(left + sx, top + sy);
+  await page.mouse.down();
+  for (let k = 1; k <= 20; ++k) { await page.mouse.move(left + sx - 3 * k, top + sy + 2 * k); await page.waitForTimeout(30); }
+  await page.mouse.up();
+  out.dragging_after = await page.evaluate(() => window.rpcViz.dragging());
+  out.target = await page.evaluate(() => window.rpcViz.handleTarget());
+  out.teleops = await page.evaluate(() => window.rpcViz.teleopsSent);
+  await page.waitForTimeout(3000);  // the reach (0.5 s) and settling
+  out.after = await page.evaluate(() => window.rpcViz.hand);
+  out.reply = await page.evaluate(() => window.rpcViz.lastReply);
+  await page.screenshot({ path: '/tmp/viz_drag.png', timeout: 15000 }).catch(() => {});
 } else if (mode === 'replay') {
   await page.evaluate(() => window.rpcViz.pause());
   const t = Number(arg);

@@ -2,9 +2,14 @@
 // the status strip, plots of any numeric field, commands and replay. Everything arrives as JSON
 // decoded from the lcmtypes schema by rpc_viz ({type: "msg", ch, t, m}).
 // URL options: ?camera=fixed (no orbit, a fixed view: the screenshot tests), &test=1 (flat
-// colours: robot red on black, no grid, for pixel checks).
+// colours: robot red on black, no grid, for pixel checks), &hand=FRAME (the hand the handle
+// drives; default the controller's first hand).
+// Teleop: a 3D handle (three's TransformControls) sits on the hand's target (CONTROLLER_STATUS
+// hand_target_*); dragging it streams TELEOP targets in the world frame through rpc_viz (10 per
+// second while dragging, the last on release), acknowledged like the console's commands.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import URDFLoader from 'urdf-loader';
 
 const params = new URLSearchParams(location.search);
@@ -43,6 +48,53 @@ scene.add(decorations);
 const arrows = [];
 const footsteps = new THREE.Group(), mpcPath = new THREE.Group();
 decorations.add(footsteps, mpcPath);
+
+// ---- the hand handle (teleop) ---------------------------------------------------------------
+const handTarget = new THREE.Object3D();   // what the handle moves: the target, world frame
+scene.add(handTarget);
+handTarget.add(marker(0xff5fd2, 0.02));
+const handPos = marker(0x49d17d, 0.015);     // the hand, measured
+scene.add(handPos);
+handTarget.visible = handPos.visible = !TEST;
+const handle = new TransformControls(camera, renderer.domElement);
+handle.setSpace('world');
+handle.setSize(0.8);
+handle.attach(handTarget);
+scene.add(handle.getHelper());
+handle.getHelper().visible = false;        // until the controller reports a hand
+let handFrame = params.get('hand') || '', dragging = false, lastTeleop = 0;
+function sendTeleop(duration) {
+  if (!handFrame) return;
+  const p = handTarget.position, q = handTarget.quaternion;
+  send({ op: 'teleop', frame: handFrame, reference: 'world', pos: [p.x, p.y, p.z], quat: [q.w, q.x, q.y, q.z], duration });
+  window.rpcViz.teleopsSent++;
+}
+handle.addEventListener('dragging-changed', (e) => {
+  dragging = e.value;
+  if (controls) controls.enabled = !dragging;
+  if (!dragging) sendTeleop(0.5);          // the release: the final target
+});
+handle.addEventListener('objectChange', () => {
+  const now = performance.now();
+  if (dragging && now - lastTeleop > 100) { lastTeleop = now; sendTeleop(0.3); }
+});
+function applyHands(st) {
+  const n = st.num_hands || 0;
+  if (!n) return;
+  let i = handFrame ? st.hand_frame.indexOf(handFrame) : 0;
+  if (i < 0) return;
+  handFrame = st.hand_frame[i];
+  handle.getHelper().visible = !TEST;        // (test=1 counts red pixels: the gizmo's x axis is red)
+  handle.enabled = !TEST;
+  const hp = st.hand_pos[i];
+  handPos.position.set(hp[0], hp[1], hp[2]);
+  if (!dragging) {
+    const tp = st.hand_target_pos[i], tq = st.hand_target_quat[i];
+    handTarget.position.set(tp[0], tp[1], tp[2]);
+    handTarget.quaternion.set(tq[1], tq[2], tq[3], tq[0]);
+  }
+  window.rpcViz.hand = { frame: handFrame, pos: hp, target: st.hand_target_pos[i] };
+}
 
 function resize() {
   const w = view.clientWidth, h = view.clientHeight;
@@ -219,6 +271,7 @@ function connect() {
       if (j.ch === 'ROBOT_DESCRIPTION') { jointNames = j.m.joint_names; footFrames = j.m.foot_frames; }
       if (j.ch === 'SENSORS') { document.getElementById('mode').textContent = modeNames[j.m.bridge_mode] || j.m.bridge_mode; document.getElementById('time').textContent = t.toFixed(3); }
       if (j.ch === 'CONTROLLER_STATUS') {
+        applyHands(j.m);
         document.getElementById('loco').textContent = j.m.locomotion_state;
         document.getElementById('manip').textContent = j.m.manipulation_state;
         if (j.m.last_operator_id) {
@@ -257,6 +310,9 @@ window.rpcViz = {
   project: (x, y, z) => { const v = new THREE.Vector3(x, y, z).project(camera); return [(v.x + 1) / 2 * view.clientWidth, (1 - v.y) / 2 * view.clientHeight]; },
   viewRect: () => { const r = view.getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; },
   frames: 0,
+  hand: null, teleopsSent: 0, dragging: () => dragging,
+  /** The handle's target in the world (where a drag left it). */
+  handleTarget: () => [handTarget.position.x, handTarget.position.y, handTarget.position.z],
 };
 let lastRate = performance.now();
 function loop() {
