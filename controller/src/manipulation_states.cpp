@@ -31,7 +31,7 @@ bool reach_to(ControlArchitecture& arch, int index, const Eigen::Vector3d& p, co
   }
   if (!arch.manipulation().request("Reach", reason)) return false;
   HandTrajectoryManager& h = *arch.hands()[static_cast<std::size_t>(index)];
-  h.plan(now, duration, h.target_pos(), h.target_ori(), p, q.normalized());
+  h.retarget(now, duration, p, q.normalized());  // from where the reference is now: no jump
   return true;
 }
 

@@ -9,6 +9,7 @@
 #include "alloc_counter.hpp"
 #include "rpc/controller/control_architecture.hpp"
 #include "rpc/controller/interrupt_handler.hpp"
+#include "rpc/controller/manipulation_states.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/config/config.hpp"
 
@@ -145,4 +146,39 @@ TEST(ControllerConfig, ErrorsNameFileAndKey) {
   expect_error("robot: nobody\nwbc: ihwbc\ntasks: []\njoint_gains: {kp: 1, kd: 1}\n", path + ": robot: no robot file");
   expect_error(base + "wbc: ihwbc\ntasks: []\nlocomotion: {sway_amplitude: [1, 2]}\n",
                path + ": locomotion.sway_amplitude: expected 3 values");
+}
+
+// Streaming teleop: a new hand target in the middle of a reach continues the reference from where
+// it is (position and velocity), it does not jump back to the previous reach's start or ahead to
+// its end; the new target is reached at the end of the new duration.
+TEST(HandReach, RetargetingMidReachDoesNotJump) {
+  ControlArchitecture arch(humanoid_config("ihwbc"));
+  Eigen::VectorXd q, v;
+  standing_state(arch, q, v);
+  double t = 0.0;
+  for (int k = 0; k < 1200; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  ASSERT_EQ(arch.manipulation().current_name(), "Hold");
+  ASSERT_FALSE(arch.hands().empty());
+  HandTrajectoryManager& h = *arch.hands()[0];
+  rpc::wbc::Task& pos = h.pos_task();
+  const Eigen::Vector3d start = pos.desired_pos();  // world
+  Eigen::Vector3d p0;
+  Eigen::Quaterniond q0;
+  hand_pose(arch, 0, p0, q0);  // in the hand's reference frame (torso for the humanoid)
+  const char* reason = "";
+  ASSERT_TRUE(reach_to(arch, 0, p0 + Eigen::Vector3d(0.10, 0, 0), q0, 1.0, t, &reason)) << reason;
+  for (int k = 0; k < 400; ++k, t += 0.001) arch.update(t, q, v);
+  const Eigen::Vector3d before = pos.desired_pos(), vel_before = pos.desired_vel();
+  ASSERT_GT((before - start).norm(), 0.02) << "mid-reach (so the test means something)";
+  ASSERT_TRUE(reach_to(arch, 0, p0 + Eigen::Vector3d(0.0, -0.10, 0.05), q0, 1.0, t, &reason)) << reason;
+  arch.update(t, q, v);
+  const Eigen::Vector3d after = pos.desired_pos(), vel_after = pos.desired_vel();
+  // One tick of motion at the reach's speed (< 0.2 m/s) is 0.2 mm; the old restart from the
+  // previous final target jumped ~6 cm.
+  EXPECT_LT((after - before).norm(), 1e-3) << "the reference jumped";
+  EXPECT_LT((vel_after - vel_before).norm(), 0.01) << "the reference's velocity jumped";
+  for (int k = 0; k < 1100; ++k, t += 0.001) arch.update(t, q, v);
+  const Eigen::Vector3d target_ref = p0 + Eigen::Vector3d(0.0, -0.10, 0.05);
+  EXPECT_LT((h.target_pos() - target_ref).norm(), 1e-9);
+  EXPECT_LT((h.position_at(t) - target_ref).norm(), 1e-9) << "the new target is reached";
 }

@@ -28,6 +28,22 @@ class HandTrajectoryManager {
                                                      Eigen::Vector3d::Zero());
     t1_ = t0 + duration;
   }
+  /// A new target while moving (streaming teleop): from the curve's state at t (position,
+  /// velocity and acceleration; orientation and angular velocity) to (p1, q1) at rest, so the
+  /// reference continues without a jump in position, velocity or acceleration. After the curve
+  /// ended this is plan() from its final pose.
+  void retarget(double t, double duration, const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1) {
+    Eigen::Vector3d p, v, a, w, dw;
+    Eigen::Quaterniond q;
+    pos_curve_.evaluate(t, p, v, a);
+    ori_curve_.evaluate(t, q, w, dw);
+    pos_curve_ = rpc::interp::MinJerkCurveVec<3>(t, t + duration, p, v, a, p1, Eigen::Vector3d::Zero(),
+                                                 Eigen::Vector3d::Zero());
+    ori_curve_ = rpc::interp::HermiteQuaternionCurve(t, t + duration, q, w, q1, Eigen::Vector3d::Zero());
+    t1_ = t + duration;
+  }
+  /// The curve's position at t (reference frame).
+  Eigen::Vector3d position_at(double t) const { return pos_curve_.position(t); }
   /// Sets the tasks' desired values; X_WT: current torso pose (ignored for a
   /// world reference), torso at rest.
   void update(double t, const Eigen::Matrix3d& R_WT, const Eigen::Vector3d& p_WT) {
