@@ -1,10 +1,4 @@
-#define ASIO_STANDALONE
 #include "viz_server.hpp"
-
-#include <unistd.h>
-
-#include <websocketpp/config/asio_no_tls.hpp>
-#include <websocketpp/server.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -15,21 +9,15 @@
 #include <sstream>
 #include <vector>
 
-#include "rpc/bus/lcm_bus.hpp"
-#include "rpc/operator_console/command_parser.hpp"
-#include "rpc/operator_console/command_table.hpp"
-#include "rpc/operator_console/console_config.hpp"
-#include "rpc/operator_console/message_factory.hpp"
-#include "rpc/operator_console/outgoing_publisher.hpp"
+#include "live_ws.hpp"
 #include "rpc/robot/robot_description.hpp"
 #include "rpc/runtime/clock.hpp"
-#include "rpc/schema/json.hpp"
 
 namespace rpc::viz {
 namespace {
 
-using Server = websocketpp::server<websocketpp::config::asio>;
-using Hdl = websocketpp::connection_hdl;
+using rpc::live::Hdl;
+using rpc::live::Server;
 using rpc::schema::Json;
 
 std::string content_type(const std::string& path) {
@@ -58,11 +46,6 @@ bool read_file(const std::string& path, std::string& out) {
 }  // namespace
 
 struct VizServer::Impl {
-  struct Channel {
-    std::vector<uint8_t> latest;
-    bool fresh = false;
-    int64_t t_us = 0;
-  };
   struct Event {
     std::string channel;
     int64_t t_us;  // since the first event
@@ -73,31 +56,20 @@ struct VizServer::Impl {
   Server ws;
   std::set<Hdl, std::owner_less<Hdl>> clients;
   std::unique_ptr<rpc::bus::LcmBus> bus;
-  std::unique_ptr<asio::posix::stream_descriptor> bus_fd;
-  std::unique_ptr<asio::steady_timer> timer;
+  std::unique_ptr<rpc::live::BusReader> reader;
+  std::unique_ptr<rpc::live::Ticker> ticker;
   std::unique_ptr<asio::signal_set> signals;
-  std::map<std::string, Channel> channels;
+  rpc::live::LatestChannels latest;
   std::string robot, urdf_file, robot_dir;
   // replay
   std::vector<Event> events;
   std::size_t cursor = 0;
   double clock_s = 0.0, speed = 1.0, duration_s = 0.0;
   bool playing = true;
-  // commands
-  rpc::operator_console::ConsoleConfig console;
-  std::unique_ptr<rpc::operator_console::CommandTable> table;
-  std::unique_ptr<rpc::operator_console::CommandParser> parser;
-  std::unique_ptr<rpc::operator_console::MessageFactory> factory;
-  std::unique_ptr<rpc::auth::Signer> signer;
+  rpc::live::CommandSender commands;
   int64_t sent = 0, dropped_decode = 0;
 
-  explicit Impl(const VizOptions& opt) : o(opt) {
-    console = rpc::operator_console::load_console_config(rpc::operator_console::default_console_config_path());
-    table = std::make_unique<rpc::operator_console::CommandTable>(console.mpc);
-    parser = std::make_unique<rpc::operator_console::CommandParser>(*table, console.gains);
-    factory = std::make_unique<rpc::operator_console::MessageFactory>(
-        "viz", rpc::operator_console::MessageFactory::first_id_from_clock());
-    signer = rpc::operator_console::signer_from(o.auth_key);
+  explicit Impl(const VizOptions& opt) : o(opt), commands("viz", opt.auth_key) {
     if (!o.robot.empty()) set_robot(o.robot);
   }
 
@@ -139,25 +111,17 @@ struct VizServer::Impl {
 
   // A message (live or replayed) becomes the channel's latest.
   void take(std::string_view channel, const uint8_t* data, int size, int64_t t_us) {
-    Channel& ch = channels[std::string(channel)];
-    ch.latest.assign(data, data + size);
-    ch.fresh = true;
-    ch.t_us = t_us;
-    if (channel == "ROBOT_DESCRIPTION" && robot.empty()) {
-      const auto* s = rpc::schema::Registry::builtin().find("robot_description_t");
-      if (s != nullptr && rpc::schema::validate(*s, data, size).ok())
-        set_robot(rpc::schema::to_json(*s, data, size)["robot"].get<std::string>());
-    }
+    latest.take(channel, data, size, t_us);
+    if (channel == "ROBOT_DESCRIPTION" && robot.empty()) set_robot(rpc::live::described_robot(data, size));
   }
 
   void flush() {
-    for (auto& [name, ch] : channels) {
+    for (auto& [name, ch] : latest.channels) {
       if (!ch.fresh) continue;
       ch.fresh = false;
       if (clients.empty()) continue;
-      const auto* s = rpc::schema::Registry::builtin().by_fingerprint(
-          rpc::schema::read_fingerprint(ch.latest.data(), static_cast<int>(ch.latest.size())));
-      if (s == nullptr || !rpc::schema::validate(*s, ch.latest.data(), static_cast<int>(ch.latest.size())).ok()) {
+      const auto* s = rpc::live::schema_of(ch.latest);
+      if (s == nullptr) {
         ++dropped_decode;
         continue;
       }
@@ -173,7 +137,7 @@ struct VizServer::Impl {
     const auto t_us = static_cast<int64_t>(t_s * 1e6);
     if (t_us < (cursor > 0 ? events[cursor - 1].t_us : 0)) {  // backwards: from the start
       cursor = 0;
-      for (auto& [n, ch] : channels) ch.fresh = false;
+      for (auto& [n, ch] : latest.channels) ch.fresh = false;
     }
     while (cursor < events.size() && events[cursor].t_us <= t_us) {
       const Event& e = events[cursor++];
@@ -193,18 +157,6 @@ struct VizServer::Impl {
       send_clock();
     }
     flush();
-    timer->expires_after(std::chrono::microseconds(static_cast<int64_t>(1e6 / o.rate_hz)));
-    timer->async_wait([this](const std::error_code& ec) {
-      if (!ec) on_tick();
-    });
-  }
-
-  void wait_bus() {
-    bus_fd->async_wait(asio::posix::stream_descriptor::wait_read, [this](const std::error_code& ec) {
-      if (ec) return;
-      bus->handle(0);
-      wait_bus();
-    });
   }
 
   void on_message(const Hdl& c, const std::string& text) {
@@ -222,17 +174,15 @@ struct VizServer::Impl {
         send(c, Json({{"type", "refused"}, {"line", line}, {"error", "replay: nothing is sent"}}).dump());
         return;
       }
-      const auto parsed = parser->parse(line);
-      if (!parsed.ok) {
-        send(c, Json({{"type", "refused"}, {"line", line}, {"error", parsed.error}}).dump());
+      const auto r = commands.send(*bus, line);
+      if (!r.ok) {
+        send(c, Json({{"type", "refused"}, {"line", line}, {"error", r.error}}).dump());
         return;
       }
-      const auto out = factory->make(parsed.request);
-      rpc::operator_console::publish_outgoing(*bus, out, signer.get());
-      send(c, Json({{"type", "sent"}, {"line", line}, {"id", out.id}, {"text", out.text}}).dump());
+      send(c, Json({{"type", "sent"}, {"line", line}, {"id", r.id}, {"text", r.text}}).dump());
     } else if (op == "seek" && !o.log_file.empty()) {
       advance_to(std::clamp(j.value("t", 0.0), 0.0, duration_s));
-      for (auto& [n, ch] : channels) ch.fresh = !ch.latest.empty();  // the state at t, whole
+      latest.refresh_all();  // the state at t, whole
       flush();
       send_clock();
     } else if (op == "play" && !o.log_file.empty()) {
@@ -302,14 +252,11 @@ VizServer::~VizServer() = default;
 
 int VizServer::run() {
   Impl& m = *impl_;
-  m.ws.clear_access_channels(websocketpp::log::alevel::all);
-  m.ws.clear_error_channels(websocketpp::log::elevel::all);
-  m.ws.init_asio();
-  m.ws.set_reuse_addr(true);
+  rpc::live::init_server(m.ws);
   m.ws.set_open_handler([&m](Hdl h) {
     m.clients.insert(h);
     m.send_hello(h);
-    for (auto& [n, ch] : m.channels) ch.fresh = !ch.latest.empty();  // the newcomer gets everything known
+    m.latest.refresh_all();  // the newcomer gets everything known
   });
   m.ws.set_close_handler([&m](Hdl h) { m.clients.erase(h); });
   m.ws.set_message_handler([&m](Hdl h, Server::message_ptr msg) { m.on_message(h, msg->get_payload()); });
@@ -319,29 +266,16 @@ int VizServer::run() {
     m.bus->subscribe_raw("", [&m](const rpc::bus::RawMessage& r) {
       m.take(r.channel, r.data, r.size, rpc::runtime::wall_us());
     });
-    m.bus_fd = std::make_unique<asio::posix::stream_descriptor>(m.ws.get_io_service(), ::dup(m.bus->fileno()));
-    m.wait_bus();
+    m.reader = std::make_unique<rpc::live::BusReader>(m.ws.get_io_service(), *m.bus);
   } else {
     m.load_log();
     m.bus = std::make_unique<rpc::bus::LcmBus>(m.o.lcm_url);  // (commands are refused in replay)
   }
-  std::error_code ec;
-  m.ws.listen(asio::ip::tcp::endpoint(asio::ip::address_v4::loopback(), static_cast<uint16_t>(m.o.port)), ec);
-  if (ec) {
-    std::fprintf(stderr, "viz: cannot listen on 127.0.0.1:%d: %s\n", m.o.port, ec.message().c_str());
-    return 1;
-  }
-  m.ws.start_accept();
-  m.timer = std::make_unique<asio::steady_timer>(m.ws.get_io_service());
-  m.on_tick();
-  m.signals = std::make_unique<asio::signal_set>(m.ws.get_io_service(), SIGINT, SIGTERM);
-  m.signals->async_wait([&m](const std::error_code&, int) {
-    m.ws.stop_listening();
-    for (const auto& c : m.clients) {
-      std::error_code e;
-      m.ws.close(c, websocketpp::close::status::going_away, "viz stopping", e);
-    }
-    m.ws.stop();
+  if (!rpc::live::listen_loopback(m.ws, m.o.port, "viz")) return 1;
+  m.ticker = std::make_unique<rpc::live::Ticker>(m.ws.get_io_service(), m.o.rate_hz, [&m] { m.on_tick(); });
+  m.ticker->start();
+  m.signals = rpc::live::stop_on_signals(m.ws, [&m] {
+    for (const auto& c : m.clients) rpc::live::close_client(m.ws, c, "viz stopping");
   });
   std::printf("viz: http://127.0.0.1:%d/ (%s)\n", m.o.port,
               m.o.log_file.empty() ? ("live on " + m.bus->url()).c_str() : ("replay of " + m.o.log_file).c_str());
