@@ -106,7 +106,7 @@ foreach(dir
     lib/config lib/schema lib/bus lib/auth lib/interface lib/runtime lib/model lib/qp lib/interp lib/planning lib/mpc lib/codec
     lib/robot lib/node lib/bridge lib/wbc lib/estimation lib/can
     lib/sim
-    sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor tools/pd_hold tools/scenario tools/robot_check tools/fuzz tools/log tools/live_ws tools/viz
+    sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor tools/pd_hold tools/scenario tools/robot_check tools/fuzz tools/log tools/live_ws tools/viz tools/foxglove
     tests bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     rpc_selected(${dir} _sel)
