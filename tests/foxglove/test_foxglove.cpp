@@ -1,7 +1,8 @@
 // rpc_foxglove (issue 16) against a running humanoid (MuJoCo lockstep paced at real time, KF
 // estimator, IHWBC; the launch signs and verifies commands with a key of its own), through
 // @foxglove/ws-protocol's FoxgloveClient (web/tools/foxglove_check.mjs, Node's WebSocket):
-//   - STATE, CONTROLLER_STATUS and /tf are advertised (json / jsonschema; foxglove.FrameTransforms);
+//   - STATE, CONTROLLER_STATUS and /tf are advertised (json / jsonschema;
+//   foxglove.FrameTransforms);
 //   - STATE decodes, the base stands 0.5-1.0 m high, at most the rate limit (30 Hz) of a 1 kHz
 //     channel;
 //   - /tf: world -> the root link at STATE's base pose, and the links below;
@@ -28,7 +29,8 @@ using rpc::schema::Json;
 const std::string kRoot = RPC_SOURCE_DIR;
 
 TEST(Foxglove, ChannelsTransformsAndGainsThroughTheFoxgloveClient) {
-  ASSERT_EQ(::access((kRoot + "/web/node_modules/@foxglove/ws-protocol").c_str(), F_OK), 0) << "npm ci --prefix web";
+  ASSERT_EQ(::access((kRoot + "/web/node_modules/@foxglove/ws-protocol").c_str(), F_OK), 0)
+      << "npm ci --prefix web";
   const std::string dir = testing::TempDir() + "/test_foxglove_" + std::to_string(::getpid());
   ASSERT_EQ(::mkdir(dir.c_str(), 0700), 0);
   const std::string key = dir + "/auth.key";
@@ -39,25 +41,29 @@ TEST(Foxglove, ChannelsTransformsAndGainsThroughTheFoxgloveClient) {
     std::ofstream(key, std::ios::binary).write(k, sizeof(k));
     ASSERT_EQ(::chmod(key.c_str(), 0600), 0);
     std::ofstream(dir + "/humanoid_foxglove.yaml")
-        << "description: \"foxglove test: humanoid, MuJoCo lockstep paced at real time, KF estimator, IHWBC, "
+        << "description: \"foxglove test: humanoid, MuJoCo lockstep paced at real time, KF "
+           "estimator, IHWBC, "
            "signed commands\"\n"
         << "auth: {key: " << key << "}\n"
         << "processes:\n"
-        << "  - {name: sim_bridge, exec: sim_bridge, args: [--config, config/sim/humanoid_mujoco.yaml, --max-rtf, \"1\"]}\n"
-        << "  - {name: estimator, exec: estimator, args: [--config, config/estimator/humanoid.yaml]}\n"
-        << "  - {name: controller, exec: controller, args: [--config, config/controller/humanoid.yaml]}\n";
+        << "  - {name: sim_bridge, exec: sim_bridge, args: [--config, "
+           "config/sim/humanoid_mujoco.yaml, --max-rtf, \"1\"]}\n"
+        << "  - {name: estimator, exec: estimator, args: [--config, "
+           "config/estimator/humanoid.yaml]}\n"
+        << "  - {name: controller, exec: controller, args: [--config, "
+           "config/controller/humanoid.yaml]}\n";
   }
   const std::string url = rpc::test::unique_udpm_url(977);
   const int port = 19000 + ::getpid() % 1000;
-  const pid_t sup = rpc::test::spawn({rpc::test::bin("rpc_supervisor"), "up", "humanoid_foxglove", "--launch-dir", dir,
-                                      "--lcm", url, "--duration", "60"});
-  const pid_t fox = rpc::test::spawn(
-      {rpc::test::bin("rpc_foxglove"), "--port", std::to_string(port), "--lcm", url, "--auth-key", key});
+  const pid_t sup = rpc::test::spawn({rpc::test::bin("rpc_supervisor"), "up", "humanoid_foxglove",
+                                      "--launch-dir", dir, "--lcm", url, "--duration", "60"});
+  const pid_t fox = rpc::test::spawn({rpc::test::bin("rpc_foxglove"), "--port",
+                                      std::to_string(port), "--lcm", url, "--auth-key", key});
   int code = -1;
-  const std::string out = rpc::test::run_capture("cd " + kRoot + "/web && timeout 60 node --experimental-websocket " +
-                                                     "tools/foxglove_check.mjs ws://127.0.0.1:" + std::to_string(port) +
-                                                     " com.kp 120",
-                                                 &code);
+  const std::string out = rpc::test::run_capture(
+      "cd " + kRoot + "/web && timeout 60 node --experimental-websocket " +
+          "tools/foxglove_check.mjs ws://127.0.0.1:" + std::to_string(port) + " com.kp 120",
+      &code);
   ::kill(fox, SIGINT);
   const int fox_status = rpc::test::wait_for(fox, 5.0);
   ::kill(sup, SIGINT);
@@ -66,7 +72,8 @@ TEST(Foxglove, ChannelsTransformsAndGainsThroughTheFoxgloveClient) {
   std::remove((dir + "/humanoid_foxglove.yaml").c_str());
   ::rmdir(dir.c_str());
   EXPECT_EQ(code, 0) << out;
-  EXPECT_TRUE(WIFEXITED(fox_status) && WEXITSTATUS(fox_status) == 0) << "rpc_foxglove stops cleanly on SIGINT";
+  EXPECT_TRUE(WIFEXITED(fox_status) && WEXITSTATUS(fox_status) == 0)
+      << "rpc_foxglove stops cleanly on SIGINT";
   const auto at = out.rfind("{\"ok\"");
   ASSERT_NE(at, std::string::npos) << out;
   const Json r = Json::parse(out.substr(at, out.find('\n', at) - at));
@@ -77,23 +84,34 @@ TEST(Foxglove, ChannelsTransformsAndGainsThroughTheFoxgloveClient) {
   const Json& tf = r["tf"];
   const Json& p = r["params"];
   const Json& ack = r["ack"];
-  std::printf("[foxglove] %d channels advertised; STATE %s (%s, %s), %d messages, %.1f Hz over 1 s, base z %s\n",
-              r["channels"]["count"].get<int>(), r["channels"]["state"]["schemaName"].get<std::string>().c_str(),
-              r["channels"]["state"]["encoding"].get<std::string>().c_str(),
-              r["channels"]["state"]["schemaEncoding"].get<std::string>().c_str(), st["count"].get<int>(),
-              st["rate_hz"].get<double>(), st["base_z"].dump().c_str());
-  std::printf("[foxglove] /tf: %d transforms, world -> %s z %.4f (STATE %.4f), |q| %.6f, first %s\n",
-              tf["count"].get<int>(), tf["root_child"].get<std::string>().c_str(), tf["root_z"].get<double>(),
-              tf["state_z"].get<double>(), tf["quat_norm"].get<double>(), tf["frames"].dump().c_str());
-  std::printf("[foxglove] /tf chain: l_foot_contact at %s, r_foot_contact at %s (world)\n", tf["feet"]["l_foot_contact"].dump().c_str(),
+  std::printf(
+      "[foxglove] %d channels advertised; STATE %s (%s, %s), %d messages, %.1f Hz over 1 s, base z "
+      "%s\n",
+      r["channels"]["count"].get<int>(),
+      r["channels"]["state"]["schemaName"].get<std::string>().c_str(),
+      r["channels"]["state"]["encoding"].get<std::string>().c_str(),
+      r["channels"]["state"]["schemaEncoding"].get<std::string>().c_str(), st["count"].get<int>(),
+      st["rate_hz"].get<double>(), st["base_z"].dump().c_str());
+  std::printf(
+      "[foxglove] /tf: %d transforms, world -> %s z %.4f (STATE %.4f), |q| %.6f, first %s\n",
+      tf["count"].get<int>(), tf["root_child"].get<std::string>().c_str(),
+      tf["root_z"].get<double>(), tf["state_z"].get<double>(), tf["quat_norm"].get<double>(),
+      tf["frames"].dump().c_str());
+  std::printf("[foxglove] /tf chain: l_foot_contact at %s, r_foot_contact at %s (world)\n",
+              tf["feet"]["l_foot_contact"].dump().c_str(),
               tf["feet"]["r_foot_contact"].dump().c_str());
-  std::printf("[foxglove] %d parameters; %s before %s, set reply %s, after %s; controller ack id %d ok %d \"%s\" at %.1f s\n",
-              p["count"].get<int>(), p["before"]["name"].get<std::string>().c_str(), p["before"]["value"].dump().c_str(),
-              p["set_reply"].dump().c_str(), p["after"]["value"].dump().c_str(), ack["request_id"].get<int>(),
-              ack["ok"].get<bool>() ? 1 : 0, ack["reply"].get<std::string>().c_str(), ack["after_s"].get<double>());
-  std::printf("[foxglove] refused -5: reply %s, status %s; bad input: %d warnings; check took %.1f s\n",
-              p["refused"]["reply"]["value"].dump().c_str(), p["refused"]["status"].dump().c_str(),
-              r["bad"]["statuses_after"].get<int>(), r["elapsed_s"].get<double>());
+  std::printf(
+      "[foxglove] %d parameters; %s before %s, set reply %s, after %s; controller ack id %d ok %d "
+      "\"%s\" at %.1f s\n",
+      p["count"].get<int>(), p["before"]["name"].get<std::string>().c_str(),
+      p["before"]["value"].dump().c_str(), p["set_reply"].dump().c_str(),
+      p["after"]["value"].dump().c_str(), ack["request_id"].get<int>(),
+      ack["ok"].get<bool>() ? 1 : 0, ack["reply"].get<std::string>().c_str(),
+      ack["after_s"].get<double>());
+  std::printf(
+      "[foxglove] refused -5: reply %s, status %s; bad input: %d warnings; check took %.1f s\n",
+      p["refused"]["reply"]["value"].dump().c_str(), p["refused"]["status"].dump().c_str(),
+      r["bad"]["statuses_after"].get<int>(), r["elapsed_s"].get<double>());
 
   // Channels and schemas.
   const auto& caps = r["server"]["capabilities"];

@@ -28,9 +28,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; i += 2) {
     const auto it = options.find(argv[i]);
     if (it == options.end() || i + 1 >= argc) {
-      std::fputs("usage: rpc_foxglove [--port 8765] [--lcm URL] [--robot NAME] [--controller-config FILE] "
-                 "[--rate HZ] [--gain-ramp S] [--auth-key FILE]\n",
-                 stderr);
+      std::fputs(
+          "usage: rpc_foxglove [--port 8765] [--lcm URL] [--robot NAME] [--controller-config FILE] "
+          "[--rate HZ] [--gain-ramp S] [--auth-key FILE]\n",
+          stderr);
       return 2;
     }
     it->second(argv[i + 1]);
@@ -43,10 +44,12 @@ int main(int argc, char** argv) {
   // are named relative to the source tree, where it runs.
   char cwd[4096];
   for (std::string* f : {&o.controller_config, &o.auth_key}) {
-    if (!f->empty() && (*f)[0] != '/' && getcwd(cwd, sizeof(cwd)) != nullptr) *f = std::string(cwd) + "/" + *f;
+    if (!f->empty() && (*f)[0] != '/' && getcwd(cwd, sizeof(cwd)) != nullptr)
+      *f = std::string(cwd) + "/" + *f;
   }
   try {
-    if (chdir(RPC_SOURCE_DIR) != 0) throw std::runtime_error("cannot enter " + std::string(RPC_SOURCE_DIR));
+    if (chdir(RPC_SOURCE_DIR) != 0)
+      throw std::runtime_error("cannot enter " + std::string(RPC_SOURCE_DIR));
     return rpc::foxglove::serve(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rpc_foxglove: %s\n", e.what());

@@ -30,13 +30,20 @@ enum StatusLevel { kInfo = 0, kWarning = 1, kError = 2 };
 
 // foxglove.FrameTransforms as JSON (the schema of Foxglove's message definitions, written out).
 Json frame_transforms_schema() {
-  const Json vec3 = {{"type", "object"},
-                     {"properties", {{"x", {{"type", "number"}}}, {"y", {{"type", "number"}}}, {"z", {{"type", "number"}}}}}};
+  const Json vec3 = {
+      {"type", "object"},
+      {"properties",
+       {{"x", {{"type", "number"}}}, {"y", {{"type", "number"}}}, {"z", {{"type", "number"}}}}}};
   const Json quat = {{"type", "object"},
                      {"properties",
-                      {{"x", {{"type", "number"}}}, {"y", {{"type", "number"}}}, {"z", {{"type", "number"}}}, {"w", {{"type", "number"}}}}}};
+                      {{"x", {{"type", "number"}}},
+                       {"y", {{"type", "number"}}},
+                       {"z", {{"type", "number"}}},
+                       {"w", {{"type", "number"}}}}}};
   const Json time = {{"type", "object"},
-                     {"properties", {{"sec", {{"type", "integer"}, {"minimum", 0}}}, {"nsec", {{"type", "integer"}, {"minimum", 0}}}}}};
+                     {"properties",
+                      {{"sec", {{"type", "integer"}, {"minimum", 0}}},
+                       {"nsec", {{"type", "integer"}, {"minimum", 0}}}}}};
   const Json tf = {{"type", "object"},
                    {"title", "foxglove.FrameTransform"},
                    {"properties",
@@ -50,8 +57,8 @@ Json frame_transforms_schema() {
           {"properties", {{"transforms", {{"type", "array"}, {"items", tf}}}}}};
 }
 
-Json transform(int64_t t_ns, const std::string& parent, const std::string& child, const Eigen::Vector3d& p,
-               const Eigen::Quaterniond& q) {
+Json transform(int64_t t_ns, const std::string& parent, const std::string& child,
+               const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
   return {{"timestamp", {{"sec", t_ns / 1000000000}, {"nsec", t_ns % 1000000000}}},
           {"parent_frame_id", parent},
           {"child_frame_id", child},
@@ -59,7 +66,8 @@ Json transform(int64_t t_ns, const std::string& parent, const std::string& child
           {"rotation", {{"x", q.x()}, {"y", q.y()}, {"z", q.z()}, {"w", q.w()}}}};
 }
 
-Json transform(int64_t t_ns, const std::string& parent, const std::string& child, const rpc::model::SE3& X) {
+Json transform(int64_t t_ns, const std::string& parent, const std::string& child,
+               const rpc::model::SE3& X) {
   return transform(t_ns, parent, child, X.p, Eigen::Quaterniond(X.R).normalized());
 }
 
@@ -146,26 +154,27 @@ struct Bridge {
             {"name", "rpc_foxglove"},
             {"capabilities", Json::array({"parameters", "parametersSubscribe"})},
             {"supportedEncodings", Json::array()},
-            {"metadata", {{"lcm_url", bus ? bus->url() : ""}, {"robot", robot}, {"gains_from", gains_from}}},
+            {"metadata",
+             {{"lcm_url", bus ? bus->url() : ""}, {"robot", robot}, {"gains_from", gains_from}}},
             {"sessionId", std::to_string(rpc::runtime::wall_us())}};
   }
 
   // ---- channels
-  uint32_t advertise(const std::string& topic, const std::string& schema_name, const std::string& schema) {
+  uint32_t advertise(const std::string& topic, const std::string& schema_name,
+                     const std::string& schema) {
     const uint32_t id = next_channel++;
     channel_ids[topic] = id;
-    adverts[id] = {{"id", id},
-                   {"topic", topic},
-                   {"encoding", "json"},
-                   {"schemaName", schema_name},
-                   {"schema", schema},
-                   {"schemaEncoding", "jsonschema"}};
-    for (const auto& [c, cl] : clients) send_text(c, {{"op", "advertise"}, {"channels", Json::array({adverts[id]})}});
+    adverts[id] = {{"id", id},           {"topic", topic},
+                   {"encoding", "json"}, {"schemaName", schema_name},
+                   {"schema", schema},   {"schemaEncoding", "jsonschema"}};
+    for (const auto& [c, cl] : clients)
+      send_text(c, {{"op", "advertise"}, {"channels", Json::array({adverts[id]})}});
     return id;
   }
   const std::string& schema_text(const rpc::schema::Struct& s) {
     auto it = schemas.find(s.full_name());
-    if (it == schemas.end()) it = schemas.emplace(s.full_name(), rpc::schema::json_schema(s).dump()).first;
+    if (it == schemas.end())
+      it = schemas.emplace(s.full_name(), rpc::schema::json_schema(s).dump()).first;
     return it->second;
   }
 
@@ -179,10 +188,12 @@ struct Bridge {
                   desc->model->num_bodies(), kTfTopic);
       std::fflush(stdout);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "foxglove: robot '%s': %s (only world -> base on %s)\n", name.c_str(), e.what(), kTfTopic);
+      std::fprintf(stderr, "foxglove: robot '%s': %s (only world -> base on %s)\n", name.c_str(),
+                   e.what(), kTfTopic);
       robot = name;
     }
-    if (gains.empty() && o.controller_config.empty()) load_gains("config/controller/" + name + ".yaml");
+    if (gains.empty() && o.controller_config.empty())
+      load_gains("config/controller/" + name + ".yaml");
   }
 
   Json frames(const rpc::state_t& s, int64_t t_ns) const {
@@ -190,7 +201,8 @@ struct Bridge {
     const std::string root = desc ? desc->model->bodies()[0].name : "base";
     const Eigen::Quaterniond q_wb(s.base_quat[0], s.base_quat[1], s.base_quat[2], s.base_quat[3]);
     if (!desc || desc->floating_base)
-      tfs.push_back(transform(t_ns, "world", root, Eigen::Vector3d(s.base_pos[0], s.base_pos[1], s.base_pos[2]),
+      tfs.push_back(transform(t_ns, "world", root,
+                              Eigen::Vector3d(s.base_pos[0], s.base_pos[1], s.base_pos[2]),
                               q_wb.normalized()));
     else
       tfs.push_back(transform(t_ns, "world", root, rpc::model::SE3()));
@@ -199,7 +211,8 @@ struct Bridge {
     std::vector<double> q_body(m.bodies().size(), 0.0);
     for (int i = 0; i < s.num_joints; ++i) {
       const int j = m.joint_index(desc->joint_names[static_cast<std::size_t>(i)]);
-      q_body[static_cast<std::size_t>(m.joints()[static_cast<std::size_t>(j)].body)] = s.q[static_cast<std::size_t>(i)];
+      q_body[static_cast<std::size_t>(m.joints()[static_cast<std::size_t>(j)].body)] =
+          s.q[static_cast<std::size_t>(i)];
     }
     for (std::size_t b = 1; b < m.bodies().size(); ++b) {
       const auto& body = m.bodies()[b];
@@ -209,7 +222,8 @@ struct Bridge {
         X_J.R = Eigen::AngleAxisd(q_body[b], body.axis).toRotationMatrix();
       else if (body.joint_type == rpc::model::JointType::kPrismatic)
         X_J.p = body.axis * q_body[b];
-      tfs.push_back(transform(t_ns, m.bodies()[static_cast<std::size_t>(body.parent)].name, body.name, body.X_PJ * X_J));
+      tfs.push_back(transform(t_ns, m.bodies()[static_cast<std::size_t>(body.parent)].name,
+                              body.name, body.X_PJ * X_J));
     }
     for (const auto& f : m.frames()) {  // links merged into a body by fixed joints
       const std::string& owner = m.bodies()[static_cast<std::size_t>(f.body)].name;
@@ -263,7 +277,8 @@ struct Bridge {
   }
   void notify_parameter(std::size_t i) {
     for (const auto& [c, cl] : clients)
-      if (cl.parameter_updates.count(gains[i].name) != 0) send_text(c, parameter_values({i}, Json()));
+      if (cl.parameter_updates.count(gains[i].name) != 0)
+        send_text(c, parameter_values({i}, Json()));
   }
   static bool numbers(const Json& v, std::vector<double>& out) {
     out.clear();
@@ -284,7 +299,8 @@ struct Bridge {
       const std::string name = p.is_object() ? p.value("name", "") : "";
       const int i = gain_index(name);
       if (i < 0) {
-        warn(c, "setParameters: unknown parameter '" + name + "' (task gains are <task>.<kp|kd|weight>)");
+        warn(c, "setParameters: unknown parameter '" + name +
+                    "' (task gains are <task>.<kp|kd|weight>)");
         continue;
       }
       Gain& g = gains[static_cast<std::size_t>(i)];
@@ -306,7 +322,8 @@ struct Bridge {
       } else {
         pending[r.id] = {static_cast<std::size_t>(i), g.values};
         g.array = g.array || v.size() > 1;
-        g.values = v.size() == 1 && g.values.size() > 1 ? std::vector<double>(g.values.size(), v[0]) : v;
+        g.values =
+            v.size() == 1 && g.values.size() > 1 ? std::vector<double>(g.values.size(), v[0]) : v;
         std::printf("foxglove: GAINS %d: %s\n", r.id, r.text.c_str());
         std::fflush(stdout);
       }
@@ -323,11 +340,14 @@ struct Bridge {
     if (it == pending.end()) return;
     Gain& g = gains[it->second.gain];
     if (s.last_gains_ok) {
-      std::printf("foxglove: controller applied GAINS %d: %s\n", it->first, s.last_gains_reply.c_str());
+      std::printf("foxglove: controller applied GAINS %d: %s\n", it->first,
+                  s.last_gains_reply.c_str());
     } else {
       g.values = it->second.before;
-      std::printf("foxglove: controller refused GAINS %d: %s\n", it->first, s.last_gains_reply.c_str());
-      for (const auto& [c, cl] : clients) status(c, kError, g.name + ": controller " + s.last_gains_reply);
+      std::printf("foxglove: controller refused GAINS %d: %s\n", it->first,
+                  s.last_gains_reply.c_str());
+      for (const auto& [c, cl] : clients)
+        status(c, kError, g.name + ": controller " + s.last_gains_reply);
     }
     std::fflush(stdout);
     const std::size_t i = it->second.gain;
@@ -339,7 +359,8 @@ struct Bridge {
   void take(const rpc::bus::RawMessage& r) {
     const int64_t now = rpc::runtime::wall_us();
     latest.take(r.channel, r.data, r.size, now);
-    if (r.channel == "ROBOT_DESCRIPTION" && robot.empty()) set_robot(rpc::live::described_robot(r.data, r.size));
+    if (r.channel == "ROBOT_DESCRIPTION" && robot.empty())
+      set_robot(rpc::live::described_robot(r.data, r.size));
     if (r.channel == "CONTROLLER_STATUS") on_status(r.data, r.size);
   }
 
@@ -349,13 +370,15 @@ struct Bridge {
       ch.fresh = false;
       auto id = channel_ids.find(name);
       const rpc::schema::Struct* s = nullptr;
-      if (id == channel_ids.end()) {  // a new channel: advertised with the type of its first message
+      if (id ==
+          channel_ids.end()) {  // a new channel: advertised with the type of its first message
         if ((s = rpc::live::schema_of(ch.latest)) == nullptr) continue;
         id = channel_ids.emplace(name, advertise(name, s->full_name(), schema_text(*s))).first;
       }
       const bool tf = name == "STATE" && tf_channel != 0;
       bool wanted = false;
-      for (const auto& [c, cl] : clients) wanted = wanted || cl.subscribed_to(id->second) || (tf && cl.subscribed_to(tf_channel));
+      for (const auto& [c, cl] : clients)
+        wanted = wanted || cl.subscribed_to(id->second) || (tf && cl.subscribed_to(tf_channel));
       if (!wanted) continue;
       if (s == nullptr && (s = rpc::live::schema_of(ch.latest)) == nullptr) continue;
       const auto* d = ch.latest.data();
@@ -376,7 +399,8 @@ struct Bridge {
 
   void on_tick() {
     if (tf_channel == 0 && latest.channels.count("STATE") != 0)
-      tf_channel = advertise(kTfTopic, "foxglove.FrameTransforms", frame_transforms_schema().dump());
+      tf_channel =
+          advertise(kTfTopic, "foxglove.FrameTransforms", frame_transforms_schema().dump());
     flush();
   }
 
@@ -401,7 +425,8 @@ struct Bridge {
       warn(c, "client message is not JSON; ignored");
       return;
     }
-    const std::string op = j.is_object() && j.contains("op") && j["op"].is_string() ? j["op"].get<std::string>() : "";
+    const std::string op =
+        j.is_object() && j.contains("op") && j["op"].is_string() ? j["op"].get<std::string>() : "";
     Client& cl = clients[c];
     const Json id = j.is_object() && j.contains("id") ? j["id"] : Json();
     try {
@@ -416,7 +441,8 @@ struct Bridge {
           cl.subscriptions[sid] = ch;
           const std::string topic = adverts[ch]["topic"].get<std::string>();
           auto it = latest.channels.find(topic == kTfTopic ? "STATE" : topic);
-          if (it != latest.channels.end()) it->second.fresh = !it->second.latest.empty();  // the latest at once
+          if (it != latest.channels.end())
+            it->second.fresh = !it->second.latest.empty();  // the latest at once
         }
       } else if (op == "unsubscribe") {
         for (const auto& s : j.at("subscriptionIds")) {
@@ -438,8 +464,10 @@ struct Bridge {
         set_parameters(c, j.at("parameters"), id);
       } else if (op == "subscribeParameterUpdates" || op == "unsubscribeParameterUpdates") {
         for (const auto& n : j.at("parameterNames")) {
-          if (op[0] == 's') cl.parameter_updates.insert(n.get<std::string>());
-          else cl.parameter_updates.erase(n.get<std::string>());
+          if (op[0] == 's')
+            cl.parameter_updates.insert(n.get<std::string>());
+          else
+            cl.parameter_updates.erase(n.get<std::string>());
         }
       } else {
         warn(c, "unknown op '" + op + "'; ignored");
@@ -474,16 +502,18 @@ int Bridge::run() {
   m.bus->subscribe_raw("", [&m](const rpc::bus::RawMessage& r) { m.take(r); });
   m.reader = std::make_unique<rpc::live::BusReader>(m.ws.get_io_service(), *m.bus);
   if (!rpc::live::listen_loopback(m.ws, m.o.port, "foxglove")) return 1;
-  m.ticker = std::make_unique<rpc::live::Ticker>(m.ws.get_io_service(), m.o.rate_hz, [&m] { m.on_tick(); });
+  m.ticker = std::make_unique<rpc::live::Ticker>(m.ws.get_io_service(), m.o.rate_hz,
+                                                 [&m] { m.on_tick(); });
   m.ticker->start();
   m.signals = rpc::live::stop_on_signals(m.ws, [&m] {
     for (const auto& [c, cl] : m.clients) rpc::live::close_client(m.ws, c, "rpc_foxglove stopping");
   });
-  std::printf("foxglove: ws://127.0.0.1:%d (%s, live on %s)\n", m.o.port, kSubprotocol, m.bus->url().c_str());
+  std::printf("foxglove: ws://127.0.0.1:%d (%s, live on %s)\n", m.o.port, kSubprotocol,
+              m.bus->url().c_str());
   std::fflush(stdout);
   m.ws.run();
-  std::printf("foxglove: stopped (%lld messages sent, %lld client messages ignored)\n", static_cast<long long>(m.sent),
-              static_cast<long long>(m.ignored));
+  std::printf("foxglove: stopped (%lld messages sent, %lld client messages ignored)\n",
+              static_cast<long long>(m.sent), static_cast<long long>(m.ignored));
   return 0;
 }
 

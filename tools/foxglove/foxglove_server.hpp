@@ -23,12 +23,13 @@ namespace rpc::foxglove {
 
 struct FoxgloveOptions {
   int port = 8765;
-  std::string lcm_url;            ///< default URL when empty ($LCM_DEFAULT_URL)
-  std::string robot;              ///< when ROBOT_DESCRIPTION is not (yet) heard
-  std::string controller_config;  ///< the gains' initial values (default config/controller/<robot>.yaml)
-  double rate_hz = 30.0;          ///< per channel, to each client
-  double gain_ramp_s = 0.0;       ///< ramp of the gain changes set from Foxglove
-  std::string auth_key;           ///< sign GAINS (hardware launches)
+  std::string lcm_url;  ///< default URL when empty ($LCM_DEFAULT_URL)
+  std::string robot;    ///< when ROBOT_DESCRIPTION is not (yet) heard
+  std::string
+      controller_config;     ///< the gains' initial values (default config/controller/<robot>.yaml)
+  double rate_hz = 30.0;     ///< per channel, to each client
+  double gain_ramp_s = 0.0;  ///< ramp of the gain changes set from Foxglove
+  std::string auth_key;      ///< sign GAINS (hardware launches)
 };
 
 /// Serves until SIGINT / SIGTERM; returns the exit code (1: the port is taken). Throws

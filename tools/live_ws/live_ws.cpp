@@ -9,7 +9,8 @@
 
 namespace rpc::live {
 
-LatestChannels::Channel& LatestChannels::take(std::string_view channel, const uint8_t* data, int size, int64_t t_us) {
+LatestChannels::Channel& LatestChannels::take(std::string_view channel, const uint8_t* data,
+                                              int size, int64_t t_us) {
   Channel& ch = channels[std::string(channel)];
   ch.latest.assign(data, data + size);
   ch.fresh = true;
@@ -22,7 +23,8 @@ void LatestChannels::refresh_all() {
 }
 
 const rpc::schema::Struct* schema_of(const uint8_t* data, int size) {
-  const auto* s = rpc::schema::Registry::builtin().by_fingerprint(rpc::schema::read_fingerprint(data, size));
+  const auto* s =
+      rpc::schema::Registry::builtin().by_fingerprint(rpc::schema::read_fingerprint(data, size));
   if (s == nullptr || !rpc::schema::validate(*s, data, size).ok()) return nullptr;
   return s;
 }
@@ -38,7 +40,8 @@ CommandSender::CommandSender(const std::string& source, const std::string& auth_
   console_ = oc::load_console_config(oc::default_console_config_path());
   table_ = std::make_unique<oc::CommandTable>(console_.mpc);
   parser_ = std::make_unique<oc::CommandParser>(*table_, console_.gains);
-  factory_ = std::make_unique<oc::MessageFactory>(source, oc::MessageFactory::first_id_from_clock());
+  factory_ =
+      std::make_unique<oc::MessageFactory>(source, oc::MessageFactory::first_id_from_clock());
   signer_ = oc::signer_from(auth_key);
 }
 
@@ -59,7 +62,10 @@ CommandSender::Result CommandSender::send(rpc::bus::Bus& bus, const std::string&
   return r;
 }
 
-BusReader::BusReader(asio::io_service& io, rpc::bus::Bus& bus) : bus_(bus), fd_(io, ::dup(bus.fileno())) { wait(); }
+BusReader::BusReader(asio::io_service& io, rpc::bus::Bus& bus)
+    : bus_(bus), fd_(io, ::dup(bus.fileno())) {
+  wait();
+}
 
 void BusReader::wait() {
   fd_.async_wait(asio::posix::stream_descriptor::wait_read, [this](const std::error_code& ec) {
@@ -89,9 +95,11 @@ void init_server(Server& s) {
 
 bool listen_loopback(Server& s, int port, const char* tag) {
   std::error_code ec;
-  s.listen(asio::ip::tcp::endpoint(asio::ip::address_v4::loopback(), static_cast<uint16_t>(port)), ec);
+  s.listen(asio::ip::tcp::endpoint(asio::ip::address_v4::loopback(), static_cast<uint16_t>(port)),
+           ec);
   if (ec) {
-    std::fprintf(stderr, "%s: cannot listen on 127.0.0.1:%d: %s\n", tag, port, ec.message().c_str());
+    std::fprintf(stderr, "%s: cannot listen on 127.0.0.1:%d: %s\n", tag, port,
+                 ec.message().c_str());
     return false;
   }
   s.start_accept();

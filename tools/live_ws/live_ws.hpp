@@ -5,9 +5,6 @@
 // Tools only: allocates freely; never on the servo path (one more multicast reader).
 #pragma once
 
-#include <websocketpp/config/asio_no_tls.hpp>
-#include <websocketpp/server.hpp>
-
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -15,6 +12,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
 
 #include "rpc/auth/typed.hpp"
 #include "rpc/bus/lcm_bus.hpp"
@@ -43,7 +42,8 @@ struct LatestChannels {
   void refresh_all();
 };
 
-/// The schema of an encoded message; nullptr when its fingerprint is unknown or it does not validate.
+/// The schema of an encoded message; nullptr when its fingerprint is unknown or it does not
+/// validate.
 const rpc::schema::Struct* schema_of(const uint8_t* data, int size);
 inline const rpc::schema::Struct* schema_of(const std::vector<uint8_t>& m) {
   return schema_of(m.data(), static_cast<int>(m.size()));
