@@ -106,7 +106,7 @@ foreach(dir
     lib/config lib/schema lib/bus lib/auth lib/interface lib/runtime lib/model lib/qp lib/interp lib/planning lib/mpc lib/codec
     lib/robot lib/node lib/bridge lib/wbc lib/estimation lib/can
     lib/sim
-    sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor tools/pd_hold tools/scenario tools/robot_check tools/fuzz tools/log tools/viz
+    sim_bridge hw_bridge estimator planner controller operator_console tools/supervisor tools/pd_hold tools/scenario tools/robot_check tools/fuzz tools/log tools/live_ws tools/viz tools/foxglove
     tests bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     rpc_selected(${dir} _sel)
@@ -121,7 +121,7 @@ endforeach()
 # server, websocketpp + asio: 47 -> 31 s) and no effect on a control tick. The servo path (bus,
 # schema validation, nodes, model, WBC, MPC, simulators, estimators, CAN) stays at -O3.
 foreach(t rpc_config rpc_robot rpc_sim_mesh rpc_schema_json rpc_robot_report rpc_robot_check rpc_robot_new_lib
-          rpc_robot_new rpc_supervisor rpc_heartbeat rpc_log rpc_viz_server rpc_viz rpc_foxglove_server
+          rpc_robot_new rpc_supervisor rpc_heartbeat rpc_log rpc_live_ws rpc_viz_server rpc_viz rpc_foxglove_server
           rpc_foxglove rpc_console rpc_send)
   if(TARGET ${t})
     target_compile_options(${t} PRIVATE -O1)
