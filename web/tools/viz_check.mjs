@@ -2,6 +2,8 @@
 //   node viz_check.mjs URL live     : silhouette vs the projected base; walk-forward from the
 //                                     page; silhouette again; a live plot series read back
 //   node viz_check.mjs URL replay T : seek to T s, silhouette vs the base at that time
+//   node viz_check.mjs URL watch S  : keeps the page open S seconds with two live plots (the
+//                                     servo-path figures with a page open: bench/viz)
 //   node viz_check.mjs URL drag     : drags the hand handle with the mouse (no test=1: the
 //                                     handle is shown), prints where the target went and where
 //                                     the hand is 3 s later
@@ -21,10 +23,12 @@ page.on('pageerror', (e) => out.errors.push(String(e)));
 page.on('console', (m) => { if (m.type() === 'error' && !m.text().startsWith('Failed to load resource')) out.errors.push(m.text()); });
 page.on('response', (r) => { if (r.status() >= 400 && !r.url().endsWith('/favicon.ico')) out.errors.push(`${r.status()} ${r.url()}`); });
 try {
-const flags = mode === 'drag' ? 'camera=fixed' : 'test=1';
+const flags = mode === 'drag' || mode === 'watch' ? 'camera=fixed' : 'test=1';
 await page.goto(url + (url.includes('?') ? '&' : '?') + flags, { waitUntil: 'load' });
 if (mode === 'drag') {
   await page.waitForFunction(() => window.rpcViz && window.rpcViz.robotLoaded && window.rpcViz.hand, null, { timeout: 60000 });
+} else if (mode === 'watch') {
+  await page.waitForFunction(() => window.rpcViz && window.rpcViz.connected, null, { timeout: 60000 });
 } else {
   await page.waitForFunction(() => window.rpcViz && window.rpcViz.robotLoaded && window.rpcViz.latest.STATE, null, { timeout: 60000 });
 }
@@ -69,6 +73,12 @@ if (mode === 'live') {
   out.after = await silhouette('after');
   out.plot = await page.evaluate(() => window.rpcViz.plotValues('STATE.com_pos[2]'));
   out.status = await page.evaluate(() => ({ loco: document.getElementById('loco').textContent, mode: document.getElementById('mode').textContent, ack: document.getElementById('ack').textContent }));
+} else if (mode === 'watch') {
+  await page.evaluate(() => { window.rpcViz.addPlot('STATE.com_pos'); window.rpcViz.addPlot('SENSORS.q'); });
+  const f0 = await page.evaluate(() => window.rpcViz.frames);
+  await page.waitForTimeout(1000 * Number(arg));
+  out.frames_watched = (await page.evaluate(() => window.rpcViz.frames)) - f0;
+  out.received = await page.evaluate(() => window.rpcViz.received);
 } else if (mode === 'drag') {
   await page.waitForTimeout(1000);  // the hand at rest on its hold target
   out.before = await page.evaluate(() => ({ hand: window.rpcViz.hand, target: window.rpcViz.handleTarget() }));
