@@ -36,6 +36,7 @@ ControllerNode::ControllerNode(rpc::node::NodeContext& ctx, const ControllerConf
   rpc::codec::to_msg(cmd_, cmd_msg_);
   if (arch_.walking() != nullptr) incoming_.reserve(cfg.walking.max_steps, 64 * cfg.walking.max_steps + 64);
   status_msg_.wbc = arch_.wbc().name();
+  status_msg_.contact_force_des.assign(arch_.tci().contacts().size(), std::vector<double>(3, 0.0));
   {  // hands: sized once (the status is published every tick without allocating)
     const std::size_t nh = arch_.hands().size();
     status_msg_.num_hands = static_cast<int8_t>(nh);
@@ -379,6 +380,15 @@ void ControllerNode::publish_controller_status(int64_t utime, int64_t seq) {
   st.num_feet = static_cast<int8_t>(tci.contacts().size());
   st.contact.resize(tci.contacts().size());
   for (std::size_t i = 0; i < tci.contacts().size(); ++i) st.contact[i] = tci.contacts()[i]->max_normal_force() > 1e-6;
+  {  // the WBC's reaction forces: each contact's block starts with its world-frame force
+    const Eigen::VectorXd& F = arch_.wbc().reaction_forces();
+    Eigen::Index at = 0;
+    for (std::size_t i = 0; i < tci.contacts().size(); ++i) {
+      const int d = tci.contacts()[i]->dim();
+      for (int k = 0; k < 3; ++k) st.contact_force_des[i][static_cast<std::size_t>(k)] = at + d <= F.size() ? F[at + k] : 0.0;
+      at += d;
+    }
+  }
   const Eigen::Vector3d c = arch_.robot().com();
   Eigen::Vector3d cd = c;
   if (auto* fb = arch_.floating_base()) cd.head(fb->com_task().dim()) = fb->com_task().desired_pos();

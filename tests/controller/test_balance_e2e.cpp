@@ -65,6 +65,27 @@ void check_humanoid_balance(const std::string& launch, int salt, rpc::test::Laun
     if (t >= 10.0 && t < 12.0) dev = std::max(dev, std::abs(g.com_pos[1]));
   }
   EXPECT_GT(dev, 0.002) << "a 10 N s push must move the CoM";
+  // The controller's reaction forces (CONTROLLER_STATUS.contact_force_des, what the viewer draws)
+  // carry the robot as the simulator's contacts do: standing still, their vertical sums agree.
+  double des = 0.0, meas = 0.0;
+  int nd = 0, nm = 0;
+  for (const auto& s : r.status) {
+    const double t = rpc::test::seconds(s.utime);
+    if (t < 3.0 || t >= 10.0 || s.contact_force_des.size() != 2) continue;
+    des += s.contact_force_des[0][2] + s.contact_force_des[1][2];
+    ++nd;
+  }
+  for (const auto& m : r.sensors) {
+    const double t = rpc::test::seconds(m.utime);
+    if (t < 3.0 || t >= 10.0 || m.foot_wrench.size() != 2) continue;
+    meas += m.foot_wrench[0][2] + m.foot_wrench[1][2];
+    ++nm;
+  }
+  ASSERT_GT(nd, 100);
+  ASSERT_GT(nm, 100);
+  std::printf("[balance] %s: WBC vertical reaction force %.1f N, measured %.1f N (3-10 s means)\n", launch.c_str(),
+              des / nd, meas / nm);
+  EXPECT_NEAR(des / nd, meas / nm, 0.05 * meas / nm) << launch;
   // Sway: the CoM follows the commanded sinusoid (3 cm, 0.4 Hz).
   double err2 = 0.0, ymin = 1e9, ymax = -1e9;
   int m = 0;

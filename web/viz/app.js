@@ -45,7 +45,7 @@ const decorations = new THREE.Group();
 decorations.add(com, comGround, dcm);
 decorations.visible = !TEST;
 scene.add(decorations);
-const arrows = [];
+const arrows = [], desiredArrows = [];
 const footsteps = new THREE.Group(), mpcPath = new THREE.Group();
 decorations.add(footsteps, mpcPath);
 
@@ -139,22 +139,30 @@ function applyState() {
     comGround.position.set(st.com_pos[0], st.com_pos[1], 0.001);
     setVec(dcm, [st.dcm[0], st.dcm[1], 0.002]);
   }
-  // Contact forces: measured (SENSORS, sole frame z-up ~ world for flat feet) as green arrows.
-  if (robot && se && footFrames.length) {
+  // Contact forces, 400 N per metre: measured (SENSORS, sole frame z-up ~ world for flat feet) as
+  // green arrows, the whole-body controller's (CONTROLLER_STATUS.contact_force_des, world) orange.
+  const cs = latest.CONTROLLER_STATUS;
+  if (robot && footFrames.length && (se || cs)) {
     robot.updateMatrixWorld(true);
     for (let i = 0; i < footFrames.length; ++i) {
-      if (!arrows[i]) { arrows[i] = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, 0x49d17d); decorations.add(arrows[i]); }
       const f = robot.frames[footFrames[i]] || robot.links[footFrames[i]];
-      const w = se.foot_wrench[i];
-      if (!f || !w) continue;
+      if (!f) continue;
       const p = new THREE.Vector3(); f.getWorldPosition(p);
-      const v = new THREE.Vector3(w[0], w[1], w[2]);
-      const len = v.length() / 400;   // 400 N per metre
-      arrows[i].position.copy(p);
-      if (len > 1e-3) arrows[i].setDirection(v.normalize());
-      arrows[i].setLength(Math.max(len, 1e-3), Math.min(0.04, len * 0.3 + 1e-3), 0.02);
+      const w = se ? se.foot_wrench[i] : null, d = cs && cs.contact_force_des ? cs.contact_force_des[i] : null;
+      if (w) arrows[i] = forceArrow(arrows[i], 0x49d17d, p, w);
+      if (d) desiredArrows[i] = forceArrow(desiredArrows[i], 0xffa040, p, d);
     }
   }
+}
+
+function forceArrow(a, color, p, f) {
+  if (!a) { a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, color); decorations.add(a); }
+  const v = new THREE.Vector3(f[0], f[1], f[2]);
+  const len = v.length() / 400;
+  a.position.copy(p);
+  if (len > 1e-3) a.setDirection(v.normalize());
+  a.setLength(Math.max(len, 1e-3), Math.min(0.04, len * 0.3 + 1e-3), 0.02);
+  return a;
 }
 
 function drawPlan(p) {
