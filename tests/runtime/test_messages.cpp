@@ -190,6 +190,7 @@ TEST(Messages, StatusMessagesCarryStrings) {
   c.locomotion_state = "Balance";
   c.num_feet = 2;
   c.contact = {true, false};
+  c.contact_force_des.assign(2, std::vector<double>(3, 0.0));
   const auto cb = decode<rpc::controller_status_t>(encode(c));
   EXPECT_EQ(cb.locomotion_state, "Balance");
   EXPECT_EQ(cb.contact[1], false);

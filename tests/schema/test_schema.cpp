@@ -156,6 +156,7 @@ TEST(Schema, FuzzValidatedDatagramsAlwaysDecode) {
   rpc::controller_status_t st{};
   st.num_feet = 2;
   st.contact = {true, false};
+  st.contact_force_des.assign(2, std::vector<double>(3, 100.0));
   st.locomotion_state = "Balance";
   const auto status = encode(st);
   int accepted = 0, total = 0;
