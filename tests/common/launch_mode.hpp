@@ -17,7 +17,9 @@ inline const auto kBothModes = ::testing::Values(LaunchMode::kMultiProcess, Laun
 // The ODE humanoid steps at ~2x real time (its Dantzig LCP, docs/performance.md), so its
 // scenarios run in process only: the process plumbing is engine-independent and is covered by
 // the MuJoCo cases in both modes, and the two modes give the same bytes (test_determinism).
-// (Running the ODE cases multi-process too cost the suite ~2 minutes.)
+// (Running the ODE cases multi-process too cost the suite ~2 minutes.) Likewise each suite runs
+// its representative MuJoCo scenarios in both modes and the variations of a scenario (other
+// directions, the quadruped, the gain change) in process only.
 inline const auto kInProcessOnly = ::testing::Values(LaunchMode::kInProcess);
 
 inline std::string mode_name(const ::testing::TestParamInfo<LaunchMode>& info) {

@@ -111,7 +111,7 @@ void check_humanoid_balance(const std::string& launch, int salt, rpc::test::Laun
 }
 
 class BalanceE2E : public ::testing::TestWithParam<rpc::test::LaunchMode> {};
-class BalanceE2EOde : public ::testing::TestWithParam<rpc::test::LaunchMode> {};  // in process (launch_mode.hpp)
+class BalanceE2EOde : public ::testing::TestWithParam<rpc::test::LaunchMode> {};  // in process only (launch_mode.hpp)
 
 }  // namespace
 
@@ -123,7 +123,7 @@ TEST_P(BalanceE2E, HumanoidMujocoWbic) { check_humanoid_balance("humanoid_mujoco
 TEST_P(BalanceE2EOde, HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43, GetParam()); }
 TEST_P(BalanceE2EOde, HumanoidOdeWbic) { check_humanoid_balance("humanoid_ode_wbic_gt", 44, GetParam()); }
 
-TEST_P(BalanceE2E, QuadrupedWbicBothEngines) {
+TEST_P(BalanceE2EOde, QuadrupedWbicBothEngines) {
   int salt = 45;
   for (const char* launch : {"quadruped_mujoco_wbic_gt", "quadruped_ode_wbic_gt"}) {
     const auto r = rpc::test::run_launch(kLaunchDir, launch, salt++, 300.0, GetParam());
@@ -136,7 +136,7 @@ TEST_P(BalanceE2E, QuadrupedWbicBothEngines) {
   }
 }
 
-TEST_P(BalanceE2E, GainChangeIsEchoedAndStiffensTheCoM) {
+TEST_P(BalanceE2EOde, GainChangeIsEchoedAndStiffensTheCoM) {
   const auto r = rpc::test::run_launch(kLaunchDir, "humanoid_mujoco_gains", 47, 300.0, GetParam());
   ASSERT_TRUE(r.exited_ok());
   bool echoed_kp = false, echoed_kd = false;

@@ -114,6 +114,7 @@ void report_timing(const MpcLog& r, const char* what) {
 
 class MpcTrotMujoco : public ::testing::TestWithParam<LaunchMode> {};
 class MpcTrotOde : public ::testing::TestWithParam<LaunchMode> {};
+class MpcTrotMujocoInProcess : public ::testing::TestWithParam<LaunchMode> {};  // (launch_mode.hpp)
 
 void forward(const char* launch, int salt, const char* what, LaunchMode mode) {
   const MpcLog r = run_mpc_launch(launch, salt, 600.0, mode);
@@ -178,8 +179,8 @@ void push(const char* launch, int salt, const char* what, LaunchMode mode) {
 TEST_P(MpcTrotMujoco, ForwardHalfAMetrePerSecondThenStop) {
   forward("trot_forward_mujoco_kf", 921, "MuJoCo", GetParam());
 }
-TEST_P(MpcTrotMujoco, LateralPointThreeMetresPerSecond) { lateral("trot_lateral_mujoco_kf", 922, "MuJoCo", GetParam()); }
-TEST_P(MpcTrotMujoco, TurningHalfARadianPerSecond) { turn("trot_turn_mujoco_kf", 923, "MuJoCo", GetParam()); }
+TEST_P(MpcTrotMujocoInProcess, LateralPointThreeMetresPerSecond) { lateral("trot_lateral_mujoco_kf", 922, "MuJoCo", GetParam()); }
+TEST_P(MpcTrotMujocoInProcess, TurningHalfARadianPerSecond) { turn("trot_turn_mujoco_kf", 923, "MuJoCo", GetParam()); }
 TEST_P(MpcTrotMujoco, SurvivesALateralPushWhileTrotting) { push("trot_push_mujoco_kf", 924, "MuJoCo", GetParam()); }
 TEST_P(MpcTrotOde, LateralPointThreeMetresPerSecond) { lateral("trot_lateral_ode_kf", 926, "ODE", GetParam()); }
 TEST_P(MpcTrotOde, TurningHalfARadianPerSecond) { turn("trot_turn_ode_kf", 927, "ODE", GetParam()); }
@@ -190,4 +191,5 @@ TEST_P(MpcTrotOde, ForwardHalfAMetrePerSecondThenStop) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotMujoco, kBothModes, mode_name);
-INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotOde, kInProcessOnly, mode_name);  // (launch_mode.hpp)
+INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotOde, kInProcessOnly, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, MpcTrotMujocoInProcess, kInProcessOnly, mode_name);  // (launch_mode.hpp)

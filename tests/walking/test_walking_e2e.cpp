@@ -90,6 +90,7 @@ double hand_error_in_torso(const WalkLog& r, double t0, double t1) {
 class WalkingMujoco : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingMujocoKf : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingOde : public ::testing::TestWithParam<LaunchMode> {};
+class WalkingMujocoInProcess : public ::testing::TestWithParam<LaunchMode> {};  // (launch_mode.hpp)
 
 }  // namespace
 
@@ -136,7 +137,7 @@ TEST_P(WalkingMujocoKf, ForwardWalkOnTheEstimatedState) {
   EXPECT_LT(e, 0.01);
 }
 
-TEST_P(WalkingMujoco, StrafeLeftThenRight) {
+TEST_P(WalkingMujocoInProcess, StrafeLeftThenRight) {
   const WalkLog r = run_walk_launch("strafe_mujoco_gt", 72, 240.0, GetParam());
   expect_walked_without_falling(r, 4);
   ASSERT_GE(r.plans.size(), 4u);
@@ -148,7 +149,7 @@ TEST_P(WalkingMujoco, StrafeLeftThenRight) {
   EXPECT_GE(y_mid - y_end, 0.3);
 }
 
-TEST_P(WalkingMujoco, TurnNinetyDegrees) {
+TEST_P(WalkingMujocoInProcess, TurnNinetyDegrees) {
   const WalkLog r = run_walk_launch("turn_mujoco_gt", 73, 240.0, GetParam());
   expect_walked_without_falling(r, 2);
   const double dyaw =
@@ -159,7 +160,7 @@ TEST_P(WalkingMujoco, TurnNinetyDegrees) {
   EXPECT_NEAR(dyaw, 90.0, 10.0);
 }
 
-TEST_P(WalkingMujoco, TwentyStepsInPlace) {
+TEST_P(WalkingMujocoInProcess, TwentyStepsInPlace) {
   const WalkLog r = run_walk_launch("in_place_mujoco_gt", 74, 240.0, GetParam());
   expect_walked_without_falling(r, 1);
   ASSERT_EQ(r.plans.size(), 1u);
@@ -190,4 +191,5 @@ TEST_P(WalkingOde, TenStepsForward) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujoco, kBothModes, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKf, kBothModes, mode_name);
-INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kInProcessOnly, mode_name);  // (launch_mode.hpp)
+INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kInProcessOnly, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoInProcess, kInProcessOnly, mode_name);  // (launch_mode.hpp)
