@@ -298,38 +298,45 @@ void ControllerNode::apply_gains(const rpc::task_gains_t& m) {
 }
 
 void ControllerNode::apply_teleop(const rpc::teleop_target_t& m) {
-  const int hand = arch_.hand_index(m.frame);
-  const Eigen::Vector3d p(m.target.pos[0], m.target.pos[1], m.target.pos[2]);
-  const Eigen::Quaterniond q(m.target.quat[0], m.target.quat[1], m.target.quat[2], m.target.quat[3]);
-  const char* reason = "";
-  const double duration = m.duration > 0.0 ? m.duration : 1.0;
-  if (!p.allFinite() || !q.coeffs().allFinite() || !std::isfinite(duration)) {
-    reject_input(bus().stats().channel("TELEOP"), "TELEOP refused: NaN/Inf");
-    return;
-  }
-  if (m.reference != "world" && m.reference != "torso" && !m.reference.empty()) {
-    reject_input(bus().stats().channel("TELEOP"), "TELEOP refused: reference must be world or torso");
-    return;
-  }
-  // The target's frame (TELEOP.reference; empty: the hand's own) to the hand's reference frame.
-  Eigen::Vector3d p_ref = p;
-  Eigen::Quaterniond q_ref = q;
-  if (hand >= 0 && hand < static_cast<int>(arch_.hands().size()) && !m.reference.empty()) {
-    const bool hand_torso = arch_.hands()[static_cast<std::size_t>(hand)]->torso_reference();
-    const Eigen::Quaterniond q_WT = arch_.torso_orientation();
-    if (hand_torso && m.reference == "world") {
-      p_ref = q_WT.conjugate() * (p - arch_.torso_position());
-      q_ref = q_WT.conjugate() * q;
-    } else if (!hand_torso && m.reference == "torso") {
-      p_ref = arch_.torso_position() + q_WT * p;
-      q_ref = q_WT * q;
-    }
-  }
-  if (!reach_to(arch_, hand, p_ref, q_ref, duration, now_, &reason)) {
+  // Acknowledged in CONTROLLER_STATUS (last_teleop_*), published now.
+  const char* reason = take_teleop(m);
+  status_msg_.last_teleop_seq = m.seq;
+  status_msg_.last_teleop_accepted = reason == nullptr;
+  status_msg_.last_teleop_reason = reason == nullptr ? "" : reason;
+  if (reason != nullptr) {
     reject_input(bus().stats().channel("TELEOP"), reason);
     log().warn("TELEOP for '%s' refused: %s", m.frame.c_str(), reason);
   }
+  publish_controller_status(last_utime_ < 0 ? 0 : last_utime_, last_seq_);
+}
+
+const char* ControllerNode::take_teleop(const rpc::teleop_target_t& m) {
+  const int hand = arch_.hand_index(m.frame);
+  if (hand < 0) return "TELEOP refused: no such hand";
+  HandTrajectoryManager& h = *arch_.hands()[static_cast<std::size_t>(hand)];
+  const Eigen::Vector3d p(m.target.pos[0], m.target.pos[1], m.target.pos[2]);
+  Eigen::Quaterniond q(m.target.quat[0], m.target.quat[1], m.target.quat[2], m.target.quat[3]);
+  // duration < 0: the default (1 s); 0: immediate (one servo tick); else as given.
+  const double duration = m.duration < 0.0 ? 1.0 : std::max(m.duration, 1e-3);
+  if (!p.allFinite() || !q.coeffs().allFinite() || !std::isfinite(duration)) return "TELEOP refused: NaN/Inf";
+  if (m.reference != "world" && m.reference != "torso" && !m.reference.empty())
+    return "TELEOP refused: reference must be world or torso";
+  const bool keep_orientation = q.coeffs().isZero(0.0);  // quat (0, 0, 0, 0): keep the target's
+  // The target's frame (TELEOP.reference; empty: the hand's own) to the hand's reference frame.
+  Eigen::Vector3d p_ref = p;
+  const Eigen::Quaterniond q_WT = arch_.torso_orientation();
+  if (h.torso_reference() && m.reference == "world") {
+    p_ref = q_WT.conjugate() * (p - arch_.torso_position());
+    q = q_WT.conjugate() * q;
+  } else if (!h.torso_reference() && m.reference == "torso") {
+    p_ref = arch_.torso_position() + q_WT * p;
+    q = q_WT * q;
+  }
+  if (keep_orientation) q = h.target_ori();
+  const char* reason = nullptr;
+  if (!reach_to(arch_, hand, p_ref, q, duration, now_, &reason)) return reason;
   if (m.gripper >= 0.0) arch_.set_gripper(m.gripper > 0.5, now_);
+  return nullptr;
 }
 
 // ---- walking plans ---------------------------------------------------------------------------

@@ -9,6 +9,9 @@ Ack match_controller_ack(const Outgoing& sent, const rpc::controller_status_t& s
   if (sent.channel == Channel::kOperator && s.last_operator_id == sent.id) {
     a.state = s.last_operator_accepted ? AckState::kAccepted : AckState::kRefused;
     a.text = s.last_operator_reason;
+  } else if (sent.channel == Channel::kTeleop && s.last_teleop_seq == sent.id) {
+    a.state = s.last_teleop_accepted ? AckState::kAccepted : AckState::kRefused;
+    a.text = s.last_teleop_reason;
   } else if (sent.channel == Channel::kGains && s.last_gains_request_id == sent.id) {
     a.state = s.last_gains_ok ? AckState::kAccepted : AckState::kRefused;
     a.text = s.last_gains_reply;

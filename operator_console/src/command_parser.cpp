@@ -63,6 +63,8 @@ ParseResult CommandParser::parse_args(const std::vector<std::string>& args) cons
   }
   if (tokens.empty()) return refuse("empty command");
   if (tokens[0] == "set") return parse_gains(tokens);
+  if (tokens[0] == "hand") return parse_hand(tokens);
+  if (tokens[0] == "mpc-velocity") return parse_mpc_velocity(tokens);
   const CommandSpec* spec = table_.find(tokens[0]);
   if (spec == nullptr)
     return refuse("unknown command '" + tokens[0] + "' (see the help, or rpc_send --list)");
@@ -88,6 +90,53 @@ ParseResult CommandParser::parse_gains(const std::vector<std::string>& tokens) c
   const std::string where = "set " + tokens[1] + ": ";
   if (!parse_values({tokens.begin() + 2, tokens.end()}, r.request, error))
     return refuse(where + error);
+  r.ok = true;
+  return r;
+}
+
+ParseResult CommandParser::parse_hand(const std::vector<std::string>& tokens) const {
+  static const char* usage = "hand <frame> <world|torso> <x> <y> <z> [<roll> <pitch> <yaw>] [<duration>]";
+  if (tokens.size() < 6) return refuse(std::string("hand: usage: ") + usage);
+  ParseResult r;
+  Request& q = r.request;
+  q.channel = Channel::kTeleop;
+  q.command = "hand";
+  q.frame = tokens[1];
+  q.reference = tokens[2];
+  if (q.reference != "world" && q.reference != "torso")
+    return refuse("hand: reference '" + q.reference + "' must be world or torso");
+  std::vector<double> v;
+  for (std::size_t i = 3; i < tokens.size(); ++i) {
+    double x = 0.0;
+    if (!to_number(tokens[i], x) || !std::isfinite(x)) return refuse("hand: '" + tokens[i] + "' is not a finite number");
+    v.push_back(x);
+  }
+  if (v.size() != 3 && v.size() != 4 && v.size() != 6 && v.size() != 7)
+    return refuse("hand: " + std::to_string(v.size()) + " numbers; usage: " + usage);
+  for (int k = 0; k < 3; ++k) q.pos[k] = v[static_cast<std::size_t>(k)];
+  if (v.size() >= 6) {
+    q.has_rpy = true;
+    for (int k = 0; k < 3; ++k) q.rpy[k] = v[static_cast<std::size_t>(3 + k)];
+  }
+  if (v.size() == 4 || v.size() == 7) {
+    q.duration_s = v.back();
+    if (q.duration_s < 0.0 || q.duration_s > 60.0) return refuse("hand: duration " + tokens.back() + " s is outside [0, 60]");
+  }
+  r.ok = true;
+  return r;
+}
+
+ParseResult CommandParser::parse_mpc_velocity(const std::vector<std::string>& tokens) const {
+  if (tokens.size() == 1) return refuse("mpc-velocity: usage: mpc-velocity <vx> <vy> <yaw_rate>");
+  if (tokens.size() != 4) return refuse("mpc-velocity: 3 numbers (vx [m/s], vy [m/s], yaw rate [rad/s])");
+  ParseResult r;
+  r.request.channel = Channel::kOperator;
+  r.request.command = "mpc-velocity";
+  for (std::size_t i = 1; i < 4; ++i) {
+    double x = 0.0;
+    if (!to_number(tokens[i], x) || !std::isfinite(x)) return refuse("mpc-velocity: '" + tokens[i] + "' is not a finite number");
+    r.request.values.push_back(x);
+  }
   r.ok = true;
   return r;
 }

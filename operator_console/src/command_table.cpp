@@ -41,6 +41,8 @@ const char* channel_name(Channel c) {
       return "ESTOP";
     case Channel::kGains:
       return "GAINS";
+    case Channel::kTeleop:
+      return "TELEOP";
   }
   return "?";
 }

@@ -1,5 +1,7 @@
 #include "rpc/operator_console/message_factory.hpp"
 
+#include <cmath>
+
 #include "rpc/runtime/clock.hpp"
 
 namespace rpc::operator_console {
@@ -42,6 +44,26 @@ Outgoing MessageFactory::make(const Request& r, int64_t robot_utime) {
       out.gains.values = r.values;
       out.gains.ramp_time = r.ramp_time_s;
       break;
+    case Channel::kTeleop: {
+      out.teleop.utime = robot_utime;
+      out.teleop.seq = out.id;
+      out.teleop.frame = r.frame;
+      out.teleop.reference = r.reference;
+      for (int k = 0; k < 3; ++k) out.teleop.target.pos[k] = r.pos[k];
+      // No angles: quat (0, 0, 0, 0) = keep the hand's current target orientation.
+      for (double& c : out.teleop.target.quat) c = 0.0;
+      if (r.has_rpy) {  // R = Rz(yaw) Ry(pitch) Rx(roll) as (w, x, y, z)
+        const double cr = std::cos(r.rpy[0] / 2), sr = std::sin(r.rpy[0] / 2), cp = std::cos(r.rpy[1] / 2),
+                     sp = std::sin(r.rpy[1] / 2), cy = std::cos(r.rpy[2] / 2), sy = std::sin(r.rpy[2] / 2);
+        out.teleop.target.quat[0] = cr * cp * cy + sr * sp * sy;
+        out.teleop.target.quat[1] = sr * cp * cy - cr * sp * sy;
+        out.teleop.target.quat[2] = cr * sp * cy + sr * cp * sy;
+        out.teleop.target.quat[3] = cr * cp * sy - sr * sp * cy;
+      }
+      out.teleop.duration = r.duration_s;
+      out.teleop.gripper = -1.0;
+      break;
+    }
   }
   return out;
 }

@@ -8,3 +8,5 @@ rpc_add_test(test_console_tmux SOURCES test_console_tmux.cpp LIBS rpc_operator r
 add_dependencies(test_console_tmux rpc_console)
 rpc_add_test(test_estop_e2e SOURCES test_estop_e2e.cpp LIBS rpc_operator rpc_bus TIMEOUT 180)
 add_dependencies(test_estop_e2e rpc_console rpc_send sim_bridge rpc_pd_hold)
+rpc_add_test(test_teleop_e2e SOURCES test_teleop_e2e.cpp LIBS rpc_operator rpc_bus TIMEOUT 120)
+add_dependencies(test_teleop_e2e rpc_send sim_bridge controller)

@@ -3,11 +3,13 @@
 // parser: every accepted form and every refusal class.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "rpc/operator_console/command_parser.hpp"
 #include "rpc/operator_console/command_table.hpp"
 #include "rpc/operator_console/console_config.hpp"
+#include "rpc/operator_console/message_factory.hpp"
 
 namespace {
 
@@ -187,3 +189,51 @@ TEST_F(Parser, ConfiguredTaskListAndBoundsApply) {
 }
 
 }  // namespace
+
+// Hand targets (TELEOP) and the absolute MPC velocity: parsed, refused with reasons, and the
+// factory's message carries them (the orientation as a unit quaternion from roll-pitch-yaw).
+TEST_F(Parser, HandAndMpcVelocityLines) {
+  ParseResult r = parse("hand r_hand_contact torso 0.3 -0.2 0.1");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.request.channel, Channel::kTeleop);
+  EXPECT_EQ(r.request.frame, "r_hand_contact");
+  EXPECT_EQ(r.request.reference, "torso");
+  EXPECT_FALSE(r.request.has_rpy);
+  EXPECT_LT(r.request.duration_s, 0.0) << "absent: the controller's default";
+  EXPECT_EQ(r.request.describe(), "hand r_hand_contact torso 0.3 -0.2 0.1");
+  r = parse("hand ee world 0.5 0 0.4 0 1.5707963267948966 0 2");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.request.has_rpy);
+  EXPECT_DOUBLE_EQ(r.request.duration_s, 2.0);
+  MessageFactory f("test", 7);
+  const Outgoing o = f.make(r.request);
+  EXPECT_EQ(o.channel, Channel::kTeleop);
+  EXPECT_EQ(o.teleop.seq, 7);
+  EXPECT_EQ(o.teleop.frame, "ee");
+  EXPECT_EQ(o.teleop.reference, "world");
+  EXPECT_DOUBLE_EQ(o.teleop.target.pos[0], 0.5);
+  // pitch pi/2 about y: (cos pi/4, 0, sin pi/4, 0)
+  EXPECT_NEAR(o.teleop.target.quat[0], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(o.teleop.target.quat[1], 0.0, 1e-12);
+  EXPECT_NEAR(o.teleop.target.quat[2], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(o.teleop.target.quat[3], 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(o.teleop.duration, 2.0);
+  EXPECT_LT(o.teleop.gripper, 0.0) << "gripper unchanged";
+  const Outgoing keep = f.make(parse("hand ee world 0.5 0 0.4 0").request);
+  EXPECT_DOUBLE_EQ(keep.teleop.duration, 0.0) << "0: immediate";
+  for (double c : keep.teleop.target.quat) EXPECT_EQ(c, 0.0) << "no angles: keep the orientation";
+  EXPECT_NE(why("hand").find("usage"), std::string::npos);
+  EXPECT_NE(why("hand ee base 0 0 0").find("reference 'base' must be world or torso"), std::string::npos);
+  EXPECT_NE(why("hand ee world 0 0").find("usage"), std::string::npos);
+  EXPECT_NE(why("hand ee world 0 0 0 1 2").find("5 numbers"), std::string::npos);
+  EXPECT_NE(why("hand ee world 0 0 nan").find("not a finite number"), std::string::npos);
+  EXPECT_NE(why("hand ee world 0 0 0 -1").find("outside [0, 60]"), std::string::npos);
+  r = parse("mpc-velocity 0.5 0 -0.2");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.request.channel, Channel::kOperator);
+  EXPECT_EQ(r.request.command, "mpc-velocity");
+  EXPECT_EQ(r.request.values, (std::vector<double>{0.5, 0.0, -0.2}));
+  EXPECT_EQ(r.request.describe(), "mpc-velocity 0.5 0 -0.2");
+  EXPECT_NE(why("mpc-velocity 0.5").find("3 numbers"), std::string::npos);
+  EXPECT_NE(why("mpc-velocity a b c").find("not a finite number"), std::string::npos);
+}

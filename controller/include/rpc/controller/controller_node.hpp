@@ -82,6 +82,8 @@ class ControllerNode final : public rpc::node::Node {
   void apply_operator(const rpc::operator_command_t& m);
   void apply_gains(const rpc::task_gains_t& m);
   void apply_teleop(const rpc::teleop_target_t& m);
+  /// Applies a TELEOP target; nullptr when taken, else the reason it was refused.
+  const char* take_teleop(const rpc::teleop_target_t& m);
   void on_plan(const rpc::locomotion_plan_t& m);
   void run_parked_tick(int64_t now_mono_us);
   void publish_plan_request();

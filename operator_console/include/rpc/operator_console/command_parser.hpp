@@ -8,6 +8,12 @@
 //       values: 1 .. gains.max_values finite numbers, each inside the
 //               configured [min, max] of the field
 //       ramp  : optional, last, 0 .. gains.max_ramp_time seconds (default 0)
+//   hand <frame> <world|torso> <x> <y> <z> [<roll> <pitch> <yaw>] [<duration>]
+//       a TELEOP hand target (metres, radians, seconds; 3, 4, 6 or 7 numbers); without the
+//       angles the hand keeps its current target orientation; duration 0: immediate, absent:
+//       the controller's default; 0 .. 60 s
+//   mpc-velocity <vx> <vy> <yaw_rate>
+//       the MPC's velocity target (OPERATOR mpc-velocity; the controller clamps to its limits)
 // Refusals (ok = false, nothing to publish): empty line, unknown command,
 // arguments after a table command, missing/malformed target, empty or invalid
 // task name, task not configured, unknown field, no values, non-numeric or
@@ -38,6 +44,8 @@ class CommandParser {
 
  private:
   ParseResult parse_gains(const std::vector<std::string>& tokens) const;
+  ParseResult parse_hand(const std::vector<std::string>& tokens) const;
+  ParseResult parse_mpc_velocity(const std::vector<std::string>& tokens) const;
   bool parse_target(const std::string& target, Request& r, std::string& error) const;
   bool parse_values(const std::vector<std::string>& tokens, Request& r, std::string& error) const;
   const FieldBounds& bounds(const std::string& field) const;

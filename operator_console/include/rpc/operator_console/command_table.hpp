@@ -7,8 +7,8 @@
 //            (mpc-* entries carry a velocity increment [dvx m/s, dvy m/s,
 //            dyaw rad/s]; every other entry carries no values);
 //   ESTOP    (rpc.estop_t): engaged = `estop_engaged`.
-// Gain updates (GAINS) are not entries: they are the `set ...` grammar of
-// CommandParser. Entries with `needs_confirmation` (estop-release) are never
+// Gain updates (GAINS), hand targets (TELEOP) and absolute MPC velocities are not entries: they
+// are the `set ...`, `hand ...` and `mpc-velocity ...` grammar of CommandParser. Entries with `needs_confirmation` (estop-release) are never
 // sent by a single key press in the UI.
 // The constructor checks that names and keys are unique (std::logic_error).
 #pragma once
@@ -20,9 +20,9 @@
 
 namespace rpc::operator_console {
 
-enum class Channel { kOperator, kEstop, kGains };
+enum class Channel { kOperator, kEstop, kGains, kTeleop };
 
-/// LCM channel name: "OPERATOR", "ESTOP" or "GAINS".
+/// LCM channel name: "OPERATOR", "ESTOP", "GAINS" or "TELEOP".
 const char* channel_name(Channel c);
 
 struct CommandSpec {

@@ -18,6 +18,7 @@
 #include "rpc/operator_command_t.hpp"
 #include "rpc/operator_console/request.hpp"
 #include "rpc/task_gains_t.hpp"
+#include "rpc/teleop_target_t.hpp"
 
 namespace rpc::operator_console {
 
@@ -29,6 +30,7 @@ struct Outgoing {
   rpc::operator_command_t op{};
   rpc::estop_t estop{};
   rpc::task_gains_t gains{};
+  rpc::teleop_target_t teleop{};
 };
 
 class MessageFactory {

@@ -43,6 +43,9 @@ inline void publish_outgoing(rpc::bus::Bus& bus, const Outgoing& out, rpc::auth:
     case Channel::kGains:
       rpc::auth::publish(bus, channel_name(out.channel), out.gains, signer);
       break;
+    case Channel::kTeleop:
+      rpc::auth::publish(bus, channel_name(out.channel), out.teleop, signer);
+      break;
   }
 }
 

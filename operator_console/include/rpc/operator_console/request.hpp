@@ -18,6 +18,12 @@ struct Request {
   std::string task;          // GAINS: task name
   std::string field;         // GAINS: kp, kd or weight
   double ramp_time_s = 0.0;  // GAINS
+  std::string frame;         // TELEOP: the hand (frame or name)
+  std::string reference;     // TELEOP: world or torso
+  double pos[3] = {0, 0, 0};  // TELEOP [m], in `reference`
+  bool has_rpy = false;       // TELEOP: orientation given (else the hand keeps its target's)
+  double rpy[3] = {0, 0, 0};  // TELEOP [rad]: roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll))
+  double duration_s = -1.0;   // TELEOP: < 0: the controller's default, 0: immediate
 
   /// Canonical text: "walk-forward", "set com.kp 40 40 40 ramp 0.5".
   std::string describe() const;
