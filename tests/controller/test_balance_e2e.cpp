@@ -111,7 +111,7 @@ void check_humanoid_balance(const std::string& launch, int salt, rpc::test::Laun
 }
 
 class BalanceE2E : public ::testing::TestWithParam<rpc::test::LaunchMode> {};
-class BalanceE2EOde : public ::testing::TestWithParam<rpc::test::LaunchMode> {};  // in process only (launch_mode.hpp)
+class BalanceE2EInProcess : public ::testing::TestWithParam<rpc::test::LaunchMode> {};  // in process only (launch_mode.hpp)
 
 }  // namespace
 
@@ -120,10 +120,10 @@ TEST_P(BalanceE2E, HumanoidMujocoWbic) { check_humanoid_balance("humanoid_mujoco
 // ODE needs the sim's joint armature (0.01 kg m^2, as MuJoCo's dof_armature): without it the
 // wrist joints' explicit 1 kHz PD (kd 1 on ~1e-4 kg m^2) chattered at the effort limit and the
 // humanoid sagged 2.5 cm over 30 s with IHWBC. See OdeBackend.ArmatureAndDampingMatchMujocosEulerStep.
-TEST_P(BalanceE2EOde, HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43, GetParam()); }
-TEST_P(BalanceE2EOde, HumanoidOdeWbic) { check_humanoid_balance("humanoid_ode_wbic_gt", 44, GetParam()); }
+TEST_P(BalanceE2EInProcess, HumanoidOdeIhwbc) { check_humanoid_balance("humanoid_ode_ihwbc_gt", 43, GetParam()); }
+TEST_P(BalanceE2EInProcess, HumanoidOdeWbic) { check_humanoid_balance("humanoid_ode_wbic_gt", 44, GetParam()); }
 
-TEST_P(BalanceE2EOde, QuadrupedWbicBothEngines) {
+TEST_P(BalanceE2EInProcess, QuadrupedWbicBothEngines) {
   int salt = 45;
   for (const char* launch : {"quadruped_mujoco_wbic_gt", "quadruped_ode_wbic_gt"}) {
     const auto r = rpc::test::run_launch(kLaunchDir, launch, salt++, 300.0, GetParam());
@@ -136,7 +136,7 @@ TEST_P(BalanceE2EOde, QuadrupedWbicBothEngines) {
   }
 }
 
-TEST_P(BalanceE2EOde, GainChangeIsEchoedAndStiffensTheCoM) {
+TEST_P(BalanceE2EInProcess, GainChangeIsEchoedAndStiffensTheCoM) {
   const auto r = rpc::test::run_launch(kLaunchDir, "humanoid_mujoco_gains", 47, 300.0, GetParam());
   ASSERT_TRUE(r.exited_ok());
   bool echoed_kp = false, echoed_kd = false;
@@ -168,4 +168,4 @@ TEST_P(BalanceE2EOde, GainChangeIsEchoedAndStiffensTheCoM) {
 TEST_P(BalanceE2E, HumanoidMujocoIhwbcOnKfEstimator) { check_humanoid_balance("humanoid_mujoco_ihwbc_kf", 49, GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Modes, BalanceE2E, rpc::test::kBothModes, rpc::test::mode_name);
-INSTANTIATE_TEST_SUITE_P(Modes, BalanceE2EOde, rpc::test::kInProcessOnly, rpc::test::mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, BalanceE2EInProcess, rpc::test::kInProcessOnly, rpc::test::mode_name);
