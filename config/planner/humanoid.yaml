@@ -19,3 +19,7 @@ in_place_steps: 20
 max_stance_width: 0.5
 min_stance_width: 0.05
 max_stance_height_diff: 0.05
+velocity:                 # walk-velocity: continuous walking, replanned at every touchdown
+  horizon: 3              # body increments per plan (+1 closing step)
+  max_step_length: 0.15   # m per footstep (0.27 m/s at 0.55 s per step)
+  max_step_turn: 0.25     # rad per footstep

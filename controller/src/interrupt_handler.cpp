@@ -27,12 +27,24 @@ bool InterruptHandler::handle(const std::string& c, const double* values, int n,
     *reason = "handled by the bridge";
     return true;
   }
+  if (c.rfind("walk-v", 0) == 0 || c.rfind("walk-yaw-", 0) == 0) {  // walk-vx-up ... walk-yaw-down
+    if (arch_.walking() == nullptr) {
+      *reason = "this robot's controller config has no walking section";
+      return false;
+    }
+    if (c == "walk-vx-up" || c == "walk-vx-down" || c == "walk-vy-up" || c == "walk-vy-down" || c == "walk-yaw-up" ||
+        c == "walk-yaw-down") {
+      return arch_.walking()->set_velocity(values, n, now, reason, true);
+    }
+  }
   rpc::planning::WalkCommand walk;
   if (rpc::planning::parse_walk_command(c.c_str(), walk)) {
     if (arch_.walking() == nullptr) {
       *reason = "this robot's controller config has no walking section";
       return false;
     }
+    if (walk == rpc::planning::WalkCommand::Velocity) return arch_.walking()->set_velocity(values, n, now, reason);
+    if (walk == rpc::planning::WalkCommand::Stop) return arch_.walking()->stop(reason);
     return arch_.walking()->request(walk, now, reason);
   }
   if (c.rfind("mpc-", 0) == 0) {

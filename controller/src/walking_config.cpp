@@ -10,7 +10,7 @@ using rpc::config::ConfigError;
 
 void load_walking_config(const Config& w, const rpc::robot::RobotDescription& robot, WalkingConfig& cfg) {
   w.check_keys({"feet", "swing_height", "plan_margin", "plan_timeout", "touchdown_height",
-                "touchdown_min_phase", "max_steps", "dcm_feedback"});
+                "touchdown_min_phase", "max_steps", "dcm_feedback", "max_velocity", "velocity_ramp"});
   bool seen_left = false, seen_right = false;
   for (const Config& f : w.list("feet")) {
     f.check_keys({"contact", "pos_task", "ori_task"});
@@ -46,6 +46,13 @@ void load_walking_config(const Config& w, const rpc::robot::RobotDescription& ro
   if (cfg.max_steps < 1 || cfg.max_steps > 64)
     throw ConfigError(w.where("max_steps", "must be in [1, 64]"));
   if (!(cfg.dcm_feedback >= 0.0)) throw ConfigError(w.where("dcm_feedback", "must be >= 0"));
+  for (const char* key : {"max_velocity", "velocity_ramp"}) {
+    if (!w.has(key)) continue;
+    const std::vector<double> v = w.get_vector<double>(key, 3);
+    if (!(v[0] >= 0.0 && v[1] >= 0.0 && v[2] >= 0.0))
+      throw ConfigError(w.where(key, "must be three numbers >= 0: vx, vy, yaw rate"));
+    (std::string(key) == "max_velocity" ? cfg.max_velocity : cfg.velocity_ramp) = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
 }
 
 }  // namespace rpc::controller

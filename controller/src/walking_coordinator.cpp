@@ -1,5 +1,6 @@
 #include "rpc/controller/walking_coordinator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rpc/controller/control_architecture.hpp"
@@ -32,9 +33,48 @@ WalkingCoordinator::WalkingCoordinator(ControlArchitecture& arch, const WalkingC
     }
   }
   plan_.reserve(cfg_.max_steps, 64 * cfg_.max_steps + 64);
+  next_.reserve(cfg_.max_steps, 64 * cfg_.max_steps + 64);
+}
+
+void WalkingCoordinator::fill_stance(PlanRequest& r) const {
+  r.left_pos = feet_[0]->sole_position();
+  r.left_quat = feet_[0]->sole_orientation();
+  r.right_pos = feet_[1]->sole_position();
+  r.right_quat = feet_[1]->sole_orientation();
+  r.base_pos = arch_.q().head<3>();
+  r.base_quat = Eigen::Quaterniond(arch_.q()[3], arch_.q()[4], arch_.q()[5], arch_.q()[6]);
+}
+
+void WalkingCoordinator::start_request(rpc::planning::WalkCommand command, double now) {
+  PlanRequest& r = pending_;
+  r.request_id = next_id_++;
+  r.command = command;
+  r.num_steps = 0;
+  r.t_request = now;
+  r.t_start = now + cfg_.plan_margin;
+  fill_stance(r);
+  r.com = arch_.robot().com();
+  r.com_vel = arch_.robot().com_velocity();
+  const double z =
+      arch_.config().com_height > 0.0 ? arch_.config().com_height : r.com.z() - r.left_pos.z();
+  r.dcm = r.com + r.com_vel / std::sqrt(arch_.config().gravity / z);
+  r.dcm_vel.setZero();
+  r.continue_from = PlanRequest::kStanding;
+  r.t_transfer = 0.0;
+  r.velocity = command == rpc::planning::WalkCommand::Velocity ? vel_step_ : Eigen::Vector3d::Zero();
+  outgoing_ = true;
+  awaiting_ = true;
+  last_reason_ = "";
 }
 
 bool WalkingCoordinator::request(rpc::planning::WalkCommand command, double now, const char** reason) {
+  if (walking_) {  // continue the walk with the command's footsteps from the next touchdown
+    discrete_ = command;
+    discrete_pending_ = true;
+    velocity_mode_ = stop_requested_ = false;
+    *reason = "continues the walk from the next touchdown";
+    return true;
+  }
   if (arch_.locomotion().current_name() != "Balance") {
     *reason = "walking starts from Balance only";
     return false;
@@ -43,28 +83,100 @@ bool WalkingCoordinator::request(rpc::planning::WalkCommand command, double now,
     *reason = "a walking plan is already pending";
     return false;
   }
-  PlanRequest& r = pending_;
-  r.request_id = next_id_++;
-  r.command = command;
-  r.num_steps = 0;
-  r.t_request = now;
-  r.t_start = now + cfg_.plan_margin;
-  r.left_pos = foot(true).sole_position();
-  r.left_quat = foot(true).sole_orientation();
-  r.right_pos = foot(false).sole_position();
-  r.right_quat = foot(false).sole_orientation();
-  r.com = arch_.robot().com();
-  r.com_vel = arch_.robot().com_velocity();
-  const double z =
-      arch_.config().com_height > 0.0 ? arch_.config().com_height : r.com.z() - r.left_pos.z();
-  r.dcm = r.com + r.com_vel / std::sqrt(arch_.config().gravity / z);
-  r.base_pos = arch_.q().head<3>();
-  r.base_quat = Eigen::Quaterniond(arch_.q()[3], arch_.q()[4], arch_.q()[5], arch_.q()[6]);
-  outgoing_ = true;
-  awaiting_ = true;
-  last_reason_ = "";
+  velocity_mode_ = stop_requested_ = discrete_pending_ = false;
+  start_request(command, now);
   *reason = "plan requested";
   return true;
+}
+
+namespace {
+/// v moved towards target by at most step (per component).
+Eigen::Vector3d ramp_towards(const Eigen::Vector3d& v, const Eigen::Vector3d& target, const Eigen::Vector3d& step) {
+  return v + (target - v).cwiseMax(-step).cwiseMin(step);
+}
+}  // namespace
+
+bool WalkingCoordinator::set_velocity(const double* v, int n, double now, const char** reason, bool increment) {
+  if (n != 3 || v == nullptr) {
+    *reason = "walk-velocity needs 3 values: vx vy yaw_rate";
+    return false;
+  }
+  Eigen::Vector3d want(v[0], v[1], v[2]);
+  if (increment) want += velocity_mode_ ? vel_target_ : Eigen::Vector3d::Zero();
+  if (!want.allFinite()) {
+    *reason = "walk-velocity values must be finite";
+    return false;
+  }
+  const Eigen::Vector3d t = want.cwiseMax(-cfg_.max_velocity).cwiseMin(cfg_.max_velocity);
+  const bool clamped = (t - want).cwiseAbs().maxCoeff() > 1e-12;
+  const bool start = !walking_ && !awaiting_ && !has_plan_;
+  if (start && arch_.locomotion().current_name() != "Balance") {
+    *reason = "walking starts from Balance only";
+    return false;
+  }
+  if (!start && !walking_ && !velocity_mode_) {
+    *reason = "a walking plan is already pending";
+    return false;
+  }
+  vel_target_ = t;
+  velocity_mode_ = true;
+  stop_requested_ = discrete_pending_ = false;
+  if (start) {
+    vel_step_ = ramp_towards(Eigen::Vector3d::Zero(), vel_target_, cfg_.velocity_ramp * step_period_);
+    start_request(rpc::planning::WalkCommand::Velocity, now);
+    *reason = clamped ? "clamped to walking.max_velocity; plan requested" : "plan requested";
+  } else {
+    *reason = clamped ? "clamped to walking.max_velocity; from the next touchdown" : "from the next touchdown";
+  }
+  return true;
+}
+
+bool WalkingCoordinator::stop(const char** reason) {
+  if (!walking_ && !awaiting_ && !has_plan_) {
+    *reason = "not walking";
+    return false;
+  }
+  velocity_mode_ = discrete_pending_ = false;
+  stop_requested_ = true;
+  *reason = "feet together from the next touchdown";
+  return true;
+}
+
+void WalkingCoordinator::on_touchdown(int i, double now, double t_splice) {
+  if (awaiting_ || has_next_ || !walking_) return;
+  if (!(velocity_mode_ || stop_requested_ || discrete_pending_)) return;
+  using rpc::planning::WalkCommand;
+  PlanRequest& r = pending_;
+  r.request_id = next_id_++;
+  r.command = stop_requested_ ? WalkCommand::Stop : discrete_pending_ ? discrete_ : WalkCommand::Velocity;
+  r.num_steps = 0;
+  r.t_request = now;
+  r.t_start = t_splice;
+  fill_stance(r);
+  // The soles where the plan put them (the landed foot at its footstep): the continuation keeps
+  // the plan's geometry; the measured soles differ by the tracking error (and, right after a
+  // push, by a foot that is not flat yet).
+  planned_sole_[step_is_left(i) ? 0 : 1] = footstep(i);
+  r.left_pos = planned_sole_[0].position;
+  r.left_quat = planned_sole_[0].orientation;
+  r.right_pos = planned_sole_[1].position;
+  r.right_quat = planned_sole_[1].orientation;
+  r.continue_from = step_is_left(i) ? PlanRequest::kLeftLanded : PlanRequest::kRightLanded;
+  r.t_transfer = std::max(ds_end(i) - t_splice, 1e-3);
+  r.com = dcm_->com(t_splice);
+  r.com_vel = dcm_->com_vel(t_splice);
+  r.dcm = dcm_->dcm(t_splice);
+  r.dcm_vel = dcm_->dcm_vel(t_splice);
+  if (r.command == WalkCommand::Velocity) {
+    vel_step_ = ramp_towards(vel_step_, vel_target_, cfg_.velocity_ramp * step_period_);
+  } else {
+    vel_step_.setZero();
+  }
+  r.velocity = vel_step_;
+  stop_requested_ = discrete_pending_ = false;
+  splice_step_ = i;
+  outgoing_ = true;
+  awaiting_ = true;
 }
 
 bool WalkingCoordinator::take_request(PlanRequest& out) {
@@ -77,6 +189,7 @@ bool WalkingCoordinator::take_request(PlanRequest& out) {
 void WalkingCoordinator::reject(const char* reason) {
   awaiting_ = false;
   outgoing_ = false;
+  velocity_mode_ = false;  // a refused start or continuation ends velocity mode (defined, visible)
   last_reason_ = reason;
 }
 
@@ -117,18 +230,53 @@ bool WalkingCoordinator::check_plan(const LocomotionPlan& p, const char** reason
   return true;
 }
 
-bool WalkingCoordinator::deliver(const LocomotionPlan& p, const char** reason) {
-  if (!check_plan(p, reason)) return false;
-  plan_ = p;
+void WalkingCoordinator::index_swings() {
   int k = 0;
   for (std::size_t i = 0; i < plan_.phases.size(); ++i) {
-    if (plan_.phases[i].is_swing())
-      swing_phase_[static_cast<std::size_t>(k++)] = static_cast<int>(i);
+    if (plan_.phases[i].is_swing()) swing_phase_[static_cast<std::size_t>(k++)] = static_cast<int>(i);
   }
+  if (k > 0) {  // step period: the first swing and the double support after it
+    const std::size_t s0 = static_cast<std::size_t>(swing_phase_[0]);
+    step_period_ = plan_.phases[s0].duration + (s0 + 1 < plan_.phases.size() ? plan_.phases[s0 + 1].duration : 0.0);
+  }
+}
+
+bool WalkingCoordinator::deliver(const LocomotionPlan& p, const char** reason) {
+  if (!check_plan(p, reason)) return false;
+  if (pending_.continue_from != PlanRequest::kStanding) {  // a continuation: swapped in by advance()
+    const bool landed_left = pending_.continue_from == PlanRequest::kLeftLanded;
+    if (!walking_ || step_ != splice_step_) return (*reason = "the continuation arrived after its splice time", false);
+    if ((p.footsteps.front().side == rpc::planning::FootSide::Left) == landed_left)
+      return (*reason = "the continuation must swing the other foot first", false);
+    next_ = p;
+    has_next_ = true;
+    awaiting_ = false;
+    *reason = "";
+    return true;
+  }
+  plan_ = p;
+  index_swings();
   awaiting_ = false;
   has_plan_ = true;
   *reason = "";
   return true;
+}
+
+void WalkingCoordinator::advance(double now) {
+  if (has_next_) {
+    has_next_ = false;
+    if (step_ == splice_step_ && now >= next_.t_start - 1e-6) {
+      std::swap(plan_, next_);  // no allocation: the two plans exchange their buffers
+      index_swings();
+      step_ = 0;
+      dcm_->restart();
+      ++continuations_;
+      return;
+    }
+    last_reason_ = "continuation dropped: not at its splice time";
+    velocity_mode_ = false;
+  }
+  ++step_;
 }
 
 void WalkingCoordinator::pre_step(double t) {
@@ -143,6 +291,8 @@ void WalkingCoordinator::pre_step(double t) {
   }
   dcm_->start(plan_, arch_.floating_base()->ori_target());
   walking_ = true;
+  planned_sole_[0] = rpc::planning::Footstep(pending_.left_pos, pending_.left_quat, rpc::planning::FootSide::Left);
+  planned_sole_[1] = rpc::planning::Footstep(pending_.right_pos, pending_.right_quat, rpc::planning::FootSide::Right);
 }
 
 void WalkingCoordinator::update_dcm(double t) {
@@ -183,6 +333,9 @@ void WalkingCoordinator::finish(double now) {
   dcm_->stop();
   walking_ = false;
   has_plan_ = false;
+  has_next_ = false;
+  velocity_mode_ = stop_requested_ = discrete_pending_ = false;
+  vel_step_.setZero();
   ++plans_completed_;
 }
 

@@ -77,13 +77,14 @@ void ContactTransitionEndState::first_visit(double now) {
   } else {
     t_end_ = std::max(t_ramp, now);
     next_ = walk_.step_is_left(i + 1) ? &to_left_ : &to_right_;
+    walk_.on_touchdown(i, now, t_end_);  // continuous walking: ask for the continuation
   }
 }
 
 void ContactTransitionEndState::one_step(double now) { walk_.update_dcm(now); }
 
 void ContactTransitionEndState::last_visit(double now) {
-  walk_.advance();
+  walk_.advance(now);
   if (walk_.step() >= walk_.num_steps()) walk_.finish(now);
 }
 

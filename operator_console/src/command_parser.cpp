@@ -64,7 +64,7 @@ ParseResult CommandParser::parse_args(const std::vector<std::string>& args) cons
   if (tokens.empty()) return refuse("empty command");
   if (tokens[0] == "set") return parse_gains(tokens);
   if (tokens[0] == "hand") return parse_hand(tokens);
-  if (tokens[0] == "mpc-velocity") return parse_mpc_velocity(tokens);
+  if (tokens[0] == "mpc-velocity" || tokens[0] == "walk-velocity") return parse_velocity(tokens);
   const CommandSpec* spec = table_.find(tokens[0]);
   if (spec == nullptr)
     return refuse("unknown command '" + tokens[0] + "' (see the help, or rpc_send --list)");
@@ -126,15 +126,16 @@ ParseResult CommandParser::parse_hand(const std::vector<std::string>& tokens) co
   return r;
 }
 
-ParseResult CommandParser::parse_mpc_velocity(const std::vector<std::string>& tokens) const {
-  if (tokens.size() == 1) return refuse("mpc-velocity: usage: mpc-velocity <vx> <vy> <yaw_rate>");
-  if (tokens.size() != 4) return refuse("mpc-velocity: 3 numbers (vx [m/s], vy [m/s], yaw rate [rad/s])");
+ParseResult CommandParser::parse_velocity(const std::vector<std::string>& tokens) const {
+  const std::string& c = tokens[0];  // mpc-velocity or walk-velocity
+  if (tokens.size() == 1) return refuse(c + ": usage: " + c + " <vx> <vy> <yaw_rate>");
+  if (tokens.size() != 4) return refuse(c + ": 3 numbers (vx [m/s], vy [m/s], yaw rate [rad/s])");
   ParseResult r;
   r.request.channel = Channel::kOperator;
-  r.request.command = "mpc-velocity";
+  r.request.command = c;
   for (std::size_t i = 1; i < 4; ++i) {
     double x = 0.0;
-    if (!to_number(tokens[i], x) || !std::isfinite(x)) return refuse("mpc-velocity: '" + tokens[i] + "' is not a finite number");
+    if (!to_number(tokens[i], x) || !std::isfinite(x)) return refuse(c + ": '" + tokens[i] + "' is not a finite number");
     r.request.values.push_back(x);
   }
   r.ok = true;

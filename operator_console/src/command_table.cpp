@@ -67,6 +67,14 @@ CommandTable::CommandTable(const MpcSteps& m) {
   add(op("mpc-vy-down", 'd', "MPC lateral velocity - (right)", "mpc", {0.0, -m.vy, 0.0}));
   add(op("mpc-yaw-up", 'q', "MPC yaw rate + (left)", "mpc", {0.0, 0.0, m.yaw_rate}));
   add(op("mpc-yaw-down", 'e', "MPC yaw rate - (right)", "mpc", {0.0, 0.0, -m.yaw_rate}));
+  // Continuous DCM walking (walk-velocity): the same steps as the MPC's, on i/k, j/l, u/p; x stops.
+  add(op("walk-vx-up", 'i', "walk velocity forward +", "walking", {m.vx, 0.0, 0.0}));
+  add(op("walk-vx-down", 'k', "walk velocity forward -", "walking", {-m.vx, 0.0, 0.0}));
+  add(op("walk-vy-up", 'j', "walk velocity lateral + (left)", "walking", {0.0, m.vy, 0.0}));
+  add(op("walk-vy-down", 'l', "walk velocity lateral - (right)", "walking", {0.0, -m.vy, 0.0}));
+  add(op("walk-yaw-up", 'u', "walk yaw rate + (left)", "walking", {0.0, 0.0, m.yaw_rate}));
+  add(op("walk-yaw-down", 'p', "walk yaw rate - (right)", "walking", {0.0, 0.0, -m.yaw_rate}));
+  add(op("walk-stop", 'x', "stop walking: feet together, then balance", "walking"));
   // Manipulation and simulation.
   add(op("gripper-open", 'o', "open the gripper", "hands"));
   add(op("gripper-close", 'c', "close the gripper", "hands"));

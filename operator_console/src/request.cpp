@@ -12,7 +12,7 @@ std::string Request::describe() const {
     if (duration_s >= 0.0) s << ' ' << duration_s;
     return s.str();
   }
-  if (channel == Channel::kOperator && !values.empty() && command == "mpc-velocity") {
+  if (channel == Channel::kOperator && !values.empty() && (command == "mpc-velocity" || command == "walk-velocity")) {
     std::ostringstream s;
     s << command;
     for (double v : values) s << ' ' << v;

@@ -92,6 +92,7 @@ void print_table(const CommandTable& table) {
   std::printf("%-16s %-6s %-9s %s\n", "hand", ":", "TELEOP",
               "hand <frame> <world|torso> <x> <y> <z> [<roll> <pitch> <yaw>] [<duration>] (0: immediate)");
   std::printf("%-16s %-6s %-9s %s\n", "mpc-velocity", ":", "OPERATOR", "mpc-velocity <vx> <vy> <yaw_rate> (m/s, rad/s)");
+  std::printf("%-16s %-6s %-9s %s\n", "walk-velocity", ":", "OPERATOR", "walk-velocity <vx> <vy> <yaw_rate> (m/s, rad/s)");
 }
 
 // Waits until `ack` (updated by the subscriptions) leaves pending; returns the exit code.

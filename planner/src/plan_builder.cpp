@@ -65,6 +65,28 @@ bool PlanBuilder::validate(const PlanRequest& req, std::string& reason) const {
   if (!std::isfinite(req.t_start) || !std::isfinite(req.t_request) || req.t_start < req.t_request) {
     return (reason = "plan start before the request time", false);
   }
+  if (!req.dcm_vel.allFinite() || !req.velocity.allFinite() || !std::isfinite(req.t_transfer) ||
+      req.t_transfer < 0.0) {
+    return (reason = "non-finite DCM velocity or walk velocity, or negative transfer time", false);
+  }
+  if (req.continue_from < PlanRequest::kStanding || req.continue_from > PlanRequest::kRightLanded) {
+    return (reason = "continue_from must be 0 (standing), 1 (left landed) or 2 (right landed)", false);
+  }
+  if (req.command == WalkCommand::Stop && req.continue_from == PlanRequest::kStanding) {
+    return (reason = "walk-stop continues a walk: continue_from must name the foot that landed", false);
+  }
+  if (req.command == WalkCommand::Velocity) {
+    const double T = cfg_.dcm.t_ss + cfg_.dcm.t_ds;
+    const double lateral = cfg_.footsteps.step_width - cfg_.footsteps.min_separation;
+    if (std::abs(req.velocity.x()) * T > cfg_.max_step_length + 1e-9 ||
+        std::abs(req.velocity.y()) * T > lateral + 1e-9 || std::abs(req.velocity.z()) * T > cfg_.max_step_turn + 1e-9) {
+      std::snprintf(buf, sizeof buf,
+                    "walk velocity (%.3f, %.3f, %.3f) needs steps beyond (%.3f m, %.3f m, %.3f rad) per %.2f s",
+                    req.velocity.x(), req.velocity.y(), req.velocity.z(), cfg_.max_step_length, lateral,
+                    cfg_.max_step_turn, T);
+      return (reason = buf, false);
+    }
+  }
   return true;
 }
 
@@ -87,23 +109,59 @@ bool PlanBuilder::build(const PlanRequest& req, LocomotionPlan& out) {
   return out.accepted;
 }
 
+void PlanBuilder::increments(const PlanRequest& req, double& dx, double& dy, double& dyaw, int& n) const {
+  const auto& fc = cfg_.footsteps;
+  dx = dy = dyaw = 0.0;
+  n = req.num_steps > 0 ? req.num_steps : fc.num_steps;
+  switch (req.command) {
+    case WalkCommand::Forward: dx = fc.step_length; break;
+    case WalkCommand::Backward: dx = -fc.step_length; break;
+    case WalkCommand::StrafeLeft: dy = fc.strafe_length; break;
+    case WalkCommand::StrafeRight: dy = -fc.strafe_length; break;
+    case WalkCommand::TurnLeft: dyaw = fc.turn_angle; break;
+    case WalkCommand::TurnRight: dyaw = -fc.turn_angle; break;
+    case WalkCommand::InPlace:
+      if (req.num_steps == 0 && cfg_.in_place_steps > 0) n = cfg_.in_place_steps;
+      break;
+    case WalkCommand::Velocity: {
+      const double T = cfg_.dcm.t_ss + cfg_.dcm.t_ds;
+      dx = req.velocity.x() * T;
+      dy = req.velocity.y() * T;
+      dyaw = req.velocity.z() * T;
+      n = req.num_steps > 0 ? req.num_steps : cfg_.velocity_horizon;
+      break;
+    }
+    case WalkCommand::Stop: n = 0; break;
+  }
+}
+
 void PlanBuilder::fill_plan(const PlanRequest& req, LocomotionPlan& out) {
   const WalkCommand cmd = req.command;
   const Footstep left = left_of(req), right = right_of(req);
-  int n = req.num_steps;
-  if (n == 0 && cmd == WalkCommand::InPlace && cfg_.in_place_steps > 0) n = cfg_.in_place_steps;
-  if (n > 0 && n != cfg_.footsteps.num_steps) {
+  double dx, dy, dyaw;
+  int n;
+  increments(req, dx, dy, dyaw, n);
+  if (req.continue_from != PlanRequest::kStanding) {  // continuing a walk from the foot that landed last
+    generator_.generate_continuation(dx, dy, dyaw, n, req.continue_from == PlanRequest::kLeftLanded ? left : right,
+                                     steps_);
+  } else if (cmd == WalkCommand::Velocity) {
+    generator_.generate_increments(dx, dy, dyaw, n, generator_.first_swing(dx, dy, dyaw, left, right), left,
+                                   right, steps_);
+  } else if (n != cfg_.footsteps.num_steps) {
     rpc::planning::FootstepConfig fc = cfg_.footsteps;
     fc.num_steps = n;
     rpc::planning::FootstepGenerator(fc).generate(cmd, left, right, steps_);
   } else {
     generator_.generate(cmd, left, right, steps_);
   }
+  if (steps_.empty()) {  // walk-velocity (0, 0, 0) from standing: step in place
+    generator_.generate_increments(0.0, 0.0, 0.0, n, rpc::planning::FootSide::Right, left, right, steps_);
+  }
   DcmState s;
   s.com = req.com;
   s.dcm = req.dcm;
-  s.dcm_vel.setZero();
-  if (!dcm_.plan(0.0, s, left, right, steps_)) {
+  s.dcm_vel = req.dcm_vel;
+  if (!dcm_.plan(0.0, s, left, right, steps_, req.t_transfer)) {
     out.accepted = false;
     return;
   }

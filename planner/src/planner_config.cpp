@@ -1,5 +1,6 @@
 #include "rpc/planner/planner_config.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "rpc/planning/dcm_planner.hpp"
@@ -15,7 +16,7 @@ using rpc::config::ConfigError;
 PlannerConfig load_planner_config(const std::string& path) {
   const Config c = Config::load(path);
   c.check_keys({"robot", "footsteps", "dcm", "in_place_steps", "segment_resolution", "max_steps",
-                "max_stance_width", "min_stance_width", "max_stance_height_diff"});
+                "max_stance_width", "min_stance_width", "max_stance_height_diff", "velocity"});
   PlannerConfig cfg;
   cfg.file = path;
   const rpc::robot::RobotDescription robot = rpc::robot::load_robot_of(c);
@@ -70,6 +71,18 @@ PlannerConfig load_planner_config(const std::string& path) {
   }
   if (!(cfg.max_stance_height_diff > 0.0))
     throw ConfigError(c.where("max_stance_height_diff", "must be > 0"));
+  if (c.has("velocity")) {
+    const Config v = c.child("velocity");
+    v.check_keys({"horizon", "max_step_length", "max_step_turn"});
+    cfg.velocity_horizon = v.get_or<int>("horizon", cfg.velocity_horizon);
+    cfg.max_step_length = v.get_or<double>("max_step_length", cfg.max_step_length);
+    cfg.max_step_turn = v.get_or<double>("max_step_turn", cfg.max_step_turn);
+    if (cfg.velocity_horizon < 1 || cfg.velocity_horizon + 1 > cfg.max_steps)
+      throw ConfigError(v.where("horizon", "must be in [1, max_steps - 1]"));
+    if (!(cfg.max_step_length > 0.0)) throw ConfigError(v.where("max_step_length", "must be > 0"));
+    if (!(cfg.max_step_turn > 0.0 && cfg.max_step_turn <= 0.5 * M_PI))
+      throw ConfigError(v.where("max_step_turn", "must be in (0, pi/2]"));
+  }
   return cfg;
 }
 

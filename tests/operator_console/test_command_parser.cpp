@@ -22,7 +22,8 @@ TEST(CommandTable, HasThePapersCommandSetOnUniqueKeys) {
       "turn-left",  "turn-right",   "step-in-place", "balance",       "mpc-start",
       "mpc-stop",   "mpc-vx-up",    "mpc-vx-down",   "mpc-vy-up",     "mpc-vy-down",
       "mpc-yaw-up", "mpc-yaw-down", "gripper-open",  "gripper-close", "release-fixture",
-      "estop",      "estop-release"};
+      "estop",      "estop-release", "walk-vx-up",   "walk-vx-down",  "walk-vy-up",   "walk-vy-down",
+      "walk-yaw-up", "walk-yaw-down", "walk-stop"};
   for (const auto& name : expected) {
     const CommandSpec* c = t.find(name);
     ASSERT_NE(c, nullptr) << name;
@@ -236,4 +237,13 @@ TEST_F(Parser, HandAndMpcVelocityLines) {
   EXPECT_EQ(r.request.describe(), "mpc-velocity 0.5 0 -0.2");
   EXPECT_NE(why("mpc-velocity 0.5").find("3 numbers"), std::string::npos);
   EXPECT_NE(why("mpc-velocity a b c").find("not a finite number"), std::string::npos);
+  r = parse("walk-velocity 0.2 0 0.1");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.request.command, "walk-velocity");
+  EXPECT_EQ(r.request.values, (std::vector<double>{0.2, 0.0, 0.1}));
+  EXPECT_EQ(r.request.describe(), "walk-velocity 0.2 0 0.1");
+  EXPECT_NE(why("walk-velocity 0.2 0").find("walk-velocity: 3 numbers"), std::string::npos);
+  r = parse("walk-stop");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.request.command, "walk-stop");
 }

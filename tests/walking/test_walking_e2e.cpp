@@ -11,6 +11,13 @@
 //   ODE: 10 forward steps without falling.
 //   MuJoCo + KF estimator (controller on STATE): the forward walk again, same
 //     bounds (skipped when the estimator binary is not built).
+//   Continuous walking (issue 17; MuJoCo, KF, lockstep): walk-velocity [0.2, 0, 0] for 10 s then
+//     walk-stop carries the pelvis 2 m +- 15 % and ends with the feet side by side (in the
+//     heading frame: fore-aft offset < 2 cm, lateral gap = the planner's step width +- 2 cm);
+//     [0, 0.1, 0] strafes 0.1 m/s and [0.1, 0, 0.3] turns 0.3 rad/s (+- 15 %, mean pelvis
+//     velocity / yaw rate from 1 s after the command to walk-stop) on an arc of radius v / w; the velocity changed every 2 s with a 40 N x
+//     0.2 s lateral push in the middle: no fall. Every request is answered with an accepted plan,
+//     and the controller's DCM reference never jumps (per status interval).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -91,6 +98,61 @@ class WalkingMujoco : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingMujocoKf : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingOde : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingMujocoInProcess : public ::testing::TestWithParam<LaunchMode> {};  // (launch_mode.hpp)
+class WalkVelocityKf : public ::testing::TestWithParam<LaunchMode> {};
+class WalkVelocityKfInProcess : public ::testing::TestWithParam<LaunchMode> {};
+
+/// Continuous walks: every request accepted, no fall, the DCM reference continuous. Returns the
+/// number of continuations (requests after the first).
+int expect_continuous_walk(const WalkLog& r) {
+  EXPECT_TRUE(r.exited_ok()) << "scenario exit status " << r.exit_status;
+  EXPECT_FALSE(r.truth.empty());
+  int accepted = 0;
+  for (const auto& p : r.plans) accepted += p.accepted;
+  EXPECT_EQ(accepted, static_cast<int>(r.requests.size())) << "every request answered with a plan";
+  int continued = 0;
+  for (const auto& q : r.requests) continued += q.continue_from != 0;
+  const FallCheck f = fall_check(r);
+  EXPECT_EQ(f.max_other_contacts, 0) << "a non-foot body touched the ground";
+  EXPECT_GT(f.min_base_z, kMinPelvisZ);
+  // The DCM reference of CONTROLLER_STATUS: its rate of change stays that of a walk (a splice that
+  // jumped by 1 cm between two statuses 10 ms apart would read 1 m/s above it).
+  double worst_rate = 0.0;
+  for (std::size_t i = 1; i < r.status.size(); ++i) {
+    const double dt = seconds(r.status[i].utime - r.status[i - 1].utime);
+    if (dt < 1e-3) continue;
+    const Eigen::Vector3d a(r.status[i - 1].dcm_des), b(r.status[i].dcm_des);
+    worst_rate = std::max(worst_rate, (b - a).head<2>().norm() / dt);
+  }
+  std::printf("[walk-velocity] %zu requests (%d continuations), min pelvis z %.3f m, DCM reference rate max %.2f m/s\n",
+              r.requests.size(), continued, f.min_base_z, worst_rate);
+  EXPECT_LT(worst_rate, 1.5) << "DCM reference jumped";
+  return continued;
+}
+
+/// Feet in the heading frame of the pelvis at the last sample: (fore-aft offset, lateral gap).
+Eigen::Vector2d final_feet(const WalkLog& r) {
+  rpc::model::RobotSystem robot(
+      rpc::model::Model::from_urdf(std::string(RPC_SOURCE_DIR) + "/config/robots/humanoid/humanoid.urdf",
+                                   rpc::model::BaseType::kFloating),
+      {"l_foot_contact", "r_foot_contact"});
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.nq()), v = Eigen::VectorXd::Zero(robot.nv());
+  const auto& g = r.truth.back();
+  const rpc::sensors_t* s = nullptr;
+  for (const auto& m : r.sensors) {
+    if (m.seq == g.seq) s = &m;
+  }
+  if (s == nullptr) return Eigen::Vector2d::Constant(1e9);
+  q.head<3>() << g.base_pos[0], g.base_pos[1], g.base_pos[2];
+  q.segment<4>(3) << g.base_quat[0], g.base_quat[1], g.base_quat[2], g.base_quat[3];
+  for (int j = 0; j < s->num_joints; ++j) q[7 + j] = s->q[static_cast<std::size_t>(j)];
+  robot.update(q, v);
+  const Eigen::Vector3d d = robot.frame_pose(robot.tracked_index("l_foot_contact")).p -
+                            robot.frame_pose(robot.tracked_index("r_foot_contact")).p;
+  const double yaw = yaw_of(g.base_quat);
+  return {std::cos(yaw) * d.x() + std::sin(yaw) * d.y(), -std::sin(yaw) * d.x() + std::cos(yaw) * d.y()};
+}
+
+constexpr double kStepWidth = 0.16;  // config/planner/humanoid.yaml footsteps.step_width
 
 }  // namespace
 
@@ -189,7 +251,56 @@ TEST_P(WalkingOde, TenStepsForward) {
               r.truth.back().base_pos[0] - r.truth.front().base_pos[0]);
 }
 
+TEST_P(WalkVelocityKf, TenSecondsAtPointTwoThenStopWithTheFeetTogether) {
+  const WalkLog r = run_walk_launch("walk_velocity_mujoco_kf", 77, 240.0, GetParam());
+  const int continued = expect_continuous_walk(r);
+  EXPECT_GE(continued, 15) << "replanned at (about) every touchdown of the 10 s walk";
+  ASSERT_FALSE(r.requests.empty());
+  EXPECT_EQ(r.requests.back().command, "walk-stop");
+  const double dx = r.truth.back().base_pos[0] - truth_at(r, 2.0).base_pos[0];
+  const Eigen::Vector2d feet = final_feet(r);
+  std::printf("[walk-velocity] 0.2 m/s x 10 s: %.3f m; final feet fore-aft %.4f m, lateral %.4f m\n", dx, feet.x(),
+              feet.y());
+  EXPECT_NEAR(dx, 2.0, 0.3);
+  EXPECT_LT(std::abs(feet.x()), 0.02);
+  EXPECT_NEAR(feet.y(), kStepWidth, 0.02);
+  ASSERT_FALSE(r.status.empty());
+  EXPECT_EQ(r.status.back().locomotion_state, "Balance");
+}
+
+TEST_P(WalkVelocityKfInProcess, StrafesAndTurnsAtTheCommandedVelocity) {
+  const WalkLog s = run_walk_launch("walk_velocity_strafe_mujoco_kf", 78, 240.0, GetParam());
+  expect_continuous_walk(s);
+  // Mean velocities over 9 step periods (0.55 s: the same gait phase at both ends, so the sway
+  // cancels) from one second after the command (the start's transfer and first step).
+  constexpr double t0 = 3.0, t1 = t0 + 9 * 0.55;
+  const double dy = truth_at(s, t1).base_pos[1] - truth_at(s, t0).base_pos[1];
+  const WalkLog c = run_walk_launch("walk_velocity_curve_mujoco_kf", 79, 240.0, GetParam());
+  expect_continuous_walk(c);
+  const double dyaw =
+      std::remainder(yaw_of(truth_at(c, t1).base_quat) - yaw_of(truth_at(c, t0).base_quat), 2.0 * M_PI);
+  const double chord = (xy(truth_at(c, t1)) - xy(truth_at(c, t0))).norm();
+  const double T = t1 - t0;
+  std::printf("[walk-velocity] over %.2f s: strafe %.4f m/s (0.1), yaw rate %.4f rad/s (0.3), chord %.3f m\n", T,
+              dy / T, dyaw / T, chord);
+  EXPECT_NEAR(dy / T, 0.1, 0.015);
+  EXPECT_NEAR(dyaw / T, 0.3, 0.045);
+  // the chord of the arc walked: radius v / w, angle dyaw
+  EXPECT_NEAR(chord, 2.0 * (0.1 / 0.3) * std::sin(0.5 * dyaw), 0.05);
+}
+
+TEST_P(WalkVelocityKfInProcess, VelocityChangedEveryTwoSecondsAndALateralPush) {
+  const WalkLog r = run_walk_launch("walk_velocity_changes_mujoco_kf", 80, 240.0, GetParam());
+  expect_continuous_walk(r);
+  const Eigen::Vector2d feet = final_feet(r);
+  std::printf("[walk-velocity] changes + 40 N push: final feet fore-aft %.4f m, lateral %.4f m\n", feet.x(), feet.y());
+  EXPECT_LT(std::abs(feet.x()), 0.02);
+  EXPECT_NEAR(feet.y(), kStepWidth, 0.02);
+}
+
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujoco, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, WalkVelocityKf, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, WalkVelocityKfInProcess, kInProcessOnly, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKf, kBothModes, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kInProcessOnly, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoInProcess, kInProcessOnly, mode_name);  // (launch_mode.hpp)

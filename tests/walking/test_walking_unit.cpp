@@ -19,7 +19,9 @@
 #include "rpc/controller/interrupt_handler.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/codec/codec.hpp"
+#include "rpc/interp/hermite_curve_vec.hpp"
 #include "rpc/planner/plan_builder.hpp"
+#include "rpc/planning/yaw.hpp"
 
 using namespace rpc::controller;
 using rpc::planning::LocomotionPlan;
@@ -92,7 +94,126 @@ void standing_state(const ControlArchitecture& arch, Eigen::VectorXd& q, Eigen::
   q[2] = -d.X_WF[static_cast<std::size_t>(model.frame_index("l_foot_contact"))].p.z();
   v = Eigen::VectorXd::Zero(model.nv());
 }
+/// A plan's Hermite pieces at plan time tau: position and velocity.
+void eval_plan(const std::vector<rpc::planning::HermiteSegment>& segs, double tau, Eigen::Vector3d& p,
+               Eigen::Vector3d& v) {
+  std::size_t k = 0;
+  while (k + 1 < segs.size() && tau >= segs[k].t1) ++k;
+  const auto& s = segs[k];
+  Eigen::Vector3d a;
+  rpc::interp::HermiteCurveVec<3>(s.t0, s.t1, s.p0, s.v0, s.p1, s.v1).evaluate(tau, p, v, a);
+}
+
+PlanRequest standing_plan_request(rpc::planning::WalkCommand cmd) {
+  rpc::plan_request_t m = standing_request("walk-forward");
+  PlanRequest r;
+  EXPECT_TRUE(rpc::codec::from_msg(m, r));
+  r.command = cmd;
+  return r;
+}
+
+/// The request the controller sends at the touchdown of step i of `plan` (the landed foot at its
+/// footstep, the other where it stands), splicing at the middle of the double support after it.
+PlanRequest continuation_of(const LocomotionPlan& plan, const PlanRequest& first, int i,
+                            rpc::planning::WalkCommand cmd, const Eigen::Vector3d& velocity, double& t_splice) {
+  using rpc::planning::FootSide;
+  std::size_t swing = 0;
+  for (int k = 0; swing < plan.phases.size(); ++swing) {
+    if (plan.phases[swing].is_swing() && k++ == i) break;
+  }
+  const auto& ds = plan.phases[swing + 1];
+  const double tau = ds.t_start + 0.5 * ds.duration;
+  t_splice = tau;
+  PlanRequest r = first;
+  r.request_id = first.request_id + 1;
+  r.command = cmd;
+  r.velocity = velocity;
+  r.t_request = plan.t_start + plan.phases[swing].t_end();
+  r.t_start = plan.t_start + tau;
+  r.t_transfer = ds.t_end() - tau;
+  // soles after step i: every footstep up to i placed
+  for (int k = 0; k <= i; ++k) {
+    const auto& f = plan.footsteps[static_cast<std::size_t>(k)];
+    (f.side == FootSide::Left ? r.left_pos : r.right_pos) = f.position;
+    (f.side == FootSide::Left ? r.left_quat : r.right_quat) = f.orientation;
+  }
+  r.continue_from = plan.footsteps[static_cast<std::size_t>(i)].side == FootSide::Left ? PlanRequest::kLeftLanded
+                                                                                       : PlanRequest::kRightLanded;
+  eval_plan(plan.com, tau, r.com, r.com_vel);
+  eval_plan(plan.dcm, tau, r.dcm, r.dcm_vel);
+  return r;
+}
 }  // namespace
+
+TEST(PlanBuilder, WalkVelocityContinuationIsC1AndRepeatsTheFootstepsOfTheSameVelocity) {
+  using rpc::planning::WalkCommand;
+  const auto cfg = planner_config();
+  rpc::planner::PlanBuilder b(cfg);
+  const double T = cfg.dcm.t_ss + cfg.dcm.t_ds;
+  const Eigen::Vector3d vel(0.2, 0.0, 0.1);
+  PlanRequest first = standing_plan_request(WalkCommand::Velocity);
+  first.velocity = vel;
+  LocomotionPlan p0;
+  ASSERT_TRUE(b.build(first, p0)) << p0.reason;
+  ASSERT_EQ(static_cast<int>(p0.footsteps.size()), cfg.velocity_horizon + 1);
+  // the body advances v T per footstep: footstep 1 is footstep 0's frame moved by (vx T, 0, wz T)
+  const double d01 = (p0.footsteps[1].position - p0.footsteps[0].position).head<2>().norm();
+  EXPECT_GT(d01, vel.x() * T);  // diagonal: forward v T and across the stance width
+  double tau = 0.0;
+  const PlanRequest c = continuation_of(p0, first, 0, WalkCommand::Velocity, vel, tau);
+  LocomotionPlan p1;
+  ASSERT_TRUE(b.build(c, p1)) << p1.reason;
+  ASSERT_EQ(static_cast<int>(p1.footsteps.size()), cfg.velocity_horizon + 1);
+  // Same velocity: the continuation's footsteps are the first plan's next ones.
+  for (int k = 0; k + 2 < static_cast<int>(p0.footsteps.size()); ++k) {
+    const auto& a = p1.footsteps[static_cast<std::size_t>(k)];
+    const auto& e = p0.footsteps[static_cast<std::size_t>(k + 1)];
+    EXPECT_EQ(a.side, e.side) << k;
+    EXPECT_LT((a.position - e.position).norm(), 1e-9) << k;
+    EXPECT_LT(a.orientation.angularDistance(e.orientation), 1e-9) << k;
+  }
+  // The reference is C1 across the splice: DCM and CoM positions and velocities.
+  Eigen::Vector3d x0, v0, x1, v1;
+  eval_plan(p0.dcm, tau, x0, v0);
+  eval_plan(p1.dcm, 0.0, x1, v1);
+  EXPECT_LT((x1 - x0).norm(), 1e-9);
+  EXPECT_LT((v1 - v0).norm(), 1e-9);
+  eval_plan(p0.com, tau, x0, v0);
+  eval_plan(p1.com, 0.0, x1, v1);
+  EXPECT_LT((x1 - x0).norm(), 1e-9);
+  // CoM velocity: the exported pieces are cubic Hermite fits of the exponential CoM (exact at
+  // their ends, ~1e-6 m/s inside a 50 ms piece); the continuation takes the CoM position and
+  // DCM, and its CoM velocity is omega (xi - x).
+  EXPECT_LT((v1 - v0).norm(), 1e-4);
+  // The continuation's first swing starts when the first plan's next swing did.
+  ASSERT_TRUE(p1.phases.size() > 1 && p1.phases[1].is_swing());
+  const auto& next_swing = p0.phases[3];
+  ASSERT_TRUE(next_swing.is_swing());
+  EXPECT_NEAR(p1.t_start + p1.phases[1].t_start, p0.t_start + next_swing.t_start, 1e-9);
+
+  // walk-stop: one closing footstep beside the landed foot, at the stance width in its frame.
+  const PlanRequest s = continuation_of(p0, first, 1, WalkCommand::Stop, Eigen::Vector3d::Zero(), tau);
+  LocomotionPlan ps;
+  ASSERT_TRUE(b.build(s, ps)) << ps.reason;
+  ASSERT_EQ(ps.footsteps.size(), 1u);
+  const auto& landed = p0.footsteps[1];
+  const auto& closing = ps.footsteps[0];
+  EXPECT_NE(closing.side, landed.side);
+  const Eigen::Vector3d d = landed.orientation.conjugate() * (closing.position - landed.position);
+  EXPECT_NEAR(d.x(), 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(d.y()), cfg.footsteps.step_width, 1e-9);
+  EXPECT_LT(closing.orientation.angularDistance(landed.orientation), 1e-9);
+
+  // Limits: beyond velocity.max_step_length per step is refused with the reason.
+  PlanRequest fast = first;
+  fast.velocity = Eigen::Vector3d(cfg.max_step_length / T + 0.05, 0.0, 0.0);
+  EXPECT_FALSE(b.build(fast, p1));
+  EXPECT_NE(p1.reason.find("beyond"), std::string::npos) << p1.reason;
+  PlanRequest orphan = first;
+  orphan.command = WalkCommand::Stop;
+  EXPECT_FALSE(b.build(orphan, p1));
+  EXPECT_NE(p1.reason.find("continue_from"), std::string::npos) << p1.reason;
+}
 
 TEST(PlanBuilder, ForwardPlanIsConsistent) {
   const auto cfg = planner_config();
@@ -199,4 +320,74 @@ TEST(WalkingController, PlanRunsTheWalkingStatesWithoutAllocating) {
   EXPECT_EQ(arch.locomotion().current_name(), "Balance");
   EXPECT_EQ(arch.walking()->plans_completed(), 1);
   for (const auto& c : arch.tci().contacts()) EXPECT_TRUE(c->active());
+}
+
+// Continuous walking in the controller (the planner answered in the same tick, as the lockstep
+// handshake makes it): walk-velocity from Balance, a continuation at every touchdown swapped in
+// at its splice time, the DCM reference continuous across the splices, walk-stop ends in Balance,
+// and every tick (transitions and swaps included) allocation-free.
+TEST(WalkingController, WalkVelocityContinuesAtEveryTouchdownAndStopsWithoutAllocating) {
+  ControlArchitecture arch(humanoid_config());
+  InterruptHandler ih(arch);
+  WalkingCoordinator& walk = *arch.walking();
+  Eigen::VectorXd q, v;
+  standing_state(arch, q, v);
+  rpc::planner::PlanBuilder b(planner_config());
+  const char* reason = "";
+  double t = 0.0;
+  for (int k = 0; k < 1100; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  EXPECT_FALSE(ih.handle("walk-stop", t, &reason));
+  EXPECT_STREQ(reason, "not walking");
+  const double bad[3] = {std::nan(""), 0.0, 0.0};
+  EXPECT_FALSE(ih.handle("walk-velocity", bad, 3, t, &reason));
+  EXPECT_FALSE(ih.handle("walk-velocity", bad, 2, t, &reason));
+  const double vel[3] = {0.2, 0.0, 1.0};  // yaw rate above walking.max_velocity: clamped
+  ASSERT_TRUE(ih.handle("walk-velocity", vel, 3, t, &reason)) << reason;
+  EXPECT_NE(std::string(reason).find("clamped"), std::string::npos) << reason;
+  EXPECT_NEAR(walk.velocity_target().z(), arch.config().walking.max_velocity.z(), 1e-12);
+  const double up[3] = {0.02, 0.0, 0.0};  // the console's walk-vx-up adds to the target
+  ASSERT_TRUE(ih.handle("walk-vx-up", up, 3, t, &reason)) << reason;
+  EXPECT_NEAR(walk.velocity_target().x(), 0.22, 1e-12);
+  PlanRequest req;
+  LocomotionPlan plan;
+  plan.reserve(32, 64 * 32 + 64);
+  std::size_t allocations = 0;
+  int requests = 0;
+  bool stopped = false;
+  Eigen::Vector3d last_dcm = Eigen::Vector3d::Zero();
+  double worst_jump = 0.0;
+  bool had_dcm = false;
+  for (; t < 20.0; t += 0.001) {
+    if (walk.take_request(req)) {  // the planner, answering at once
+      ++requests;
+      ASSERT_TRUE(b.build(req, plan)) << plan.reason;
+      ASSERT_TRUE(walk.deliver(plan, &reason)) << reason;
+    }
+    if (!stopped && t > 4.0) {
+      ASSERT_TRUE(ih.handle("walk-stop", t, &reason)) << reason;
+      stopped = true;
+    }
+    rpc::test::AllocGuard guard;
+    const bool ok = arch.update(t, q, v);
+    allocations += guard.count();
+    if (guard.count() > 0) ADD_FAILURE() << "allocation at t = " << t << " in " << arch.locomotion().current_name();
+    ASSERT_TRUE(ok) << "WBC failed at t = " << t;
+    if (walk.walking()) {
+      const Eigen::Vector3d x = walk.dcm_des(t);
+      if (had_dcm) worst_jump = std::max(worst_jump, (x - last_dcm).norm());
+      last_dcm = x;
+      had_dcm = true;
+    } else {
+      had_dcm = false;
+    }
+    if (stopped && arch.locomotion().current_name() == "Balance" && !walk.walking()) break;
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(arch.locomotion().current_name(), "Balance");
+  EXPECT_GE(walk.continuations(), 4) << "one per touchdown over ~2.9 s of walking, then the stop";
+  EXPECT_EQ(walk.continuations() + 1, requests) << "every request but the first continued the walk";
+  EXPECT_EQ(req.command, rpc::planning::WalkCommand::Stop);
+  // the reference moves at most a DCM speed of ~1 m/s per 1 ms tick: no jump at a splice
+  EXPECT_LT(worst_jump, 1e-3) << "DCM reference jump";
+  EXPECT_FALSE(walk.velocity_mode());
 }

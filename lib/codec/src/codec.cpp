@@ -242,6 +242,10 @@ bool from_msg(const rpc::plan_request_t& m, rpc::planning::PlanRequest& out) {
   out.dcm = get3(m.dcm);
   out.base_pos = get3(m.base_pos);
   out.base_quat = get_quat(m.base_quat);
+  out.continue_from = m.continue_from;
+  out.t_transfer = m.t_transfer;
+  out.dcm_vel = get3(m.dcm_vel);
+  out.velocity = get3(m.velocity);
   return true;
 }
 
@@ -259,6 +263,10 @@ void to_msg(const rpc::planning::PlanRequest& in, rpc::plan_request_t& m) {
   put3(in.base_pos, m.base_pos);
   put_quat(in.base_quat, m.base_quat);
   m.t_plan_start_utime = utime_of(in.t_start);
+  m.continue_from = static_cast<int8_t>(in.continue_from);
+  m.t_transfer = in.t_transfer;
+  put3(in.dcm_vel, m.dcm_vel);
+  put3(in.velocity, m.velocity);
 }
 
 // ---- LOCOMOTION_PLAN ------------------------------------------------------------------------

@@ -48,11 +48,12 @@ void DcmPlanner::reserve(int max_steps) {
 }
 
 bool DcmPlanner::plan(double t_start, const DcmState& initial, const Footstep& left_stance,
-                      const Footstep& right_stance, const std::vector<Footstep>& steps) {
+                      const Footstep& right_stance, const std::vector<Footstep>& steps,
+                      double t_transfer) {
   phases_.clear();
   segments_.clear();
   pelvis_.clear();
-  if (!std::isfinite(t_start) || !initial.com.allFinite() || !initial.dcm.allFinite() ||
+  if (!std::isfinite(t_start) || !std::isfinite(t_transfer) || !initial.com.allFinite() || !initial.dcm.allFinite() ||
       !initial.dcm_vel.allFinite() || !finite(left_stance) || !finite(right_stance)) {
     error_ = "non-finite initial state or stance feet";
     return false;
@@ -66,7 +67,7 @@ bool DcmPlanner::plan(double t_start, const DcmState& initial, const Footstep& l
   t_start_ = t_start;
   compute_vrps(left_stance, right_stance, steps);
   backward_recursion();
-  build_segments(initial);
+  build_segments(initial, t_transfer > 0.0 ? t_transfer : config_.t_transfer);
   build_pelvis(left_stance, right_stance, steps);
   t_end_ = phases_.back().t_end();
   error_ = "";
@@ -110,15 +111,15 @@ void DcmPlanner::push_phase(PhaseType type, double duration, int step, const Dcm
   segments_.push_back(seg);
 }
 
-void DcmPlanner::build_segments(const DcmState& initial) {
+void DcmPlanner::build_segments(const DcmState& initial, double t_transfer) {
   const double w = omega_, tds = config_.t_ds, a = config_.alpha_ds;
   const double grow_end = std::exp(w * (1.0 - a) * tds), decay_ini = std::exp(-w * a * tds);
   const std::size_t n_steps = swing_side_.size();
   Vector3d com = initial.com, com_v;
   // Initial transfer into the end of the first double support (VRP r_1).
   Vector3d xi_end = vrp_[0] + grow_end * (xi_ini_[0] - vrp_[0]);
-  push_phase(PhaseType::InitialTransfer, config_.t_transfer, -1,
-             DcmSegment::cubic(t_start_, config_.t_transfer, initial.dcm, initial.dcm_vel, xi_end,
+  push_phase(PhaseType::InitialTransfer, t_transfer, -1,
+             DcmSegment::cubic(t_start_, t_transfer, initial.dcm, initial.dcm_vel, xi_end,
                                w * (xi_end - vrp_[0]), com, w));
   for (std::size_t i = 0; i < n_steps; ++i) {
     segments_.back().com(phases_.back().t_end(), com, com_v);

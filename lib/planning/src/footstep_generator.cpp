@@ -66,6 +66,8 @@ FootSide FootstepGenerator::first_swing(WalkCommand command, const Footstep& lef
     case WalkCommand::StrafeRight:
     case WalkCommand::TurnRight:
     case WalkCommand::InPlace:
+    case WalkCommand::Velocity:
+    case WalkCommand::Stop:
       return FootSide::Right;
     case WalkCommand::Forward:
     case WalkCommand::Backward:
@@ -110,6 +112,8 @@ void FootstepGenerator::generate(WalkCommand command, const Footstep& left_stanc
       dyaw = -config_.turn_angle;
       break;
     case WalkCommand::InPlace:
+    case WalkCommand::Velocity:  // increments come from the velocity: generate_increments()
+    case WalkCommand::Stop:
       break;
   }
   generate_increments(dx, dy, dyaw, config_.num_steps,
@@ -131,6 +135,36 @@ void FootstepGenerator::generate_increments(double dx, double dy, double dyaw, i
   }
   const bool moved = dx != 0.0 || dy != 0.0 || dyaw != 0.0;
   if (moved && n > 0) out.push_back(nominal_foot(m, side, config_.step_width));
+}
+
+FootSide FootstepGenerator::first_swing(double dx, double dy, double dyaw, const Footstep& left_stance,
+                                        const Footstep& right_stance) const {
+  constexpr double kEps = 1e-9;
+  if (dy > kEps) return FootSide::Left;
+  if (dy < -kEps) return FootSide::Right;
+  if (dyaw > kEps) return FootSide::Left;
+  if (dyaw < -kEps) return FootSide::Right;
+  return first_swing(dx < 0.0 ? WalkCommand::Backward : WalkCommand::Forward, left_stance, right_stance);
+}
+
+void FootstepGenerator::generate_continuation(double dx, double dy, double dyaw, int n, const Footstep& landed,
+                                              std::vector<Footstep>& out) const {
+  out.clear();
+  // The body frame the landed foot was placed in: its sole pose minus the nominal lateral offset.
+  const double yaw = yaw_of(landed.orientation);
+  const double lateral = landed.side == FootSide::Left ? 0.5 * config_.step_width : -0.5 * config_.step_width;
+  MidFrame m;
+  m.x = landed.position.x() + std::sin(yaw) * lateral;
+  m.y = landed.position.y() - std::cos(yaw) * lateral;
+  m.z = landed.position.z();
+  m.yaw = yaw;
+  FootSide side = other_side(landed.side);
+  for (int i = 0; i < n; ++i) {
+    m = advance(m, dx, dy, dyaw);
+    out.push_back(nominal_foot(m, side, config_.step_width));
+    side = other_side(side);
+  }
+  out.push_back(nominal_foot(m, side, config_.step_width));  // closing step: feet side by side in M
 }
 
 }  // namespace rpc::planning

@@ -13,7 +13,8 @@ constexpr CommandName kCommands[] = {
     {"walk-forward", WalkCommand::Forward},   {"walk-backward", WalkCommand::Backward},
     {"strafe-left", WalkCommand::StrafeLeft}, {"strafe-right", WalkCommand::StrafeRight},
     {"turn-left", WalkCommand::TurnLeft},     {"turn-right", WalkCommand::TurnRight},
-    {"step-in-place", WalkCommand::InPlace},
+    {"step-in-place", WalkCommand::InPlace},  {"walk-velocity", WalkCommand::Velocity},
+    {"walk-stop", WalkCommand::Stop},
 };
 
 }  // namespace

@@ -44,6 +44,9 @@ class DcmManager {
   Eigen::Vector3d dcm_vel(double t) const;
   Eigen::Quaterniond torso_target() const { return torso_.orientation(torso_.t1()); }
   bool active() const { return plan_ != nullptr; }
+  /// The plan object was replaced in place (a continuation swapped in): restart the cursors,
+  /// keep the torso curve.
+  void restart() { com_cursor_ = dcm_cursor_ = 0; }
   void stop() { plan_ = nullptr; }
 
  private:

@@ -12,11 +12,17 @@
 //     touchdown_min_phase: 0.5      # touchdown is only detected after this swing fraction
 //     max_steps: 32                 # capacity reserved for plans (footsteps), > 0
 //     dcm_feedback: 0.0             # k_xi of the CoM acceleration feedback (>= 0)
+//     max_velocity: [0.25, 0.1, 0.35]   # walk-velocity limits |vx|, |vy| [m/s], |yaw rate| [rad/s]
+//     velocity_ramp: [0.3, 0.2, 0.6]    # per-step change of the walk velocity, per second
+//
+// walk-velocity: the commanded velocity is clamped to max_velocity; each footstep's velocity
+// moves towards it by at most velocity_ramp * T (T: the plan's step period).
 //
 // The tasks named here must be link_pos / link_ori tasks of the `tasks:` list;
 // the walking managers keep them disabled except while their foot swings.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -44,6 +50,8 @@ struct WalkingConfig {
   double touchdown_min_phase = 0.5;
   int max_steps = 32;
   double dcm_feedback = 0.0;
+  Eigen::Vector3d max_velocity{0.25, 0.1, 0.35};
+  Eigen::Vector3d velocity_ramp{0.3, 0.2, 0.6};
   bool enabled() const { return feet.size() == 2; }
 };
 

@@ -16,6 +16,17 @@
 //   In lockstep the shell does not run the tick at t >= t_start until the plan is
 //   delivered or walking.plan_timeout (wall) has passed (then reject()), so a run
 //   is reproducible; plan_due(t) tells it when to wait.
+// Continuous walking (walk-velocity / walk-stop, and a discrete command issued while walking):
+//   the target velocity is held here; at every touchdown of step i that is not the plan's last,
+//   on_touchdown() asks for a continuation: a plan that starts at the splice time t_s (the
+//   middle of the double support after step i, where ContactTransitionEnd hands over to the
+//   next ContactTransitionStart), from the current plan's CoM / DCM / DCM velocity at t_s (so
+//   the reference stays C1), with the soles where the plans put them, continue_from = the landed foot, the rest
+//   of the double support as its initial transfer, and the per-step velocity ramped towards the
+//   target (velocity_ramp * T). The continuation is kept apart (next plan) and swapped in by
+//   advance() at t_s; the locomotion machine then counts its steps from 0. A continuation that
+//   is refused or late leaves the current plan, which ends with its closing step (feet
+//   together), and ends velocity mode. walk-stop asks for a continuation of one closing step.
 // Walking-state bookkeeping: step() is the footstep being prepared / swung /
 // landed; swing_start/swing_end/transfer_end give plan times (robot time, s).
 // Real-time safety: pre_step(), the queries and update_dcm() do not allocate;
@@ -47,7 +58,23 @@ class WalkingCoordinator {
   WalkingCoordinator(ControlArchitecture& arch, const WalkingConfig& cfg);
 
   // ---- handshake ----
+  /// A discrete command: from Balance it starts a walk; while walking it continues the walk
+  /// from the next touchdown with the command's increments (and ends velocity mode).
   bool request(rpc::planning::WalkCommand command, double now, const char** reason);
+  /// walk-velocity (vx, vy [m/s], yaw rate [rad/s]): starts walking from Balance or updates
+  /// the target while walking; clamped to walking.max_velocity. increment: v is added to the
+  /// current target (0 outside velocity mode): the console's walk-v*-up / -down keys.
+  bool set_velocity(const double* v, int n, double now, const char** reason, bool increment = false);
+  /// walk-stop: the next touchdown's continuation is a closing step; then Balance.
+  bool stop(const char** reason);
+  /// Called by ContactTransitionEnd at the touchdown of step i (not the plan's last); t_splice:
+  /// when the state hands over to the next swing's ContactTransitionStart.
+  void on_touchdown(int i, double now, double t_splice);
+  bool velocity_mode() const { return velocity_mode_; }
+  const Eigen::Vector3d& velocity_target() const { return vel_target_; }
+  /// The velocity of the footsteps being walked (ramped), vx, vy, yaw rate.
+  const Eigen::Vector3d& velocity_step() const { return vel_step_; }
+  int continuations() const { return continuations_; }
   bool take_request(PlanRequest& out);
   bool awaiting_plan() const { return awaiting_; }
   /// True when the tick at time t must wait for the pending plan.
@@ -81,7 +108,9 @@ class WalkingCoordinator {
   /// End of the double support after swing i (robot time).
   double ds_end(int i) const;
   double plan_end() const { return plan_.t_end(); }
-  void advance() { ++step_; }
+  /// End of a step's double support (ContactTransitionEnd's exit at `now`): the next step, or
+  /// step 0 of the continuation that starts now.
+  void advance(double now);
   SwingFootManager& foot(bool left) { return *feet_[left ? 0 : 1]; }
   MaxNormalForceManager& force(bool left) { return *force_[left ? 0 : 1]; }
   DcmManager& dcm() { return *dcm_; }
@@ -96,6 +125,10 @@ class WalkingCoordinator {
  private:
   int phase_of_swing(int i) const;
   bool check_plan(const LocomotionPlan& p, const char** reason) const;
+  void fill_stance(PlanRequest& r) const;
+  void index_swings();
+  /// A start request from Balance (command, velocity).
+  void start_request(rpc::planning::WalkCommand command, double now);
 
   ControlArchitecture& arch_;
   WalkingConfig cfg_;
@@ -103,7 +136,14 @@ class WalkingCoordinator {
   std::array<std::unique_ptr<SwingFootManager>, 2> feet_;  ///< [left, right]
   std::array<MaxNormalForceManager*, 2> force_{};
   PlanRequest pending_;
-  LocomotionPlan plan_;
+  LocomotionPlan plan_, next_;  ///< the plan walked; a continuation waiting for its splice time
+  bool has_next_ = false;
+  bool velocity_mode_ = false, stop_requested_ = false, discrete_pending_ = false;
+  rpc::planning::WalkCommand discrete_ = rpc::planning::WalkCommand::Forward;
+  Eigen::Vector3d vel_target_ = Eigen::Vector3d::Zero(), vel_step_ = Eigen::Vector3d::Zero();
+  int continuations_ = 0, splice_step_ = -1;
+  std::array<rpc::planning::Footstep, 2> planned_sole_;  ///< [left, right] where the plan put them
+  double step_period_ = 0.5;  ///< s; from the plan walked (nominal until the first plan)
   std::array<int, 64> swing_phase_{};
   bool outgoing_ = false, awaiting_ = false, has_plan_ = false, walking_ = false;
   int next_id_ = 1, step_ = 0, plans_completed_ = 0;

@@ -14,6 +14,9 @@
 //       the controller's default; 0 .. 60 s
 //   mpc-velocity <vx> <vy> <yaw_rate>
 //       the MPC's velocity target (OPERATOR mpc-velocity; the controller clamps to its limits)
+//   walk-velocity <vx> <vy> <yaw_rate>
+//       continuous DCM walking: starts from Balance or changes the velocity while walking
+//       (OPERATOR walk-velocity; clamped to walking.max_velocity; walk-stop ends it)
 // Refusals (ok = false, nothing to publish): empty line, unknown command,
 // arguments after a table command, missing/malformed target, empty or invalid
 // task name, task not configured, unknown field, no values, non-numeric or
@@ -45,7 +48,7 @@ class CommandParser {
  private:
   ParseResult parse_gains(const std::vector<std::string>& tokens) const;
   ParseResult parse_hand(const std::vector<std::string>& tokens) const;
-  ParseResult parse_mpc_velocity(const std::vector<std::string>& tokens) const;
+  ParseResult parse_velocity(const std::vector<std::string>& tokens) const;
   bool parse_target(const std::string& target, Request& r, std::string& error) const;
   bool parse_values(const std::vector<std::string>& tokens, Request& r, std::string& error) const;
   const FieldBounds& bounds(const std::string& field) const;

@@ -7,8 +7,13 @@
 //      |z_L - z_R| <= max_stance_height_diff, t_start >= t_request;
 //      otherwise accepted = false and `reason` says which check failed;
 //   2. footsteps = FootstepGenerator(command, stance soles) with num_steps (or
-//      in_place_steps for step-in-place when the request says 0); DCM plan =
-//      DcmPlanner.plan(0, {com, dcm, 0}, stance, footsteps) — plan times are
+//      in_place_steps for step-in-place when the request says 0); walk-velocity: increments
+//      (vx T, vy T, yaw_rate T) per footstep, T = t_ss + t_ds, velocity.horizon of them
+//      (validated against velocity.max_step_length / max_step_turn and the lateral
+//      step_width - min_separation); a request with continue_from != kStanding continues a walk
+//      (FootstepGenerator::generate_continuation, always ending with a closing step;
+//      walk-stop is that closing step alone). DCM plan =
+//      DcmPlanner.plan(0, {com, dcm, dcm_vel}, stance, footsteps, t_transfer) — plan times are
 //      seconds from t_plan_start; DCM and CoM exported as Hermite pieces of at
 //      most segment_resolution;
 //   3. final pelvis: the request's base pose moved rigidly with the mid-feet
@@ -38,6 +43,8 @@ class PlanBuilder {
 
  private:
   bool validate(const rpc::planning::PlanRequest& req, std::string& reason) const;
+  /// Body increment per footstep and number of increments for the request's command.
+  void increments(const rpc::planning::PlanRequest& req, double& dx, double& dy, double& dyaw, int& n) const;
   void fill_plan(const rpc::planning::PlanRequest& req, rpc::planning::LocomotionPlan& out);
   void fill_final_pelvis(const rpc::planning::PlanRequest& req, rpc::planning::LocomotionPlan& out) const;
 

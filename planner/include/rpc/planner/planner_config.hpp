@@ -12,6 +12,11 @@
 //   max_stance_width: 0.5       # reject when the stance soles are farther apart (xy), m
 //   min_stance_width: 0.05      # ... or closer than this, m
 //   max_stance_height_diff: 0.05  # ... or at heights differing by more, m
+//   velocity:                   # walk-velocity (continuous walking, replanned at each touchdown)
+//     horizon: 3                # body increments per plan (+1 closing step), >= 1
+//     max_step_length: 0.15     # |vx| T per footstep, m (T = t_ss + t_ds)
+//     max_step_turn: 0.25       # |yaw rate| T per footstep, rad (<= pi/2)
+//                               # |vy| T is bounded by footsteps.step_width - min_separation
 #pragma once
 
 #include <string>
@@ -31,6 +36,9 @@ struct PlannerConfig {
   double max_stance_width = 0.5;
   double min_stance_width = 0.05;
   double max_stance_height_diff = 0.05;
+  int velocity_horizon = 3;
+  double max_step_length = 0.15;
+  double max_step_turn = 0.25;
 };
 
 /// Loads and validates (ConfigError names file and key).

@@ -58,8 +58,11 @@ class DcmPlanner {
 
   /// Plans from `initial` at time t_start with the feet currently at left_stance /
   /// right_stance (poses in world). Returns false (and error() says why) on non-finite input.
+  /// t_transfer > 0 replaces config().t_transfer for the initial transfer (a walk continued
+  /// from the middle of a double support transfers for the rest of it).
   bool plan(double t_start, const DcmState& initial, const Footstep& left_stance,
-            const Footstep& right_stance, const std::vector<Footstep>& steps);
+            const Footstep& right_stance, const std::vector<Footstep>& steps,
+            double t_transfer = 0.0);
   const char* error() const { return error_; }
 
   Eigen::Vector3d dcm(double t) const;
@@ -97,7 +100,7 @@ class DcmPlanner {
   void compute_vrps(const Footstep& left, const Footstep& right,
                     const std::vector<Footstep>& steps);
   void backward_recursion();
-  void build_segments(const DcmState& initial);
+  void build_segments(const DcmState& initial, double t_transfer);
   void build_pelvis(const Footstep& left, const Footstep& right,
                     const std::vector<Footstep>& steps);
   void push_phase(PhaseType type, double duration, int step, const DcmSegment& seg);

@@ -50,6 +50,18 @@ class FootstepGenerator {
   /// First swing foot the generator picks for `command` (see the table above).
   FootSide first_swing(WalkCommand command, const Footstep& left_stance,
                        const Footstep& right_stance) const;
+  /// First swing foot for a general increment: the foot on the side of a lateral or turning
+  /// increment (lateral first), else as Forward / Backward by the sign of dx.
+  FootSide first_swing(double dx, double dy, double dyaw, const Footstep& left_stance,
+                       const Footstep& right_stance) const;
+
+  /// Continuing a walk (velocity-commanded replanning at each touchdown): the body frame M is
+  /// the one `landed` (the foot that touched down last) was placed in, i.e. its sole pose minus
+  /// its nominal lateral offset. The other foot swings first; `n` increments (dx, dy, dyaw) in
+  /// the moving frame, then always a closing step putting the trailing foot beside the other
+  /// (n = 0: only the closing step, which ends a walk with the feet together). n + 1 footsteps.
+  void generate_continuation(double dx, double dy, double dyaw, int n, const Footstep& landed,
+                             std::vector<Footstep>& out) const;
 
   const FootstepConfig& config() const { return config_; }
 

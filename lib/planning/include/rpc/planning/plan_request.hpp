@@ -23,6 +23,15 @@ struct PlanRequest {
                   dcm = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_pos = Eigen::Vector3d::Zero();
   Eigen::Quaterniond base_quat = Eigen::Quaterniond::Identity();
+  /// Continuing a walk: kStanding starts from standing (an initial transfer of the planner's
+  /// t_transfer); kLeftLanded / kRightLanded: that foot touched down last, the footsteps
+  /// continue from the frame it was placed in and the other foot swings first.
+  static constexpr int kStanding = 0, kLeftLanded = 1, kRightLanded = 2;
+  int continue_from = kStanding;
+  double t_transfer = 0.0;  ///< initial transfer duration, s (0: the planner's t_transfer)
+  Eigen::Vector3d dcm_vel = Eigen::Vector3d::Zero();  ///< DCM velocity at t_start, m/s
+  /// Walk velocity (Velocity): forward, lateral [m/s] in the heading frame, yaw rate [rad/s].
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
 };
 
 }  // namespace rpc::planning
