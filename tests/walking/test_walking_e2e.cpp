@@ -11,6 +11,7 @@
 //   ODE: 10 forward steps without falling.
 //   MuJoCo + KF estimator (controller on STATE): the forward walk again, same
 //     bounds (skipped when the estimator binary is not built).
+//   WBIC (MuJoCo + KF, in process): the 4 x walk-forward again, same bounds.
 //   Continuous walking (issue 17; MuJoCo, KF, lockstep): walk-velocity [0.2, 0, 0] for 10 s then
 //     walk-stop carries the pelvis 2 m +- 15 % and ends with the feet side by side (in the
 //     heading frame: fore-aft offset < 2 cm, lateral gap = the planner's step width +- 2 cm);
@@ -98,6 +99,7 @@ class WalkingMujoco : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingMujocoKf : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingOde : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingMujocoInProcess : public ::testing::TestWithParam<LaunchMode> {};  // (launch_mode.hpp)
+class WalkingMujocoKfInProcess : public ::testing::TestWithParam<LaunchMode> {};
 class WalkVelocityKf : public ::testing::TestWithParam<LaunchMode> {};
 class WalkVelocityKfInProcess : public ::testing::TestWithParam<LaunchMode> {};
 
@@ -196,6 +198,28 @@ TEST_P(WalkingMujocoKf, ForwardWalkOnTheEstimatedState) {
   const double e =
       hand_error_in_torso(r, seconds(r.plans.front().t_plan_start_utime), plan_end(r.plans.back()));
   std::printf("[walk] KF hand error in the torso frame while walking %.4f m\n", e);
+  EXPECT_LT(e, 0.01);
+}
+
+// The same 4 x walk-forward with WBIC (issue 17: the same planner and walking states, the strict
+// task hierarchy of WBIC instead of IHWBC's weights).
+TEST_P(WalkingMujocoKfInProcess, WbicWalksFourTimesForward) {
+  if (::access(bin("estimator").c_str(), X_OK) != 0) GTEST_SKIP() << "estimator not built";
+  const WalkLog r = run_walk_launch("walk_forward_wbic_mujoco_kf", 81, 240.0, GetParam());
+  expect_walked_without_falling(r, 4);
+  ASSERT_FALSE(r.plans.empty());
+  const double dx = r.truth.back().base_pos[0] - r.truth.front().base_pos[0];
+  const double t0 = seconds(r.plans.front().t_plan_start_utime), t1 = plan_end(r.plans.back());
+  const double e = hand_error_in_torso(r, t0, t1);
+  double p50 = 0.0, p99 = 0.0;
+  for (const auto& ps : r.process) {
+    if (ps.name != "controller" || seconds(ps.utime) < t0 + 4.0 || seconds(ps.utime) > t1) continue;
+    p50 = std::max(p50, ps.compute_p50_us);
+    p99 = std::max(p99, ps.compute_p99_us);
+  }
+  std::printf("[walk] WBIC KF forward distance %.3f m, hand error in the torso frame %.4f m, controller tick "
+              "p50 %.0f us p99 %.0f us (worst 4 s window)\n", dx, e, p50, p99);
+  EXPECT_GE(dx, 1.5);
   EXPECT_LT(e, 0.01);
 }
 
@@ -300,6 +324,7 @@ TEST_P(WalkVelocityKfInProcess, VelocityChangedEveryTwoSecondsAndALateralPush) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujoco, kBothModes, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkVelocityKf, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKfInProcess, kInProcessOnly, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkVelocityKfInProcess, kInProcessOnly, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKf, kBothModes, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kInProcessOnly, mode_name);
