@@ -40,6 +40,6 @@ walking:                   # DCM walking (controller/include/rpc/controller/walk
   touchdown_height: 0.005
   touchdown_min_phase: 0.5
   max_steps: 32
-  dcm_feedback: 0.0
+  dcm_feedback: 3.0
   max_velocity: [0.25, 0.1, 0.35]   # walk-velocity limits: vx, vy [m/s], yaw rate [rad/s]
   velocity_ramp: [0.3, 0.2, 0.6]    # walk-velocity change per second (applied per footstep)
