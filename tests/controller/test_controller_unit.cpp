@@ -151,6 +151,40 @@ TEST(ControllerConfig, ErrorsNameFileAndKey) {
 // Streaming teleop: a new hand target in the middle of a reach continues the reference from where
 // it is (position and velocity), it does not jump back to the previous reach's start or ahead to
 // its end; the new target is reached at the end of the new duration.
+// A 50 Hz stream of targets on a line at 0.1 m/s, each to be reached in one period: the reference
+// moves at the stream's speed (the end velocity of each retarget is the stream's), so no tick moves
+// it more than one tick's motion at that speed. Stopping at every target (min-jerk to rest) peaks
+// at 1.875x the mean speed.
+TEST(HandReach, AStreamOfTargetsMovesAtTheStreamsSpeed) {
+  ControlArchitecture arch(humanoid_config("ihwbc"));
+  Eigen::VectorXd q, v;
+  standing_state(arch, q, v);
+  double t = 0.0;
+  for (int k = 0; k < 1200; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  HandTrajectoryManager& h = *arch.hands()[0];
+  Eigen::Vector3d p0;
+  Eigen::Quaterniond q0;
+  hand_pose(arch, 0, p0, q0);
+  const Eigen::Vector3d dir(0.0, 0.6, 0.8);  // unit
+  constexpr double kSpeed = 0.1, kPeriod = 0.02;
+  const char* reason = "";
+  Eigen::Vector3d last = h.position_at(t);
+  double worst_step = 0.0;
+  for (int i = 1; i <= 50; ++i) {
+    ASSERT_TRUE(reach_to(arch, 0, p0 + dir * (kSpeed * kPeriod * i), q0, kPeriod, t, &reason)) << reason;
+    for (int k = 0; k < 20; ++k) {
+      t += 0.001;
+      arch.update(t, q, v);
+      const Eigen::Vector3d p = h.position_at(t);
+      if (i > 2) worst_step = std::max(worst_step, (p - last).norm());
+      last = p;
+    }
+  }
+  // one tick at 0.1 m/s is 0.1 mm
+  EXPECT_LT(worst_step, 1.02 * kSpeed * 0.001) << "the reference stops and goes at each target";
+  EXPECT_LT((h.position_at(t) - (p0 + dir * (kSpeed * kPeriod * 50))).norm(), 1e-9);
+}
+
 TEST(HandReach, RetargetingMidReachDoesNotJump) {
   ControlArchitecture arch(humanoid_config("ihwbc"));
   Eigen::VectorXd q, v;

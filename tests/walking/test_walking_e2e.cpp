@@ -22,7 +22,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <fstream>
 
 #include "rpc/model/robot_system.hpp"
 #include "walk_log.hpp"
@@ -59,11 +62,9 @@ void expect_walked_without_falling(const WalkLog& r, int expected_plans) {
               e, f.min_base_z);
 }
 
-/// Worst position error of the right hand in the torso frame against the last
-/// TELEOP target, over [t0, t1].
-double hand_error_in_torso(const WalkLog& r, double t0, double t1) {
-  const auto& target = r.teleop.back().target;
-  const Eigen::Vector3d p_target(target.pos[0], target.pos[1], target.pos[2]);
+/// The right hand's position in the torso frame (from GROUND_TRUTH's base and SENSORS' joints),
+/// sampled every `every` ticks over [t0, t1]: (robot time, position).
+std::vector<std::pair<double, Eigen::Vector3d>> hand_in_torso(const WalkLog& r, double t0, double t1, int every = 1) {
   rpc::model::RobotSystem robot(
       rpc::model::Model::from_urdf(
           std::string(RPC_SOURCE_DIR) + "/config/robots/humanoid/humanoid.urdf",
@@ -71,10 +72,10 @@ double hand_error_in_torso(const WalkLog& r, double t0, double t1) {
       {"torso", "r_hand_contact"});
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.nq()), v = Eigen::VectorXd::Zero(robot.nv());
   const int torso = robot.tracked_index("torso"), hand = robot.tracked_index("r_hand_contact");
-  double worst = 0.0;
+  std::vector<std::pair<double, Eigen::Vector3d>> out;
   std::size_t k = 0;
   for (const auto& g : r.truth) {
-    if (seconds(g.utime) < t0 || seconds(g.utime) > t1) continue;
+    if (seconds(g.utime) < t0 || seconds(g.utime) > t1 || g.seq % every != 0) continue;
     while (k < r.sensors.size() && r.sensors[k].seq < g.seq) ++k;
     if (k >= r.sensors.size() || r.sensors[k].seq != g.seq) continue;
     const auto& s = r.sensors[k];
@@ -84,15 +85,85 @@ double hand_error_in_torso(const WalkLog& r, double t0, double t1) {
     robot.update(q, v);
     const auto& X_WT = robot.frame_pose(torso);
     const auto& X_WH = robot.frame_pose(hand);
-    const Eigen::Vector3d p_TH = X_WT.R.transpose() * (X_WH.p - X_WT.p);
-    worst = std::max(worst, (p_TH - p_target).norm());
-    if (std::getenv("WALK_DEBUG") != nullptr && g.seq % 500 == 0) {
-      const Eigen::Quaterniond q_TH(X_WT.R.transpose() * X_WH.R);
-      std::printf("t %.2f hand in torso %.4f %.4f %.4f q %.4f %.4f %.4f %.4f\n", seconds(g.utime),
-                  p_TH.x(), p_TH.y(), p_TH.z(), q_TH.w(), q_TH.x(), q_TH.y(), q_TH.z());
-    }
+    out.emplace_back(seconds(g.utime), X_WT.R.transpose() * (X_WH.p - X_WT.p));
   }
+  return out;
+}
+
+/// Worst position error of the right hand in the torso frame against the last
+/// TELEOP target, over [t0, t1].
+double hand_error_in_torso(const WalkLog& r, double t0, double t1) {
+  const auto& target = r.teleop.back().target;
+  const Eigen::Vector3d p_target(target.pos[0], target.pos[1], target.pos[2]);
+  double worst = 0.0;
+  for (const auto& [t, p] : hand_in_torso(r, t0, t1)) worst = std::max(worst, (p - p_target).norm());
   return worst;
+}
+
+/// A 50 Hz TELEOP stream of a circle of radius 0.1 m (torso frame, x-z plane, period 4 s) for
+/// the right hand from 2 s to 10 s, each target to be reached in one stream period (20 ms);
+/// `walk`: walk-velocity [0.2, 0, 0] from 2 s, walk-stop at 10 s. Writes the script and a launch
+/// (MuJoCo, KF, IHWBC) into the test's temp folder; returns that folder.
+// the forearm forward, the upper arm down (shoulder at (0, -0.18, 0.26) in the torso frame, arm
+// 0.25 + 0.22 + 0.1 m): every point of the circle within reach, the hand pointing forward
+const Eigen::Vector3d kCircleCentre(0.30, -0.20, 0.0);
+constexpr double kCircleRadius = 0.10, kCirclePeriod = 4.0, kStreamDt = 0.02;
+Eigen::Vector3d circle_point(double t) {
+  const double th = 2.0 * M_PI * (t - 2.0) / kCirclePeriod;
+  return kCircleCentre + kCircleRadius * Eigen::Vector3d(std::cos(th), 0.0, std::sin(th));
+}
+std::string write_circle_launch(const std::string& name, bool walk) {
+  const std::string dir = testing::TempDir() + "/circle_" + std::to_string(::getpid());
+  ::mkdir(dir.c_str(), 0755);
+  const std::string script = dir + "/" + name + "_script.yaml";
+  {
+    std::ofstream f(script);
+    // lead 0.1 s: at 50 Hz, 5 targets wait in the controller's event queue (32 slots) at a time
+    f << "duration: 12.0\nlead: 0.1\nmin_base_height: 0.55\nmax_other_contacts: 0\nevents:\n";
+    const char* quat = "[0.70710678, 0.0, -0.70710678, 0.0]";  // R_y(-90 deg): the hand along +x
+    const Eigen::Vector3d p0 = circle_point(2.0);
+    f << "  - {t: 1.0, teleop: {frame: r_hand_contact, reference: torso, pos: [" << p0.x() << ", " << p0.y() << ", "
+      << p0.z() << "], quat: " << quat << ", duration: 0.8}}\n";
+    if (walk) f << "  - {t: 2.0, operator: walk-velocity, values: [0.2, 0.0, 0.0]}\n";
+    for (int k = 1; 2.0 + k * kStreamDt <= 10.0 + 1e-9; ++k) {
+      const double t = 2.0 + k * kStreamDt;
+      const Eigen::Vector3d p = circle_point(t);
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "  - {t: %.3f, teleop: {frame: r_hand_contact, reference: torso, pos: [%.6f, %.6f, %.6f], "
+                    "quat: %s, duration: %.3f}}\n",
+                    t - kStreamDt, p.x(), p.y(), p.z(), quat, kStreamDt);
+      f << line;
+    }
+    if (walk) f << "  - {t: 10.0, operator: walk-stop}\n";
+  }
+  std::ofstream l(dir + "/" + name + ".yaml");
+  l << "description: \"humanoid, MuJoCo, KF, IHWBC: a 50 Hz streamed hand circle" << (walk ? " while walking" : "")
+    << "\"\nprocesses:\n"
+       "  - {name: sim_bridge, exec: sim_bridge, args: [--config, config/sim/humanoid_mujoco.yaml]}\n"
+       "  - {name: estimator, exec: estimator, args: [--config, config/estimator/humanoid.yaml, --mode, kf]}\n"
+       "  - {name: planner, exec: planner, args: [--config, config/planner/humanoid.yaml]}\n"
+       "  - {name: controller, exec: controller, args: [--config, config/controller/humanoid.yaml]}\n"
+       "  - {name: scenario, exec: rpc_scenario, args: [--script, "
+    << script << "], role: scenario}\n";
+  return dir;
+}
+
+/// RMS of the hand's distance to the streamed circle over [3, 10] s, against the circle's point
+/// at that time (the target reached at t was sent 20 ms before, to be reached in 20 ms).
+double circle_rms(const WalkLog& r) {
+  double sum = 0.0;
+  int n = 0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& [t, p] : hand_in_torso(r, 3.0, 10.0, 5)) {
+    sum += (p - circle_point(t)).squaredNorm();
+    mean += p - circle_point(t);
+    ++n;
+  }
+  if (n == 0) return 1e9;
+  mean /= n;
+  std::printf("[teleop] mean error (torso frame) %.4f %.4f %.4f m\n", mean.x(), mean.y(), mean.z());
+  return std::sqrt(sum / n);
 }
 
 class WalkingMujoco : public ::testing::TestWithParam<LaunchMode> {};
@@ -320,6 +391,25 @@ TEST_P(WalkVelocityKfInProcess, VelocityChangedEveryTwoSecondsAndALateralPush) {
   std::printf("[walk-velocity] changes + 40 N push: final feet fore-aft %.4f m, lateral %.4f m\n", feet.x(), feet.y());
   EXPECT_LT(std::abs(feet.x()), 0.02);
   EXPECT_NEAR(feet.y(), kStepWidth, 0.02);
+}
+
+// Teleop (issue 17): a 50 Hz streamed circle of 10 cm radius, tracked standing (RMS < 1 cm) and
+// while walking at 0.2 m/s (RMS < 2 cm); the controller retargets from its current reference.
+TEST_P(WalkingMujocoKfInProcess, StreamedHandCircleStandingAndWhileWalking) {
+  if (::access(bin("estimator").c_str(), X_OK) != 0) GTEST_SKIP() << "estimator not built";
+  const WalkLog s = run_walk_launch("circle_standing", 82, 240.0, GetParam(), write_circle_launch("circle_standing", false));
+  ASSERT_TRUE(s.exited_ok()) << s.exit_status;
+  EXPECT_GE(s.teleop.size(), 400u);
+  const double rms_stand = circle_rms(s);
+  const WalkLog w = run_walk_launch("circle_walking", 83, 240.0, GetParam(), write_circle_launch("circle_walking", true));
+  expect_continuous_walk(w);
+  const double rms_walk = circle_rms(w);
+  const double dx = truth_at(w, 10.0).base_pos[0] - truth_at(w, 2.0).base_pos[0];
+  std::printf("[teleop] 50 Hz circle r = 0.1 m: RMS %.4f m standing, %.4f m walking (%.2f m walked)\n", rms_stand,
+              rms_walk, dx);
+  EXPECT_LT(rms_stand, 0.01);
+  EXPECT_LT(rms_walk, 0.02);
+  EXPECT_GT(dx, 1.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujoco, kBothModes, mode_name);

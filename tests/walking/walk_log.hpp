@@ -40,14 +40,15 @@ void decode_into(const lcm::LogEvent* ev, std::vector<Msg>& out) {
   if (m.decode(ev->data, 0, ev->datalen) == ev->datalen) out.push_back(std::move(m));
 }
 
+/// launch_dir: the folder of LAUNCH.yaml (default tests/walking/launch).
 inline WalkLog run_walk_launch(const std::string& launch, int salt, double timeout_s,
-                               LaunchMode mode = LaunchMode::kMultiProcess) {
+                               LaunchMode mode = LaunchMode::kMultiProcess, const std::string& launch_dir = "") {
   WalkLog r;
   const std::string log =
       testing::TempDir() + "/walk_" + launch + "_" + std::to_string(::getpid()) + ".lcm";
   std::vector<std::string> argv{bin("rpc_supervisor"), "up", launch, "--launch-dir",
-                                std::string(RPC_SOURCE_DIR) + "/tests/walking/launch", "--lcm",
-                                unique_udpm_url(salt), "--log", log};
+                                launch_dir.empty() ? std::string(RPC_SOURCE_DIR) + "/tests/walking/launch" : launch_dir,
+                                "--lcm", unique_udpm_url(salt), "--log", log};
   add_mode_args(argv, mode);
   const pid_t pid = spawn(argv);
   r.exit_status = wait_for(pid, timeout_s);

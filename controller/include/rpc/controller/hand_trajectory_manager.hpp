@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "rpc/interp/hermite_quaternion_curve.hpp"
+#include "rpc/interp/quaternion_exp_log.hpp"
 #include "rpc/interp/min_jerk_curve_vec.hpp"
 #include "rpc/wbc/task.hpp"
 
@@ -29,19 +30,32 @@ class HandTrajectoryManager {
     t1_ = t0 + duration;
   }
   /// A new target while moving (streaming teleop): from the curve's state at t (position,
-  /// velocity and acceleration; orientation and angular velocity) to (p1, q1) at rest, so the
-  /// reference continues without a jump in position, velocity or acceleration. After the curve
-  /// ended this is plan() from its final pose.
+  /// velocity and acceleration; orientation and angular velocity) to (p1, q1), so the reference
+  /// continues without a jump in position, velocity or acceleration. The end velocity is the
+  /// stream's: when the previous target came at most kStreamWindow before, (p1 - p_prev) / dt and
+  /// log(q1 q_prev^-1) / dt (a 50 Hz stream of targets, each reached in one period, then moves at
+  /// the stream's speed instead of stopping at every target: stop-and-go over 20 ms needs ~50 m/s^2
+  /// for a 0.16 m/s circle); otherwise at rest. After the curve ended this starts from its final pose.
   void retarget(double t, double duration, const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1) {
     Eigen::Vector3d p, v, a, w, dw;
     Eigen::Quaterniond q;
     pos_curve_.evaluate(t, p, v, a);
     ori_curve_.evaluate(t, q, w, dw);
-    pos_curve_ = rpc::interp::MinJerkCurveVec<3>(t, t + duration, p, v, a, p1, Eigen::Vector3d::Zero(),
-                                                 Eigen::Vector3d::Zero());
-    ori_curve_ = rpc::interp::HermiteQuaternionCurve(t, t + duration, q, w, q1, Eigen::Vector3d::Zero());
+    Eigen::Vector3d v1 = Eigen::Vector3d::Zero(), w1 = Eigen::Vector3d::Zero();
+    const double dt = t - t_last_;
+    if (dt > 1e-6 && dt <= kStreamWindow) {
+      v1 = (p1 - p_last_) / dt;
+      w1 = rpc::interp::quat_log(q1 * q_last_.conjugate()) / dt;
+    }
+    p_last_ = p1;
+    q_last_ = q1;
+    t_last_ = t;
+    pos_curve_ = rpc::interp::MinJerkCurveVec<3>(t, t + duration, p, v, a, p1, v1, Eigen::Vector3d::Zero());
+    ori_curve_ = rpc::interp::HermiteQuaternionCurve(t, t + duration, q, w, q1, w1);
     t1_ = t + duration;
   }
+  /// Targets closer together than this form a stream (s).
+  static constexpr double kStreamWindow = 0.1;
   /// The curve's position at t (reference frame).
   Eigen::Vector3d position_at(double t) const { return pos_curve_.position(t); }
   /// Sets the tasks' desired values; X_WT: current torso pose (ignored for a
@@ -90,6 +104,9 @@ class HandTrajectoryManager {
   rpc::interp::MinJerkCurveVec<3> pos_curve_;
   rpc::interp::HermiteQuaternionCurve ori_curve_;
   double t1_ = 0.0;
+  Eigen::Vector3d p_last_ = Eigen::Vector3d::Zero();  ///< the previous retarget's target and time
+  Eigen::Quaterniond q_last_ = Eigen::Quaterniond::Identity();
+  double t_last_ = -1e9;
 };
 
 }  // namespace rpc::controller
