@@ -41,5 +41,6 @@ walking:                   # DCM walking (controller/include/rpc/controller/walk
   touchdown_min_phase: 0.5
   max_steps: 32
   dcm_feedback: 3.0
+  weight_ramp: 0.05                 # foot task weights ramp over 50 ms at lift-off and touchdown
   max_velocity: [0.25, 0.1, 0.35]   # walk-velocity limits: vx, vy [m/s], yaw rate [rad/s]
   velocity_ramp: [0.3, 0.2, 0.6]    # walk-velocity change per second (applied per footstep)

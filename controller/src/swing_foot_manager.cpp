@@ -6,8 +6,9 @@ namespace rpc::controller {
 
 SwingFootManager::SwingFootManager(const rpc::model::RobotSystem& robot, int frame,
                                    rpc::wbc::Task& pos, rpc::wbc::Task& ori,
-                                   rpc::wbc::Contact& contact)
-    : robot_(robot), frame_(frame), pos_(pos), ori_(ori), contact_(contact) {
+                                   rpc::wbc::Contact& contact, double weight_ramp)
+    : robot_(robot), frame_(frame), pos_(pos), ori_(ori), contact_(contact), weight_ramp_(weight_ramp),
+      pos_weight_(pos), ori_weight_(ori) {
   pos_.set_enabled(false);
   ori_.set_enabled(false);
 }
@@ -26,14 +27,41 @@ void SwingFootManager::lift_off(double t0, double t1, const rpc::planning::Foots
   ori_curve_ = rpc::interp::HermiteQuaternionCurve(t0_, t1_, q0, Eigen::Vector3d::Zero(), q1,
                                                    Eigen::Vector3d::Zero());
   contact_.set_active(false);
+  if (!landing_) {  // the tasks' weights now are their nominal ones
+    pos_weight_.set_nominal(pos_.weight());
+    ori_weight_.set_nominal(ori_.weight());
+  }
+  landing_ = false;
   pos_.set_enabled(true);
   ori_.set_enabled(true);
+  if (weight_ramp_ > 0.0) {
+    pos_weight_.ramp(t0_, weight_ramp_, kMinWeightScale, 1.0);
+    ori_weight_.ramp(t0_, weight_ramp_, kMinWeightScale, 1.0);
+  }
   swinging_ = true;
   update(t0);
 }
 
 void SwingFootManager::update(double t) {
+  if (landing_) {  // holding the footstep while the weights ramp down
+    pos_weight_.update(t);
+    ori_weight_.update(t);
+    if (t >= t_landed_ + weight_ramp_) {
+      pos_.set_enabled(false);
+      ori_.set_enabled(false);
+      pos_weight_.ramp(t, 0.0, 1.0, 1.0);  // restore the nominal weights
+      ori_weight_.ramp(t, 0.0, 1.0, 1.0);
+      pos_weight_.update(t);
+      ori_weight_.update(t);
+      landing_ = false;
+    }
+    return;
+  }
   if (!swinging_) return;
+  if (weight_ramp_ > 0.0) {
+    pos_weight_.update(t);
+    ori_weight_.update(t);
+  }
   Eigen::Vector3d p, v, a;
   line_.evaluate(t, p, v, a);
   const double T = t1_ - t0_;
@@ -55,11 +83,29 @@ void SwingFootManager::update(double t) {
   ori_.set_desired_acc(dw);
 }
 
-void SwingFootManager::touch_down() {
-  pos_.set_enabled(false);
-  ori_.set_enabled(false);
+void SwingFootManager::touch_down(double t) {
   contact_.set_active(true);
   swinging_ = false;
+  if (weight_ramp_ > 0.0) {  // hold the footstep (the curve's end) while the weights ramp down
+    const Eigen::Quaterniond q = ori_curve_.orientation(t1_);
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();  // a plain vector: an expression would be
+                                                           // evaluated into a heap temporary by Ref
+    const Eigen::Vector4d q_wxyz(q.w(), q.x(), q.y(), q.z());
+    pos_.set_desired_pos(target_.position);
+    pos_.set_desired_vel(zero);
+    pos_.set_desired_acc(zero);
+    ori_.set_desired_pos(q_wxyz);
+    ori_.set_desired_vel(zero);
+    ori_.set_desired_acc(zero);
+    pos_weight_.ramp(t, weight_ramp_, 1.0, kMinWeightScale);
+    ori_weight_.ramp(t, weight_ramp_, 1.0, kMinWeightScale);
+    t_landed_ = t;
+    landing_ = true;
+    update(t);
+    return;
+  }
+  pos_.set_enabled(false);
+  ori_.set_enabled(false);
 }
 
 double SwingFootManager::height_above_target() const {

@@ -10,7 +10,7 @@ using rpc::config::ConfigError;
 
 void load_walking_config(const Config& w, const rpc::robot::RobotDescription& robot, WalkingConfig& cfg) {
   w.check_keys({"feet", "swing_height", "plan_margin", "plan_timeout", "touchdown_height",
-                "touchdown_min_phase", "max_steps", "dcm_feedback", "max_velocity", "velocity_ramp"});
+                "touchdown_min_phase", "max_steps", "dcm_feedback", "max_velocity", "velocity_ramp", "weight_ramp"});
   bool seen_left = false, seen_right = false;
   for (const Config& f : w.list("feet")) {
     f.check_keys({"contact", "pos_task", "ori_task"});
@@ -46,6 +46,8 @@ void load_walking_config(const Config& w, const rpc::robot::RobotDescription& ro
   if (cfg.max_steps < 1 || cfg.max_steps > 64)
     throw ConfigError(w.where("max_steps", "must be in [1, 64]"));
   if (!(cfg.dcm_feedback >= 0.0)) throw ConfigError(w.where("dcm_feedback", "must be >= 0"));
+  cfg.weight_ramp = w.get_or<double>("weight_ramp", cfg.weight_ramp);
+  if (!(cfg.weight_ramp >= 0.0 && cfg.weight_ramp <= 0.5)) throw ConfigError(w.where("weight_ramp", "must be in [0, 0.5] s"));
   for (const char* key : {"max_velocity", "velocity_ramp"}) {
     if (!w.has(key)) continue;
     const std::vector<double> v = w.get_vector<double>(key, 3);

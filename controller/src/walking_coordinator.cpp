@@ -27,7 +27,7 @@ WalkingCoordinator::WalkingCoordinator(ControlArchitecture& arch, const WalkingC
       throw ConfigError(file + ": walking.feet: contact '" + f.contact +
                         "' not among the contacts");
     const std::size_t k = f.left ? 0 : 1;
-    feet_[k] = std::make_unique<SwingFootManager>(arch.robot(), c->tracked_frame(), *p, *o, *c);
+    feet_[k] = std::make_unique<SwingFootManager>(arch.robot(), c->tracked_frame(), *p, *o, *c, cfg_.weight_ramp);
     for (auto& m : arch.force_managers()) {
       if (&m->contact() == c) force_[k] = m.get();
     }

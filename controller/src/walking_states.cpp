@@ -25,7 +25,10 @@ void ContactTransitionStartState::first_visit(double now) {
   f.ramp(now, t_end_ - now, f.contact().max_normal_force(), 0.0);
 }
 
-void ContactTransitionStartState::one_step(double now) { walk_.update_dcm(now); }
+void ContactTransitionStartState::one_step(double now) {
+  walk_.update_dcm(now);
+  walk_.foot(!left_).update(now);  // the other foot's landing ramp, if it is still running
+}
 
 SingleSupportSwingState::SingleSupportSwingState(ControlArchitecture&, WalkingCoordinator& walk,
                                                  bool left)
@@ -57,7 +60,7 @@ bool SingleSupportSwingState::end_of_state(double now) const {
 
 void SingleSupportSwingState::last_visit(double now) {
   if (now < t_end_ - 1e-7) ++early_;
-  walk_.foot(left_).touch_down();
+  walk_.foot(left_).touch_down(now);
 }
 
 ContactTransitionEndState::ContactTransitionEndState(ControlArchitecture&, WalkingCoordinator& walk,
@@ -81,7 +84,10 @@ void ContactTransitionEndState::first_visit(double now) {
   }
 }
 
-void ContactTransitionEndState::one_step(double now) { walk_.update_dcm(now); }
+void ContactTransitionEndState::one_step(double now) {
+  walk_.update_dcm(now);
+  walk_.foot(left_).update(now);  // the landed foot's task weights ramp down
+}
 
 void ContactTransitionEndState::last_visit(double now) {
   walk_.advance(now);

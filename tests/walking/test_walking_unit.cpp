@@ -302,16 +302,35 @@ TEST(WalkingController, PlanRunsTheWalkingStatesWithoutAllocating) {
   std::set<std::string> visited;
   std::size_t allocations = 0;
   const double t_end = plan.t_end() + 0.1;
+  // Task-weight ramps at the contact switches (walking.weight_ramp): the left foot's position
+  // task weight never changes by more than nominal * dt / weight_ramp in a tick, reaches its
+  // nominal value in every swing, and the task is off again at the end.
+  rpc::wbc::Task* foot_task = arch.tci().find_task("l_foot_pos");
+  ASSERT_NE(foot_task, nullptr);
+  const double w_nominal = foot_task->weight()[0], ramp = arch.config().walking.weight_ramp;
+  ASSERT_GT(ramp, 0.0);
+  double w_last = 0.0, worst_dw = 0.0, w_max = 0.0;
+  bool was_enabled = false;
   for (; t < t_end; t += 0.001) {
     rpc::test::AllocGuard guard;
     const bool ok = arch.update(t, q, v);
     allocations += guard.count();
+    const double w = foot_task->enabled() ? foot_task->weight()[0] : 0.0;
+    if (foot_task->enabled() || was_enabled) worst_dw = std::max(worst_dw, std::abs(w - w_last));
+    w_max = std::max(w_max, w);
+    w_last = w;
+    was_enabled = foot_task->enabled();
     if (guard.count() > 0)
       ADD_FAILURE() << "allocation at t = " << t << " in " << arch.locomotion().current_name();
     ASSERT_TRUE(ok) << "WBC failed at t = " << t << " in " << arch.locomotion().current_name();
     visited.insert(arch.locomotion().current_name());
   }
   EXPECT_EQ(allocations, 0u) << "walking ticks, transitions included";
+  EXPECT_NEAR(w_max, w_nominal, 1e-12);
+  // a switch on or off at 1 % of the nominal weight is the ramp's ends (kMinWeightScale)
+  EXPECT_LT(worst_dw, w_nominal * (0.001 / ramp + 1.01 * SwingFootManager::kMinWeightScale)) << "weight jump";
+  EXPECT_FALSE(foot_task->enabled());
+  EXPECT_NEAR(foot_task->weight()[0], w_nominal, 1e-12) << "nominal weight restored";
   for (const char* s :
        {"LeftContactTransitionStart", "RightContactTransitionStart", "LeftSingleSupportSwing",
         "RightSingleSupportSwing", "LeftContactTransitionEnd", "RightContactTransitionEnd"}) {

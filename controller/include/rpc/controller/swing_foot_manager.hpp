@@ -9,11 +9,18 @@
 // p0, q0: the sole pose at lift-off; p1, q1: the planned footstep.
 // Outside swings the foot tasks are disabled and the contact is active; during
 // a swing the contact is inactive (the WBC drops its rows' forces to zero).
+// Task-weight ramps (the IHWBC's implicit hierarchy at contact switches, TaskWeightManager): at
+// lift-off the foot tasks' weights ramp from kMinWeightScale x nominal to nominal over
+// `weight_ramp`; at touchdown the contact is on at once and the tasks, holding the footstep, ramp
+// back down over `weight_ramp` before they are disabled (update() must keep being called). The
+// nominal weights are the tasks' weights at lift-off (a GAINS change during a swing is overridden
+// until the ramp-down ends, then the nominal weight is restored). WBIC ignores weights.
 // Real-time safety: lift_off(), update(), touch_down() do not allocate.
 #pragma once
 
 #include <Eigen/Geometry>
 
+#include "rpc/controller/task_weight_manager.hpp"
 #include "rpc/interp/hermite_quaternion_curve.hpp"
 #include "rpc/interp/min_jerk_curve_vec.hpp"
 #include "rpc/model/robot_system.hpp"
@@ -27,13 +34,15 @@ class SwingFootManager {
  public:
   /// `frame`: tracked index of the sole (contact) frame in `robot`.
   SwingFootManager(const rpc::model::RobotSystem& robot, int frame, rpc::wbc::Task& pos,
-                   rpc::wbc::Task& ori, rpc::wbc::Contact& contact);
+                   rpc::wbc::Task& ori, rpc::wbc::Contact& contact, double weight_ramp = 0.0);
+  static constexpr double kMinWeightScale = 0.01;
 
   /// Starts a swing over [t0, t1] to `target` with apex height h [m].
   void lift_off(double t0, double t1, const rpc::planning::Footstep& target, double h);
   void update(double t);
-  /// Ends the swing: tasks off, contact on.
-  void touch_down();
+  /// Ends the swing at t: contact on; the tasks hold the footstep while their weights ramp down,
+  /// then they are off.
+  void touch_down(double t);
   /// Current sole height above the target footstep, m.
   double height_above_target() const;
   /// Current sole pose (world).
@@ -56,7 +65,9 @@ class SwingFootManager {
   rpc::interp::HermiteQuaternionCurve ori_curve_;
   rpc::planning::Footstep target_;
   double t0_ = 0.0, t1_ = 1.0, h_ = 0.0;
-  bool swinging_ = false;
+  bool swinging_ = false, landing_ = false;
+  double weight_ramp_ = 0.0, t_landed_ = 0.0;
+  TaskWeightManager pos_weight_, ori_weight_;
 };
 
 }  // namespace rpc::controller

@@ -12,6 +12,7 @@
 //     touchdown_min_phase: 0.5      # touchdown is only detected after this swing fraction
 //     max_steps: 32                 # capacity reserved for plans (footsteps), > 0
 //     dcm_feedback: 0.0             # k_xi of the CoM acceleration feedback (>= 0)
+//     weight_ramp: 0.05             # foot task weights ramp at lift-off / touchdown, s (0: switch)
 //     max_velocity: [0.25, 0.1, 0.35]   # walk-velocity limits |vx|, |vy| [m/s], |yaw rate| [rad/s]
 //     velocity_ramp: [0.3, 0.2, 0.6]    # per-step change of the walk velocity, per second
 //
@@ -50,6 +51,7 @@ struct WalkingConfig {
   double touchdown_min_phase = 0.5;
   int max_steps = 32;
   double dcm_feedback = 0.0;
+  double weight_ramp = 0.0;
   Eigen::Vector3d max_velocity{0.25, 0.1, 0.35};
   Eigen::Vector3d velocity_ramp{0.3, 0.2, 0.6};
   bool enabled() const { return feet.size() == 2; }
