@@ -20,6 +20,7 @@ add_library(rpc_wbc STATIC
   src/contact_stack.cpp
   src/internal_force_projection.cpp
   src/pseudo_inverse.cpp
+  src/tree_inverse.cpp
   src/joint_integrator.cpp
   src/ihwbc.cpp
   src/wbic.cpp)

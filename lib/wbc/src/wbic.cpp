@@ -29,6 +29,7 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
       nfb_(act_.num_floating()),
       n_qp_(nfb_ + nf_),
       llt_(nv_),
+      tree_inv_(robot.model().dof_parent()),
       pinv_c_(nc_, 1e-9, kPinvAbsoluteTol),
       qp_(n_qp_ > 0 ? n_qp_ : 1, n_qp_ > 0 ? nfb_ + nf_ : 0, n_qp_ > 0 ? cs_.num_cone_rows() : 0) {
   const auto Z = [](int r, int c) { return Eigen::MatrixXd::Zero(r, c); };
@@ -75,8 +76,10 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
 }
 
 void Wbic::constraint_projection(const RobotSystem& robot) {
-  llt_.compute(robot.mass_matrix());
-  inverse_from_cholesky();
+  if (!tree_inv_.compute(robot.mass_matrix(), Minv_)) {
+    llt_.compute(robot.mass_matrix());
+    inverse_from_cholesky();
+  }
   trace_Minv_ = Minv_.trace();
   Jc_.topRows(nf_) = cs_.Jc_active;
   Jc_.bottomRows(ni_) = cs_.J_int;

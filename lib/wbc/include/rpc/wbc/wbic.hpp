@@ -42,6 +42,7 @@
 #include "rpc/wbc/joint_command.hpp"
 #include "rpc/wbc/pseudo_inverse.hpp"
 #include "rpc/wbc/tci_container.hpp"
+#include "rpc/wbc/tree_inverse.hpp"
 
 namespace rpc::wbc {
 
@@ -95,7 +96,8 @@ class Wbic {
   InternalForceProjection proj_;
   ContactStack cs_;
   int nv_, nf_, ni_, nc_, na_, nfb_, n_qp_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;  ///< dense fallback when M is not tree-structured
+  TreeInverse tree_inv_;
   static constexpr double kPinvAbsoluteTol = 1e-10;  ///< PseudoInverse absolute threshold
   static constexpr int kFewRows = 6;  ///< tasks up to this dim: matrix-vector products
   double trace_Minv_ = 0.0;
