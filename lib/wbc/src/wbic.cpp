@@ -5,7 +5,7 @@
 namespace rpc::wbc {
 
 Wbic::TaskWorkspace::TaskWorkspace(int d, int nv)
-    : Jpre(Eigen::MatrixXd::Zero(d, nv)),
+    : JpreT(Eigen::MatrixXd::Zero(nv, d)),
       Jpre_pinv(Eigen::MatrixXd::Zero(nv, d)),
       L(Eigen::MatrixXd::Zero(d, d)),
       L_pinv(Eigen::MatrixXd::Zero(d, d)),
@@ -42,19 +42,16 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   JJt_pinv_ = Z(nc_, nc_);
   Jc_pinv_ = Z(nv_, nc_);
   N_kin_ = Z(nv_, nv_);
-  N_dyn_ = Z(nv_, nv_);
+  P_dyn_ = Z(nv_, nv_);
   Jc_dot_v_ = Eigen::VectorXd::Zero(nc_);
   int max_d = 1;
   for (const auto& t : tci.tasks()) max_d = std::max(max_d, t->dim());
-  Jc_ws_ = Z(max_d, nv_);
   Minv_ = Z(nv_, nv_);
   Linv_ = Z(nv_, nv_);
   stack_cols_.assign(nv_, 0);
   Jcs_ = Z(nc_, nv_);
   Pcs_ = Z(nv_, nc_);
   NPcs_ = Z(nv_, nv_);
-  JbJcs_ = Z(nv_, nv_);
-  Nr_ws_ = Z(nv_, nv_);
   cols_.assign(nv_, 0);
   row_col_.assign(max_d, -1);
   ws_.reserve(tci.tasks().size());
@@ -75,18 +72,34 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   cmd_.resize(na_);
 }
 
+namespace {
+
+/// N -= A B' for a symmetric result (A B' symmetric in exact arithmetic): the lower
+/// triangle by column axpys, then mirrored, so N stays exactly symmetric.
+void symmetric_update(Eigen::MatrixXd& N, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, int d) {
+  const int n = static_cast<int>(N.rows());
+  for (int j = 0; j < n; ++j) {
+    auto col = N.col(j).tail(n - j);
+    for (int a = 0; a < d; ++a) col.noalias() -= B(j, a) * A.col(a).tail(n - j);
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int i = j + 1; i < n; ++i) N(j, i) = N(i, j);
+  }
+}
+
+}  // namespace
+
 void Wbic::constraint_projection(const RobotSystem& robot) {
   if (!tree_inv_.compute(robot.mass_matrix(), Minv_)) {
     llt_.compute(robot.mass_matrix());
     inverse_from_cholesky();
   }
-  trace_Minv_ = Minv_.trace();
   Jc_.topRows(nf_) = cs_.Jc_active;
   Jc_.bottomRows(ni_) = cs_.J_int;
   Jc_dot_v_.head(nf_) = cs_.Jc_dot_v_active;
   Jc_dot_v_.tail(ni_) = cs_.J_int_dot_v;
   N_kin_.setIdentity();
-  N_dyn_.setIdentity();
+  P_dyn_ = Minv_;
   dq_.setZero();
   qdot_cmd_.setZero();
   qddot_cmd_.setZero();
@@ -99,25 +112,27 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   }
   auto Jcs = Jcs_.leftCols(k);
   for (int a = 0; a < k; ++a) Jcs.col(a) = Jc_.col(stack_cols_[a]);
-  // kinematic: Jc^+ = Jc^T (Jc Jc^T)^+,  N_kin = I - Jc^+ Jc
+  // kinematic: Jc^+ = Jc^T (Jc Jc^T)^+,  N_kin = I - Jc^+ Jc (symmetrised: an orthogonal projector)
   JJt_.noalias() = Jcs * Jcs.transpose();
   pinv_c_.compute(JJt_, JJt_pinv_);
   auto P = Pcs_.topRows(k);  // rows of Jc^+ on the stack columns (Jc^+ is 0 elsewhere)
   P.noalias() = Jcs.transpose() * JJt_pinv_;
   auto NP = NPcs_.topLeftCorner(k, k);
   NP.noalias() = P * Jcs;
-  for (int b = 0; b < k; ++b)
-    for (int a = 0; a < k; ++a) N_kin_(stack_cols_[a], stack_cols_[b]) -= NP(a, b);
-  // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+,  N_dyn = I - Jbar_c Jc
+  for (int b = 0; b < k; ++b) {
+    for (int a = 0; a < k; ++a) {
+      N_kin_(stack_cols_[a], stack_cols_[b]) -= 0.5 * (NP(a, b) + NP(b, a));
+    }
+  }
+  // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+,  N_dyn = I - Jbar_c Jc, kept as
+  // P_dyn = N_dyn M^-1 = M^-1 - Jbar_c (M^-1 Jc^T)^T (symmetric).
   auto Minv_s = NPcs_.leftCols(k);  // M^-1 on the stack columns (NP is consumed above)
   for (int a = 0; a < k; ++a) Minv_s.col(a) = Minv_.col(stack_cols_[a]);
   MinvJcT_.noalias() = Minv_s * Jcs.transpose();
   Lc_.noalias() = Jc_ * MinvJcT_;
   pinv_c_.compute(Lc_, Lc_pinv_);
   Jc_bar_.noalias() = MinvJcT_ * Lc_pinv_;
-  auto JbJ = JbJcs_.leftCols(k);
-  JbJ.noalias() = Jc_bar_ * Jcs;
-  for (int a = 0; a < k; ++a) N_dyn_.col(stack_cols_[a]) -= JbJ.col(a);
+  symmetric_update(P_dyn_, Jc_bar_, MinvJcT_, nc_);
   qddot_cmd_.noalias() -= Jc_bar_ * Jc_dot_v_;  // qddot_cmd_ is zero here
 }
 
@@ -149,13 +164,12 @@ void Wbic::inverse_from_cholesky() {
   }
 }
 
-bool Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
-                          Eigen::MatrixXd& out) {
-  // out = J N over the non-zero columns of J only (task Jacobians are sparse: a
-  // joint task has one entry per row, a foot task the base and one leg).
+bool Wbic::scan_columns(const Eigen::MatrixXd& J) {
+  // The non-zero columns of J (cols_[0..k_)); a selection has at most one non-zero per row
+  // (row_col_[i], -1 for an empty row).
   const int d = static_cast<int>(J.rows());
   int k = 0;
-  bool selection = true;  // at most one non-zero per row
+  bool selection = true;
   for (int i = 0; i < d; ++i) row_col_[i] = -1;
   for (int c = 0; c < nv_; ++c) {
     bool nz = false;
@@ -167,63 +181,73 @@ bool Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
     }
     if (nz) cols_[k++] = c;
   }
+  k_ = k;
+  return selection;
+}
+
+void Wbic::project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool selection,
+                   Eigen::MatrixXd& out, Eigen::MatrixXd& L) const {
+  // out = S J' (nv x d) and L = J S J' (d x d, lower triangle), S symmetric, summed over
+  // the non-zero columns of J; a selection reads L off S.
+  const int d = static_cast<int>(J.rows());
   if (selection) {
-    bool unit = true;  // rows of the identity: J = S, a joint selection
     for (int i = 0; i < d; ++i) {
-      if (row_col_[i] < 0) {
-        out.row(i).setZero();
-        unit = false;
+      const int c = row_col_[i];
+      if (c < 0) {
+        out.col(i).setZero();
       } else {
-        out.row(i) = J(i, row_col_[i]) * N.row(row_col_[i]);
-        unit = unit && J(i, row_col_[i]) == 1.0;
+        out.col(i) = J(i, c) * S.col(c);
       }
     }
-    return unit;
-  }
-  if (2 * k > nv_) {
-    if (d <= kFewRows) {  // a few rows: row-vector times matrix (GEMV), no GEMM packing of N
-      for (int i = 0; i < d; ++i) out.row(i).noalias() = J.row(i) * N;
-    } else {
-      out.noalias() = J * N;
+    for (int b = 0; b < d; ++b) {
+      for (int a = b; a < d; ++a) {
+        const int ca = row_col_[a], cb = row_col_[b];
+        L(a, b) = ca < 0 || cb < 0 ? 0.0 : J(a, ca) * J(b, cb) * S(ca, cb);
+      }
     }
-    return false;
+    return;
   }
-  auto Jc = Jc_ws_.topLeftCorner(d, k);
-  auto Nr = Nr_ws_.topRows(k);
-  for (int a = 0; a < k; ++a) {
-    Jc.col(a) = J.col(cols_[a]);
-    Nr.row(a) = N.row(cols_[a]);
+  const int k = k_;
+  if (2 * k > nv_) {  // dense rows: matrix-vector products
+    for (int i = 0; i < d; ++i) out.col(i).noalias() = S * J.row(i).transpose();
+  } else {
+    for (int i = 0; i < d; ++i) {
+      auto o = out.col(i);
+      o = J(i, cols_[0]) * S.col(cols_[0]);
+      for (int a = 1; a < k; ++a) o.noalias() += J(i, cols_[a]) * S.col(cols_[a]);
+    }
   }
-  out.noalias() = Jc * Nr;
-  return false;
+  for (int b = 0; b < d; ++b) {
+    for (int a = b; a < d; ++a) {
+      double acc = 0.0;
+      for (int c = 0; c < k; ++c) acc += J(a, cols_[c]) * out(cols_[c], b);
+      L(a, b) = acc;
+    }
+  }
 }
 
 void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
-  // Two shortcuts, both exact:
-  //  * a projected Jacobian with ||J_pre||_F^2 (times tr M^-1 at the dynamic level)
-  //    <= absolute_tol has every eigenvalue of J_pre J_pre' (J_pre M^-1 J_pre')
-  //    below the pseudo-inverse's absolute threshold, so its pseudo-inverse is 0
-  //    and the task changes nothing (a stance foot's task in the contact null space);
-  //  * the last task needs no null-space update, so J_pre^+ r is applied as
-  //    J_pre' (L^+ r) without forming J_pre^+.
+  // Both projectors are kept symmetric: N_kin (an orthogonal projector, N' = N = N N) and
+  // P_dyn = N_dyn M^-1 (N_dyn M^-1 = M^-1 N_dyn' and N_dyn N_dyn = N_dyn). Hence
+  //   kinematic: J_pre' = N_kin J',  J_pre J_pre' = J N_kin J',  N_kin -= J_pre^+ J_pre
+  //              = J_pre' L^+ J_pre (symmetric);
+  //   dynamic:   M^-1 J_pre' = P_dyn J',  J_pre M^-1 J_pre' = J P_dyn J',
+  //              Jbar_pre = P_dyn J' L^+,  P_dyn -= Jbar_pre J_pre M^-1 = Jbar_pre (P_dyn J')'.
+  // Products run over J's non-zero columns; a joint selection reads L off the projector.
+  // Shortcuts: a task whose pseudo-inverse is 0 changes nothing and is skipped
+  // (kinematic: ||J_pre||_F^2 <= absolute_tol, then at both levels, see below; dynamic:
+  // max diag(L) <= absolute_tol, the pseudo-inverse's own rank-0 condition), e.g. a stance
+  // foot in the contact null space; the last task applies its pseudo-inverses to vectors
+  // (no null-space update).
   const Eigen::MatrixXd& J = t.jacobian();
   const double tol = kPinvAbsoluteTol;
-  //  * a joint selection J = S: N_kin is an orthogonal projector and N_dyn M^-1
-  //    is symmetric with N_dyn idempotent, so J_pre J_pre' = S N_kin S' and
-  //    J_pre M^-1 J_pre' = S N_dyn M^-1 S' are read off instead of multiplied.
-  // Kinematic level: position and velocity commands.
-  const bool unit = sparse_product(J, N_kin_, w.Jpre);
   const int d = t.dim();
-  if (w.Jpre.squaredNorm() > tol) {
-    if (unit) {
-      for (int b = 0; b < d; ++b) {
-        for (int a = 0; a < d; ++a) {
-          w.L(a, b) = 0.5 * (N_kin_(row_col_[a], row_col_[b]) + N_kin_(row_col_[b], row_col_[a]));
-        }
-      }
-    } else {
-      w.L.noalias() = w.Jpre * w.Jpre.transpose();
-    }
+  const bool selection = scan_columns(J);
+  if (k_ == 0) return;  // J = 0: nothing to do at either level
+  // Kinematic level: position and velocity commands.
+  project(J, N_kin_, selection, w.JpreT, w.L);
+  const bool in_span = !(w.JpreT.squaredNorm() > tol);
+  if (!in_span) {
     if (update_null_space) {
       w.pinv.compute(w.L, w.L_pinv);
     } else {
@@ -234,34 +258,26 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
     w.r2 = t.desired_vel();
     w.r2.noalias() -= J * qdot_cmd_;
     if (update_null_space) {
-      w.Jpre_pinv.noalias() = w.Jpre.transpose() * w.L_pinv;
+      w.Jpre_pinv.noalias() = w.JpreT.lazyProduct(w.L_pinv);
       dq_.noalias() += w.Jpre_pinv * w.r;
       qdot_cmd_.noalias() += w.Jpre_pinv * w.r2;
-      N_kin_.noalias() -= w.Jpre_pinv * w.Jpre;
+      symmetric_update(N_kin_, w.Jpre_pinv, w.JpreT, d);
     } else {
       w.pinv.apply(w.r, w.s);
-      dq_.noalias() += w.Jpre.transpose() * w.s;
+      dq_.noalias() += w.JpreT * w.s;
       w.pinv.apply(w.r2, w.s);
-      qdot_cmd_.noalias() += w.Jpre.transpose() * w.s;
+      qdot_cmd_.noalias() += w.JpreT * w.s;
     }
   }
   // Acceleration level: dynamically consistent pseudo-inverse.
-  sparse_product(J, N_dyn_, w.Jpre);
-  if (w.Jpre.squaredNorm() * trace_Minv_ <= tol) return;
-  if (d <= kFewRows) {  // a few columns: matrix-vector products, no GEMM packing of M^-1
-    for (int i = 0; i < d; ++i) w.MinvJT.col(i).noalias() = Minv_ * w.Jpre.row(i).transpose();
-  } else {
-    w.MinvJT.noalias() = Minv_ * w.Jpre.transpose();
-  }
-  if (unit) {
-    for (int b = 0; b < d; ++b) {
-      for (int a = 0; a < d; ++a) {
-        w.L(a, b) = 0.5 * (w.MinvJT(row_col_[a], b) + w.MinvJT(row_col_[b], a));
-      }
-    }
-  } else {
-    w.L.noalias() = w.Jpre * w.MinvJT;
-  }
+  // J N_kin = 0 <=> J in the row space of the stack above <=> J N_dyn = 0 (N_kin and N_dyn
+  // have the same range, the stack's null space): such a task (a stance foot) is skipped
+  // here too. Its J P_dyn J' is only rounding noise (~1e-12 on the humanoid, below the
+  // 1e-10 threshold, but P_dyn = M^-1 - ... carries the scale of M^-1), whereas the
+  // kinematic test sees ||J N_kin||^2 ~ 1e-28.
+  if (in_span) return;
+  project(J, P_dyn_, selection, w.MinvJT, w.L);
+  if (w.L.diagonal().maxCoeff() <= tol) return;
   if (update_null_space) {
     w.pinv.compute(w.L, w.L_pinv);
   } else {
@@ -270,9 +286,9 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   w.r = t.xddot_cmd() - t.jdot_v();
   w.r.noalias() -= J * qddot_cmd_;
   if (update_null_space) {
-    w.Jbar.noalias() = w.MinvJT * w.L_pinv;
+    w.Jbar.noalias() = w.MinvJT.lazyProduct(w.L_pinv);
     qddot_cmd_.noalias() += w.Jbar * w.r;
-    N_dyn_.noalias() -= w.Jbar * w.Jpre;
+    symmetric_update(P_dyn_, w.Jbar, w.MinvJT, d);
   } else {
     w.pinv.apply(w.r, w.s);
     qddot_cmd_.noalias() += w.MinvJT * w.s;
@@ -295,9 +311,17 @@ bool Wbic::solve_qp(const RobotSystem& robot) {
     status_ = rpc::qp::QpStatus::Optimal;
     return true;
   }
-  G_.setZero();
-  G_.diagonal().head(nfb_).setConstant(config_.w_floating);
-  G_.diagonal().tail(nf_).setConstant(config_.w_rf);
+  // G depends on the weights only: factorised once and reused while they are unchanged
+  // (QpSolver::solve starts every solve from the stored L^-T).
+  if (!qp_.has_hessian() || hessian_w_[0] != config_.w_floating || hessian_w_[1] != config_.w_rf) {
+    G_.setZero();
+    G_.diagonal().head(nfb_).setConstant(config_.w_floating);
+    G_.diagonal().tail(nf_).setConstant(config_.w_rf);
+    status_ = qp_.set_hessian(G_);
+    if (status_ != rpc::qp::QpStatus::Optimal) return false;
+    hessian_w_[0] = config_.w_floating;
+    hessian_w_[1] = config_.w_rf;
+  }
   g0_.head(nfb_).setZero();
   g0_.tail(nf_) = -config_.w_rf * cs_.F_des;
   CE_.setZero();
@@ -311,8 +335,6 @@ bool Wbic::solve_qp(const RobotSystem& robot) {
   ce0_.tail(nf_).setZero();
   CI_.rightCols(nf_) = cs_.U;
   ci0_ = -cs_.lower;
-  status_ = qp_.set_hessian(G_);
-  if (status_ != rpc::qp::QpStatus::Optimal) return false;
   const auto& res = qp_.solve(g0_, CE_, ce0_, CI_, ci0_, warm_);
   status_ = res.status;
   if (!res.optimal()) {

@@ -14,11 +14,16 @@
 //      N_i = N_{i-1} - J_pre^+ J_pre (kin.),  N_i = N_{i-1} - Jbar_pre J_pre (dyn.),
 //    J^+ = J^T (J J^T)^+ and Jbar = M^-1 J^T (J M^-1 J^T)^+ (PseudoInverse:
 //    rank-revealing pivoted Cholesky, thresholded). e_i is the task position error
-//    (x_des - x, rotation vector). Speed (all exact): J N is summed over the
-//    non-zero columns of J only; a task whose projected Jacobian is below the
-//    pseudo-inverse threshold (a stance foot in the contact null space) is
-//    skipped, since its pseudo-inverse is exactly 0; the last task applies its
-//    pseudo-inverses to vectors (no null-space update, no matrix J_pre^+).
+//    (x_des - x, rotation vector). Speed (all exact): M^-1 from the tree's sparse
+//    L'L factorisation (TreeInverse); the projectors are kept symmetric, N_kin
+//    (orthogonal projector) and P_dyn = N_dyn M^-1, so J_pre' = N_kin J',
+//    M^-1 J_pre' = P_dyn J', J_pre M^-1 J_pre' = J P_dyn J', and the updates are
+//    symmetric rank-d updates; these products run over the non-zero columns of J
+//    only (a joint task reads them off the projectors); a task whose kinematic
+//    projection is below the pseudo-inverse threshold (a stance foot in the
+//    contact null space) is skipped at both levels, since its pseudo-inverses are
+//    0; the last task applies its pseudo-inverses to vectors (no null-space
+//    update, no matrix J_pre^+). The QP Hessian (weights only) is factorised once.
 // 3. QP over x = [delta_f (6, floating base only); F_r (nf)]:
 //      min  w_floating ||delta_f||^2 + w_rf ||F_r - F_r_des||^2
 //      s.t. S_f (M (qddot_cmd + S_f^T delta_f) + nle - Jc^T F_r) = 0,
@@ -77,7 +82,7 @@ class Wbic {
  private:
   struct TaskWorkspace {
     TaskWorkspace(int d, int nv);
-    Eigen::MatrixXd Jpre, Jpre_pinv, L, L_pinv, MinvJT, Jbar;
+    Eigen::MatrixXd JpreT, Jpre_pinv, L, L_pinv, MinvJT, Jbar;  ///< nv x d, except L, L_pinv
     Eigen::VectorXd r, r2, s;
     PseudoInverse pinv;
   };
@@ -86,8 +91,11 @@ class Wbic {
   void prioritize(const TCIContainer& tci);
   void task_step(const Task& t, TaskWorkspace& w, bool update_null_space);
   void inverse_from_cholesky();
-  /// out = J N; returns true when J is a joint selection (rows of the identity).
-  bool sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::MatrixXd& out);
+  /// Non-zero columns of J into cols_ / k_; true when J has at most one non-zero per row.
+  bool scan_columns(const Eigen::MatrixXd& J);
+  /// out = S J', L = J S J' (lower triangle) for a symmetric S, over J's non-zero columns.
+  void project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool selection,
+               Eigen::MatrixXd& out, Eigen::MatrixXd& L) const;
   bool solve_qp(const RobotSystem& robot);
   void finish(const RobotSystem& robot, const VecRef& q);
 
@@ -99,16 +107,16 @@ class Wbic {
   Eigen::LLT<Eigen::MatrixXd> llt_;  ///< dense fallback when M is not tree-structured
   TreeInverse tree_inv_;
   static constexpr double kPinvAbsoluteTol = 1e-10;  ///< PseudoInverse absolute threshold
-  static constexpr int kFewRows = 6;  ///< tasks up to this dim: matrix-vector products
-  double trace_Minv_ = 0.0;
+  int k_ = 0;  ///< number of non-zero columns of the current task's Jacobian (cols_)
   Eigen::MatrixXd Minv_, Linv_, Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
-  Eigen::MatrixXd N_kin_, N_dyn_, Jc_ws_, Nr_ws_, Jcs_, Pcs_, NPcs_, JbJcs_;
+  Eigen::MatrixXd N_kin_, P_dyn_, Jcs_, Pcs_, NPcs_;  ///< P_dyn_ = N_dyn M^-1 (symmetric)
   std::vector<int> cols_, row_col_, stack_cols_;
   Eigen::VectorXd Jc_dot_v_;
   PseudoInverse pinv_c_;
   std::vector<TaskWorkspace> ws_;
   rpc::qp::QpSolver qp_;
   rpc::qp::QpStatus status_ = rpc::qp::QpStatus::InvalidInput;
+  double hessian_w_[2] = {0.0, 0.0};  ///< weights of the factorised QP Hessian
   Eigen::MatrixXd G_, CE_, CI_;
   Eigen::VectorXd g0_, ce0_, ci0_;
   Eigen::VectorXi warm_;
