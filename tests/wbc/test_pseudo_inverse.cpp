@@ -2,6 +2,7 @@
 // against the Moore-Penrose conditions, on random PSD matrices of every rank.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
 #include "rpc/wbc/pseudo_inverse.hpp"
@@ -63,6 +64,36 @@ TEST(PseudoInverse, ApplyEqualsTheMatrixTimesTheVector) {
     }
   }
   EXPECT_LT(worst, 1e-10);
+}
+
+TEST(PseudoInverse, FactorTimesItsTransposeIsThePseudoInverse) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  double worst = 0.0;
+  std::map<std::pair<int, bool>, PseudoInverse> reused;
+  for (int d = 1; d <= 26; ++d) {
+    reused.emplace(std::pair<int, bool>{d, false}, PseudoInverse(d));
+    reused.emplace(std::pair<int, bool>{d, true}, PseudoInverse(d, 1e-9, 1e-10, PseudoInverse::Method::kEigen));
+  }
+  for (int t = 0; t < 400; ++t) {
+    const int d = 1 + t % 26, r = t % (d + 1);
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(d, std::max(r, 1));
+    if (r > 0) B = Eigen::MatrixXd::NullaryExpr(d, r, [&] { return n(rng); });
+    const Eigen::MatrixXd A = B * B.transpose();
+    for (const auto m : {PseudoInverse::Method::kPivotedCholesky, PseudoInverse::Method::kEigen}) {
+      PseudoInverse q(d, 1e-9, 1e-10, m);
+      Eigen::MatrixXd A_pinv(d, d), F = Eigen::MatrixXd::Constant(d, d, 7.0);
+      q.compute(A, A_pinv);
+      // One object per size and method, reused across the matrices: its workspace from
+      // earlier calls must not matter.
+      PseudoInverse& p = reused.at({d, m == PseudoInverse::Method::kEigen});
+      const int k = p.compute_factor(A, F);
+      EXPECT_EQ(k, r) << "d " << d;
+      const Eigen::MatrixXd FFt = F.leftCols(k) * F.leftCols(k).transpose();
+      worst = std::max(worst, (FFt - A_pinv).norm() / std::max(1.0, A_pinv.norm()));
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
 }
 
 }  // namespace

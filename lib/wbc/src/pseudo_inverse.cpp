@@ -41,41 +41,141 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
 void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
   // Lower triangle only (LAPACK dpstrf's scheme): the symmetric swap of r and p
   // exchanges (r,r)/(p,p), (i,r)/(p,i) for r < i < p, (i,r)/(i,p) for i > p, and
-  // rows r and p of the columns already factored.
+  // rows r and p of the columns already factored. Plain loops on the column-major
+  // storage (the sizes are small: Eigen's per-segment overhead dominated).
   const int n = n_;
-  W_.triangularView<Eigen::Lower>() = A.triangularView<Eigen::Lower>();
+  double* w = W_.data();
+  const double* a = A.data();
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) w[i + n * j] = a[i + n * j];
+  }
   for (int i = 0; i < n; ++i) perm_[i] = i;
-  const double thr = std::max(tol_ * W_.diagonal().maxCoeff(), abs_tol_);
+  double dmax = w[0];
+  for (int i = 1; i < n; ++i) dmax = std::max(dmax, w[i + n * i]);
+  const double thr = std::max(tol_ * dmax, abs_tol_);
   int r = 0;
   for (; r < n; ++r) {
     int p = r;
     for (int i = r + 1; i < n; ++i) {
-      if (W_(i, i) > W_(p, p)) p = i;
+      if (w[i + n * i] > w[p + n * p]) p = i;
     }
-    if (!(W_(p, p) > thr)) break;
+    if (!(w[p + n * p] > thr)) break;
     if (p != r) {
-      for (int j = 0; j < r; ++j) std::swap(W_(r, j), W_(p, j));
-      std::swap(W_(r, r), W_(p, p));
-      for (int i = r + 1; i < p; ++i) std::swap(W_(i, r), W_(p, i));
-      for (int i = p + 1; i < n; ++i) std::swap(W_(i, r), W_(i, p));
+      for (int j = 0; j < r; ++j) std::swap(w[r + n * j], w[p + n * j]);
+      std::swap(w[r + n * r], w[p + n * p]);
+      for (int i = r + 1; i < p; ++i) std::swap(w[i + n * r], w[p + n * i]);
+      for (int i = p + 1; i < n; ++i) std::swap(w[i + n * r], w[i + n * p]);
       std::swap(perm_[r], perm_[p]);
     }
-    const double g = std::sqrt(W_(r, r));
-    W_(r, r) = g;
-    W_.col(r).tail(n - r - 1) /= g;
+    double* wr = w + n * r;
+    const double g = std::sqrt(wr[r]);
+    wr[r] = g;
+    for (int i = r + 1; i < n; ++i) wr[i] /= g;
     for (int j = r + 1; j < n; ++j) {  // trailing Schur complement, lower triangle
-      W_.col(j).segment(j, n - j) -= W_(j, r) * W_.col(r).segment(j, n - j);
+      double* wj = w + n * j;
+      const double c = wr[j];
+      for (int i = j; i < n; ++i) wj[i] -= c * wr[i];
     }
   }
   rank_ = r;
   if (r == 0) return;
   // G = lower-trapezoidal first r columns (rows in pivot order).
-  W_.leftCols(r).triangularView<Eigen::StrictlyUpper>().setZero();
-  if (r < n) {  // C = G'G = K K' (K in C_'s lower triangle)
-    auto C = C_.topLeftCorner(r, r);
-    C.noalias() = W_.leftCols(r).transpose() * W_.leftCols(r);
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(C);  // in place, no allocation
+  for (int j = 1; j < r; ++j) {
+    for (int i = 0; i < j; ++i) w[i + n * j] = 0.0;
   }
+  if (r < n) {  // C = G'G = K K' (K in C_'s lower triangle, C_ is n x n)
+    double* c = C_.data();
+    for (int j = 0; j < r; ++j) {
+      for (int i = j; i < r; ++i) {  // G(:, i) . G(:, j), rows >= i (G is lower trapezoidal)
+        double acc = 0.0;
+        const double* gi = w + n * i;
+        const double* gj = w + n * j;
+        for (int k = i; k < n; ++k) acc += gi[k] * gj[k];
+        c[i + n * j] = acc;
+      }
+    }
+    for (int j = 0; j < r; ++j) {  // in-place Cholesky of the r x r block (lower)
+      double* cj = c + n * j;
+      for (int k = 0; k < j; ++k) {
+        const double* ck = c + n * k;
+        const double f = ck[j];
+        for (int i = j; i < r; ++i) cj[i] -= f * ck[i];
+      }
+      const double d = std::sqrt(cj[j]);
+      cj[j] = d;
+      for (int i = j + 1; i < r; ++i) cj[i] /= d;
+    }
+  }
+}
+
+int PseudoInverse::compute_factor(const Eigen::MatrixXd& A, Eigen::MatrixXd& F) {
+  // A^+ = F F', F = P G^-T (full rank) or P G C^-1 (rank r < n), see compute_cholesky.
+  const int n = n_;
+  if (n == 0) {
+    rank_ = 0;
+    return 0;
+  }
+  if (method_ == Method::kEigen) {
+    if (!compute_eigen(A, Y_)) {
+      rank_ = 0;
+      return 0;
+    }
+    int r = 0;
+    for (int i = 0; i < n; ++i) {
+      if (inv_s_(i) > 0.0) F.col(r++) = V_.col(i) * std::sqrt(inv_s_(i));
+    }
+    return r;
+  }
+  if (n == 1) {
+    s_(0) = A(0, 0);
+    rank_ = s_(0) > abs_tol_ ? 1 : 0;
+    if (rank_ == 1) F(0, 0) = 1.0 / std::sqrt(s_(0));
+    return rank_;
+  }
+  factor_cholesky(A);
+  const int r = rank_;
+  if (r == 0) return 0;
+  const double* w = W_.data();
+  double* z = Z_.data();  // n x n workspace
+  if (r == n) {  // Ginv = G^-1 (lower), column by column; F(perm[i], k) = Ginv(k, i)
+    for (int j = 0; j < n; ++j) {
+      double* x = z + n * j;
+      for (int i = 0; i < n; ++i) x[i] = 0.0;
+      x[j] = 1.0;
+      for (int k = j; k < n; ++k) {
+        const double* gk = w + n * k;
+        const double xk = x[k] / gk[k];
+        x[k] = xk;
+        for (int i = k + 1; i < n; ++i) x[i] -= xk * gk[i];
+      }
+    }
+    for (int k = 0; k < n; ++k) {
+      for (int i = 0; i < n; ++i) F(perm_[i], k) = z[k + n * i];
+    }
+    return r;
+  }
+  // Z' = C^-1 G' = K^-T K^-1 G': for each row i of G, y = K^-1 g_i, then K^-T y.
+  const double* c = C_.data();
+  for (int i = 0; i < n; ++i) {
+    double* y = z + n * i;  // column i of Z' (length r), in Z_'s column i
+    for (int j = 0; j < r; ++j) y[j] = w[i + n * j];
+    for (int j = 0; j < r; ++j) {  // forward: K y = g
+      const double* kj = c + n * j;
+      const double yj = y[j] / kj[j];
+      y[j] = yj;
+      for (int l = j + 1; l < r; ++l) y[l] -= yj * kj[l];
+    }
+    for (int j = r - 1; j >= 0; --j) {  // backward: K' y = y
+      const double* kj = c + n * j;
+      double acc = y[j];
+      for (int l = j + 1; l < r; ++l) acc -= kj[l] * y[l];
+      y[j] = acc / kj[j];
+    }
+  }
+  for (int j = 0; j < r; ++j) {
+    for (int i = 0; i < n; ++i) F(perm_[i], j) = z[j + n * i];
+  }
+  return r;
 }
 
 void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {

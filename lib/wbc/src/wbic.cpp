@@ -9,6 +9,7 @@ Wbic::TaskWorkspace::TaskWorkspace(int d, int nv)
       Jpre_pinv(Eigen::MatrixXd::Zero(nv, d)),
       L(Eigen::MatrixXd::Zero(d, d)),
       L_pinv(Eigen::MatrixXd::Zero(d, d)),
+      F(Eigen::MatrixXd::Zero(d, d)),
       MinvJT(Eigen::MatrixXd::Zero(nv, d)),
       Jbar(Eigen::MatrixXd::Zero(nv, d)),
       r(Eigen::VectorXd::Zero(d)),
@@ -36,6 +37,7 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   Jc_ = Z(nc_, nv_);
   Lc_ = Z(nc_, nc_);
   Lc_pinv_ = Z(nc_, nc_);
+  Fc_ = Z(nc_, nc_);
   MinvJcT_ = Z(nv_, nc_);
   Jc_bar_ = Z(nv_, nc_);
   JJt_ = Z(nc_, nc_);
@@ -44,6 +46,7 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   N_kin_ = Z(nv_, nv_);
   P_dyn_ = Z(nv_, nv_);
   Jc_dot_v_ = Eigen::VectorXd::Zero(nc_);
+  Jc_dot_v_ws_ = Eigen::VectorXd::Zero(nc_);
   int max_d = 1;
   for (const auto& t : tci.tasks()) max_d = std::max(max_d, t->dim());
   Minv_ = Z(nv_, nv_);
@@ -74,16 +77,28 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
 
 namespace {
 
-/// N -= A B' for a symmetric result (A B' symmetric in exact arithmetic): the lower
-/// triangle by column axpys, then mirrored, so N stays exactly symmetric.
-void symmetric_update(Eigen::MatrixXd& N, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, int d) {
+/// N -= V V' (V: first r columns), N symmetric: stays exactly symmetric (entry (i, j)
+/// and (j, i) subtract the same products in the same order). Few columns: the full
+/// update by column axpys; more: the lower triangle, mirrored.
+void symmetric_downdate(Eigen::MatrixXd& N, const Eigen::MatrixXd& V, int r) {
   const int n = static_cast<int>(N.rows());
+  const int ldv = static_cast<int>(V.rows());
+  double* nd = N.data();
+  const double* vd = V.data();
+  const bool lower = r > 4;
   for (int j = 0; j < n; ++j) {
-    auto col = N.col(j).tail(n - j);
-    for (int a = 0; a < d; ++a) col.noalias() -= B(j, a) * A.col(a).tail(n - j);
+    double* nj = nd + static_cast<std::ptrdiff_t>(n) * j;
+    const int i0 = lower ? j : 0;
+    for (int a = 0; a < r; ++a) {
+      const double* va = vd + static_cast<std::ptrdiff_t>(ldv) * a;
+      const double c = va[j];
+      if (c == 0.0) continue;
+      for (int i = i0; i < n; ++i) nj[i] -= c * va[i];
+    }
   }
+  if (!lower) return;
   for (int j = 0; j < n; ++j) {
-    for (int i = j + 1; i < n; ++i) N(j, i) = N(i, j);
+    for (int i = j + 1; i < n; ++i) nd[j + static_cast<std::ptrdiff_t>(n) * i] = nd[i + static_cast<std::ptrdiff_t>(n) * j];
   }
 }
 
@@ -113,27 +128,33 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   auto Jcs = Jcs_.leftCols(k);
   for (int a = 0; a < k; ++a) Jcs.col(a) = Jc_.col(stack_cols_[a]);
   // kinematic: Jc^+ = Jc^T (Jc Jc^T)^+,  N_kin = I - Jc^+ Jc (symmetrised: an orthogonal projector)
+  // With (Jc Jc^T)^+ = F F' (PseudoInverse::compute_factor): Jc^+ Jc = V V', V = Jc^T F,
+  // non-zero on the stack columns only.
   JJt_.noalias() = Jcs * Jcs.transpose();
-  pinv_c_.compute(JJt_, JJt_pinv_);
-  auto P = Pcs_.topRows(k);  // rows of Jc^+ on the stack columns (Jc^+ is 0 elsewhere)
-  P.noalias() = Jcs.transpose() * JJt_pinv_;
+  int r = pinv_c_.compute_factor(JJt_, Fc_);
+  auto V = Pcs_.topLeftCorner(k, r);
+  V.noalias() = Jcs.transpose() * Fc_.leftCols(r);
   auto NP = NPcs_.topLeftCorner(k, k);
-  NP.noalias() = P * Jcs;
+  NP.noalias() = V * V.transpose();
   for (int b = 0; b < k; ++b) {
     for (int a = 0; a < k; ++a) {
       N_kin_(stack_cols_[a], stack_cols_[b]) -= 0.5 * (NP(a, b) + NP(b, a));
     }
   }
   // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+,  N_dyn = I - Jbar_c Jc, kept as
-  // P_dyn = N_dyn M^-1 = M^-1 - Jbar_c (M^-1 Jc^T)^T (symmetric).
+  // P_dyn = N_dyn M^-1 = M^-1 - W W' with (Jc M^-1 Jc^T)^+ = F F', W = M^-1 Jc^T F
+  // (symmetric), and qddot_0 = -Jbar_c Jcdot v = -W (F' Jcdot v).
   auto Minv_s = NPcs_.leftCols(k);  // M^-1 on the stack columns (NP is consumed above)
   for (int a = 0; a < k; ++a) Minv_s.col(a) = Minv_.col(stack_cols_[a]);
   MinvJcT_.noalias() = Minv_s * Jcs.transpose();
   Lc_.noalias() = Jc_ * MinvJcT_;
-  pinv_c_.compute(Lc_, Lc_pinv_);
-  Jc_bar_.noalias() = MinvJcT_ * Lc_pinv_;
-  symmetric_update(P_dyn_, Jc_bar_, MinvJcT_, nc_);
-  qddot_cmd_.noalias() -= Jc_bar_ * Jc_dot_v_;  // qddot_cmd_ is zero here
+  r = pinv_c_.compute_factor(Lc_, Fc_);
+  auto W = Jc_bar_.leftCols(r);
+  W.noalias() = MinvJcT_ * Fc_.leftCols(r);
+  symmetric_downdate(P_dyn_, Jc_bar_, r);
+  auto t = Jc_dot_v_ws_.head(r);
+  t.noalias() = Fc_.leftCols(r).transpose() * Jc_dot_v_;
+  qddot_cmd_.noalias() -= W * t;  // qddot_cmd_ is zero here
 }
 
 void Wbic::inverse_from_cholesky() {
@@ -241,15 +262,15 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   // (no null-space update).
   const Eigen::MatrixXd& J = t.jacobian();
   const double tol = kPinvAbsoluteTol;
-  const int d = t.dim();
   const bool selection = scan_columns(J);
   if (k_ == 0) return;  // J = 0: nothing to do at either level
   // Kinematic level: position and velocity commands.
   project(J, N_kin_, selection, w.JpreT, w.L);
   const bool in_span = !(w.JpreT.squaredNorm() > tol);
   if (!in_span) {
+    int rank = 0;
     if (update_null_space) {
-      w.pinv.compute(w.L, w.L_pinv);
+      rank = w.pinv.compute_factor(w.L, w.F);
     } else {
       w.pinv.factor(w.L);
     }
@@ -257,11 +278,18 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
     w.r.noalias() -= J * dq_;
     w.r2 = t.desired_vel();
     w.r2.noalias() -= J * qdot_cmd_;
-    if (update_null_space) {
-      w.Jpre_pinv.noalias() = w.JpreT.lazyProduct(w.L_pinv);
-      dq_.noalias() += w.Jpre_pinv * w.r;
-      qdot_cmd_.noalias() += w.Jpre_pinv * w.r2;
-      symmetric_update(N_kin_, w.Jpre_pinv, w.JpreT, d);
+    if (update_null_space) {  // J_pre^+ = J_pre' F F' = V F', N_kin -= V V'
+      if (rank > 0) {
+        const auto F = w.F.leftCols(rank);
+        auto V = w.Jpre_pinv.leftCols(rank);
+        V.noalias() = w.JpreT.lazyProduct(F);
+        auto s = w.s.head(rank);
+        s.noalias() = F.transpose() * w.r;
+        dq_.noalias() += V * s;
+        s.noalias() = F.transpose() * w.r2;
+        qdot_cmd_.noalias() += V * s;
+        symmetric_downdate(N_kin_, w.Jpre_pinv, rank);
+      }
     } else {
       w.pinv.apply(w.r, w.s);
       dq_.noalias() += w.JpreT * w.s;
@@ -278,17 +306,24 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   if (in_span) return;
   project(J, P_dyn_, selection, w.MinvJT, w.L);
   if (w.L.diagonal().maxCoeff() <= tol) return;
+  int rank = 0;
   if (update_null_space) {
-    w.pinv.compute(w.L, w.L_pinv);
+    rank = w.pinv.compute_factor(w.L, w.F);
   } else {
     w.pinv.factor(w.L);
   }
   w.r = t.xddot_cmd() - t.jdot_v();
   w.r.noalias() -= J * qddot_cmd_;
-  if (update_null_space) {
-    w.Jbar.noalias() = w.MinvJT.lazyProduct(w.L_pinv);
-    qddot_cmd_.noalias() += w.Jbar * w.r;
-    symmetric_update(P_dyn_, w.Jbar, w.MinvJT, d);
+  if (update_null_space) {  // Jbar_pre = (P_dyn J') F F' = W F', P_dyn -= W W'
+    if (rank > 0) {
+      const auto F = w.F.leftCols(rank);
+      auto W = w.Jbar.leftCols(rank);
+      W.noalias() = w.MinvJT.lazyProduct(F);
+      auto s = w.s.head(rank);
+      s.noalias() = F.transpose() * w.r;
+      qddot_cmd_.noalias() += W * s;
+      symmetric_downdate(P_dyn_, w.Jbar, rank);
+    }
   } else {
     w.pinv.apply(w.r, w.s);
     qddot_cmd_.noalias() += w.MinvJT * w.s;

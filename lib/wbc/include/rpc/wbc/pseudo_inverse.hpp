@@ -34,6 +34,10 @@ class PseudoInverse {
   /// Returns false if the QR iteration did not converge (A_pinv then zero).
   bool compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv);
   int size() const { return n_; }
+  /// A^+ = F F' with F n x r (r = rank, returned): F's first r columns are written (F is
+  /// n x n, sized by the caller). Same thresholds as compute(). For symmetric low-rank
+  /// updates X A^+ X' = (X F)(X F)' (WBIC's projectors).
+  int compute_factor(const Eigen::MatrixXd& A, Eigen::MatrixXd& F);
   /// Factorises A (as compute() does) without forming A^+; then apply(b, x)
   /// gives x = A^+ b in O(n r) (kPivotedCholesky). For callers that only need
   /// A^+ times a few vectors (WBIC's last task).

@@ -82,7 +82,7 @@ class Wbic {
  private:
   struct TaskWorkspace {
     TaskWorkspace(int d, int nv);
-    Eigen::MatrixXd JpreT, Jpre_pinv, L, L_pinv, MinvJT, Jbar;  ///< nv x d, except L, L_pinv
+    Eigen::MatrixXd JpreT, Jpre_pinv, L, L_pinv, F, MinvJT, Jbar;  ///< nv x d, except L, L_pinv, F
     Eigen::VectorXd r, r2, s;
     PseudoInverse pinv;
   };
@@ -111,7 +111,8 @@ class Wbic {
   Eigen::MatrixXd Minv_, Linv_, Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
   Eigen::MatrixXd N_kin_, P_dyn_, Jcs_, Pcs_, NPcs_;  ///< P_dyn_ = N_dyn M^-1 (symmetric)
   std::vector<int> cols_, row_col_, stack_cols_;
-  Eigen::VectorXd Jc_dot_v_;
+  Eigen::VectorXd Jc_dot_v_, Jc_dot_v_ws_;
+  Eigen::MatrixXd Fc_;  ///< (stack Gram)^+ = Fc_ Fc_' (first rank columns)
   PseudoInverse pinv_c_;
   std::vector<TaskWorkspace> ws_;
   rpc::qp::QpSolver qp_;
