@@ -72,9 +72,10 @@ void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
     wr[r] = g;
     for (int i = r + 1; i < n; ++i) wr[i] /= g;
     for (int j = r + 1; j < n; ++j) {  // trailing Schur complement, lower triangle
-      double* wj = w + n * j;
+      double* __restrict wj = w + n * j;  // column j, disjoint from column r
+      const double* __restrict wrr = wr;
       const double c = wr[j];
-      for (int i = j; i < n; ++i) wj[i] -= c * wr[i];
+      for (int i = j; i < n; ++i) wj[i] -= c * wrr[i];
     }
   }
   rank_ = r;
@@ -97,9 +98,10 @@ void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
     for (int j = 0; j < r; ++j) {  // in-place Cholesky of the r x r block (lower)
       double* cj = c + n * j;
       for (int k = 0; k < j; ++k) {
-        const double* ck = c + n * k;
+        const double* __restrict ck = c + n * k;
+        double* __restrict cjj = cj;
         const double f = ck[j];
-        for (int i = j; i < r; ++i) cj[i] -= f * ck[i];
+        for (int i = j; i < r; ++i) cjj[i] -= f * ck[i];
       }
       const double d = std::sqrt(cj[j]);
       cj[j] = d;
@@ -143,10 +145,11 @@ int PseudoInverse::compute_factor(const Eigen::MatrixXd& A, Eigen::MatrixXd& F) 
       for (int i = 0; i < n; ++i) x[i] = 0.0;
       x[j] = 1.0;
       for (int k = j; k < n; ++k) {
-        const double* gk = w + n * k;
-        const double xk = x[k] / gk[k];
-        x[k] = xk;
-        for (int i = k + 1; i < n; ++i) x[i] -= xk * gk[i];
+        const double* __restrict gk = w + n * k;  // W_ and Z_: distinct matrices
+        double* __restrict xx = x;
+        const double xk = xx[k] / gk[k];
+        xx[k] = xk;
+        for (int i = k + 1; i < n; ++i) xx[i] -= xk * gk[i];
       }
     }
     for (int k = 0; k < n; ++k) {

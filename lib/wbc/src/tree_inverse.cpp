@@ -29,13 +29,20 @@ TreeInverse::TreeInverse(const std::vector<int>& dof_parent)
     }
   }
   desc_off_[n] = static_cast<int>(desc_.size());
+  desc_end_.assign(n, -1);  // depth-first numbering: the descendants of k are k+1 .. k+size-1
+  for (int k = 0; k < n; ++k) {
+    const int size = desc_off_[k + 1] - desc_off_[k];
+    bool contiguous = true;
+    for (int t = 0; t < size; ++t) contiguous = contiguous && desc_[desc_off_[k] + t] == k + t;
+    if (contiguous) desc_end_[k] = k + size;
+  }
   for (int j = 0; j < n; ++j) {
     for (int i = j + 1; i < n; ++i) {
       if (!is_anc[static_cast<std::size_t>(i) * n + j]) off_pattern_.push_back(i + n * j);
     }
   }
   U_ = Eigen::MatrixXd::Zero(n, n);
-  Xt_ = Eigen::MatrixXd::Zero(n, n);
+  X_ = Eigen::MatrixXd::Zero(n, n);
 }
 
 bool TreeInverse::compute(const Eigen::MatrixXd& M, Eigen::MatrixXd& Minv) {
@@ -69,30 +76,40 @@ bool TreeInverse::compute(const Eigen::MatrixXd& M, Eigen::MatrixXd& Minv) {
     }
   }
   // X = L^-1 (same pattern), rows root first: X(i, j) = -X(i, i) sum_m L(i, m) X(m, j), m on
-  // the chain from parent(i) up to j.  Xt_(j, i) = X(i, j).
+  // the chain from parent(i) up to j.
+  double* x = X_.data();
   for (int i = 0; i < n; ++i) {
     const double* li = &U_(0, i);
-    double* xi = &Xt_(0, i);
     const double xii = 1.0 / li[i];
-    xi[i] = xii;
+    x[i + static_cast<std::ptrdiff_t>(n) * i] = xii;
     const int a0 = anc_off_[i], a1 = anc_off_[i + 1];
     for (int t = a0; t < a1; ++t) {
       const int j = anc[t];
+      const double* xj = x + static_cast<std::ptrdiff_t>(n) * j;
       double s = 0.0;
-      for (int u = a0; u <= t; ++u) s += li[anc[u]] * Xt_(j, anc[u]);
-      xi[j] = -xii * s;
+      for (int u = a0; u <= t; ++u) s += li[anc[u]] * xj[anc[u]];
+      x[i + static_cast<std::ptrdiff_t>(n) * j] = -xii * s;
     }
   }
   // M^-1 = X X' = sum_k x_k x_k', x_k non-zero on the descendants of k (lower triangle).
   Minv.setZero();
   const int* desc = desc_.data();
   for (int k = 0; k < n; ++k) {
+    const double* xk = x + static_cast<std::ptrdiff_t>(n) * k;
+    const int e = desc_end_[k];
+    if (e >= 0) {  // contiguous descendants: column segments
+      for (int q = k; q < e; ++q) {
+        Eigen::Map<Eigen::VectorXd>(&Minv(q, q), e - q).noalias() +=
+            xk[q] * Eigen::Map<const Eigen::VectorXd>(xk + q, e - q);
+      }
+      continue;
+    }
     const int d0 = desc_off_[k], d1 = desc_off_[k + 1];
     for (int a = d0; a < d1; ++a) {
       const int q = desc[a];
-      const double xq = Xt_(k, q);
+      const double xq = xk[q];
       double* mq = &Minv(0, q);
-      for (int b = a; b < d1; ++b) mq[desc[b]] += Xt_(k, desc[b]) * xq;
+      for (int b = a; b < d1; ++b) mq[desc[b]] += xk[desc[b]] * xq;
     }
   }
   for (int j = 0; j < n; ++j) {

@@ -77,23 +77,41 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
 
 namespace {
 
-/// N -= V V' (V: first r columns), N symmetric: stays exactly symmetric (entry (i, j)
-/// and (j, i) subtract the same products in the same order). Few columns: the full
-/// update by column axpys; more: the lower triangle, mirrored.
+/// N -= V V' (V: first r columns), N symmetric: stays exactly symmetric (entries (i, j)
+/// and (j, i) subtract the same products, grouped and summed in the same order). Column
+/// j gets -sum_a V(j, a) V(:, a) in groups of up to four columns of V (one vectorised pass
+/// over N's column per group). Few columns: the full update; more: the lower triangle,
+/// mirrored.
 void symmetric_downdate(Eigen::MatrixXd& N, const Eigen::MatrixXd& V, int r) {
+  using Seg = Eigen::Map<Eigen::VectorXd>;
+  using CSeg = Eigen::Map<const Eigen::VectorXd>;
   const int n = static_cast<int>(N.rows());
-  const int ldv = static_cast<int>(V.rows());
+  const std::ptrdiff_t ldv = V.rows();
   double* nd = N.data();
   const double* vd = V.data();
   const bool lower = r > 4;
   for (int j = 0; j < n; ++j) {
-    double* nj = nd + static_cast<std::ptrdiff_t>(n) * j;
-    const int i0 = lower ? j : 0;
-    for (int a = 0; a < r; ++a) {
-      const double* va = vd + static_cast<std::ptrdiff_t>(ldv) * a;
-      const double c = va[j];
-      if (c == 0.0) continue;
-      for (int i = i0; i < n; ++i) nj[i] -= c * va[i];
+    const int i0 = lower ? j : 0, m = n - i0;
+    Seg col(nd + static_cast<std::ptrdiff_t>(n) * j + i0, m);
+    for (int a = 0; a < r; a += 4) {
+      const double* v0 = vd + ldv * a + i0;
+      switch (std::min(4, r - a)) {
+        case 1:
+          col.noalias() -= v0[j - i0] * CSeg(v0, m);
+          break;
+        case 2:
+          col.noalias() -= v0[j - i0] * CSeg(v0, m) + v0[ldv + j - i0] * CSeg(v0 + ldv, m);
+          break;
+        case 3:
+          col.noalias() -= v0[j - i0] * CSeg(v0, m) + v0[ldv + j - i0] * CSeg(v0 + ldv, m) +
+                           v0[2 * ldv + j - i0] * CSeg(v0 + 2 * ldv, m);
+          break;
+        default:
+          col.noalias() -= v0[j - i0] * CSeg(v0, m) + v0[ldv + j - i0] * CSeg(v0 + ldv, m) +
+                           v0[2 * ldv + j - i0] * CSeg(v0 + 2 * ldv, m) +
+                           v0[3 * ldv + j - i0] * CSeg(v0 + 3 * ldv, m);
+          break;
+      }
     }
   }
   if (!lower) return;
@@ -206,18 +224,23 @@ bool Wbic::scan_columns(const Eigen::MatrixXd& J) {
   return selection;
 }
 
-void Wbic::project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool selection,
-                   Eigen::MatrixXd& out, Eigen::MatrixXd& L) const {
+double Wbic::project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool selection,
+                     Eigen::MatrixXd& out, Eigen::MatrixXd& L, bool form_out) const {
   // out = S J' (nv x d) and L = J S J' (d x d, lower triangle), S symmetric, summed over
-  // the non-zero columns of J; a selection reads L off S.
+  // the non-zero columns of J; a selection reads L off S (and, with form_out false, leaves
+  // out alone: the caller uses S's columns). Returns ||S J'||_F^2.
   const int d = static_cast<int>(J.rows());
+  double sq = 0.0;
   if (selection) {
     for (int i = 0; i < d; ++i) {
       const int c = row_col_[i];
       if (c < 0) {
-        out.col(i).setZero();
-      } else {
+        if (form_out) out.col(i).setZero();
+      } else if (form_out) {
         out.col(i) = J(i, c) * S.col(c);
+        sq += out.col(i).squaredNorm();
+      } else {
+        sq += J(i, c) * J(i, c) * S.col(c).squaredNorm();
       }
     }
     for (int b = 0; b < d; ++b) {
@@ -226,7 +249,7 @@ void Wbic::project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool sele
         L(a, b) = ca < 0 || cb < 0 ? 0.0 : J(a, ca) * J(b, cb) * S(ca, cb);
       }
     }
-    return;
+    return sq;
   }
   const int k = k_;
   if (2 * k > nv_) {  // dense rows: matrix-vector products
@@ -244,6 +267,16 @@ void Wbic::project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool sele
       for (int c = 0; c < k; ++c) acc += J(a, cols_[c]) * out(cols_[c], b);
       L(a, b) = acc;
     }
+  }
+  return out.squaredNorm();
+}
+
+void Wbic::add_selected(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S,
+                        const Eigen::VectorXd& s, Eigen::VectorXd& x) const {
+  // x += S J' s for a selection J (row i: J(i, row_col_[i]) e'), straight from S's columns.
+  for (int i = 0; i < static_cast<int>(J.rows()); ++i) {
+    const int c = row_col_[i];
+    if (c >= 0) x.noalias() += (J(i, c) * s(i)) * S.col(c);
   }
 }
 
@@ -265,8 +298,10 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   const bool selection = scan_columns(J);
   if (k_ == 0) return;  // J = 0: nothing to do at either level
   // Kinematic level: position and velocity commands.
-  project(J, N_kin_, selection, w.JpreT, w.L);
-  const bool in_span = !(w.JpreT.squaredNorm() > tol);
+  // The last task with a selection J (a joint task) uses the projectors' columns directly.
+  const bool form = update_null_space || !selection;
+  const double sq = project(J, N_kin_, selection, w.JpreT, w.L, form);
+  const bool in_span = !(sq > tol);
   if (!in_span) {
     int rank = 0;
     if (update_null_space) {
@@ -292,9 +327,17 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
       }
     } else {
       w.pinv.apply(w.r, w.s);
-      dq_.noalias() += w.JpreT * w.s;
+      if (form) {
+        dq_.noalias() += w.JpreT * w.s;
+      } else {
+        add_selected(J, N_kin_, w.s, dq_);
+      }
       w.pinv.apply(w.r2, w.s);
-      qdot_cmd_.noalias() += w.JpreT * w.s;
+      if (form) {
+        qdot_cmd_.noalias() += w.JpreT * w.s;
+      } else {
+        add_selected(J, N_kin_, w.s, qdot_cmd_);
+      }
     }
   }
   // Acceleration level: dynamically consistent pseudo-inverse.
@@ -304,7 +347,7 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   // 1e-10 threshold, but P_dyn = M^-1 - ... carries the scale of M^-1), whereas the
   // kinematic test sees ||J N_kin||^2 ~ 1e-28.
   if (in_span) return;
-  project(J, P_dyn_, selection, w.MinvJT, w.L);
+  project(J, P_dyn_, selection, w.MinvJT, w.L, form);
   if (w.L.diagonal().maxCoeff() <= tol) return;
   int rank = 0;
   if (update_null_space) {
@@ -326,7 +369,11 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
     }
   } else {
     w.pinv.apply(w.r, w.s);
-    qddot_cmd_.noalias() += w.MinvJT * w.s;
+    if (form) {
+      qddot_cmd_.noalias() += w.MinvJT * w.s;
+    } else {
+      add_selected(J, P_dyn_, w.s, qddot_cmd_);
+    }
   }
 }
 

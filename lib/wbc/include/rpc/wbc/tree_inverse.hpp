@@ -37,9 +37,10 @@ class TreeInverse {
   bool valid_ = false;
   std::vector<int> anc_, anc_off_;    ///< proper ancestors of i, nearest first: anc_[anc_off_[i] ..]
   std::vector<int> desc_, desc_off_;  ///< descendants of k and k itself, ascending
+  std::vector<int> desc_end_;         ///< k + their number when they are k, k+1, ..; else -1
   std::vector<int> off_pattern_;      ///< linear indices (column-major) of the lower-triangle zeros
   Eigen::MatrixXd U_;                 ///< U_(j, i) = L(i, j): row i of L in column i (contiguous)
-  Eigen::MatrixXd Xt_;                ///< Xt_(j, i) = X(i, j)
+  Eigen::MatrixXd X_;                 ///< X = L^-1 (lower, tree pattern)
 };
 
 }  // namespace rpc::wbc

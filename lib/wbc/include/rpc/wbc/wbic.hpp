@@ -93,9 +93,13 @@ class Wbic {
   void inverse_from_cholesky();
   /// Non-zero columns of J into cols_ / k_; true when J has at most one non-zero per row.
   bool scan_columns(const Eigen::MatrixXd& J);
-  /// out = S J', L = J S J' (lower triangle) for a symmetric S, over J's non-zero columns.
-  void project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool selection,
-               Eigen::MatrixXd& out, Eigen::MatrixXd& L) const;
+  /// out = S J', L = J S J' (lower triangle) for a symmetric S, over J's non-zero columns;
+  /// returns ||S J'||_F^2. A selection with form_out false leaves out alone.
+  double project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool selection,
+                 Eigen::MatrixXd& out, Eigen::MatrixXd& L, bool form_out) const;
+  /// x += S J' s for a selection J.
+  void add_selected(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, const Eigen::VectorXd& s,
+                    Eigen::VectorXd& x) const;
   bool solve_qp(const RobotSystem& robot);
   void finish(const RobotSystem& robot, const VecRef& q);
 
