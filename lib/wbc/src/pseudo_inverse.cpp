@@ -39,69 +39,82 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
 }
 
 void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
-  // Lower triangle only (LAPACK dpstrf's scheme): the symmetric swap of r and p
-  // exchanges (r,r)/(p,p), (i,r)/(p,i) for r < i < p, (i,r)/(i,p) for i > p, and
-  // rows r and p of the columns already factored. Plain loops on the column-major
-  // storage (the sizes are small: Eigen's per-segment overhead dominated).
+  // Left-looking diagonally pivoted Cholesky (lower triangle of A read): step r takes the
+  // largest remaining Schur-complement diagonal d(p) and forms only that column of G,
+  // g_r = (A(:, p) - G(:, <r) G(p, <r)') / sqrt(d(p)) (zero on the rows already pivoted),
+  // then d -= g_r.^2. O(n r^2) instead of the right-looking O(n^2 r) trailing updates (the
+  // joint task: n = 25, r ~ 10). G is built in the original row order (Y_), then stored
+  // in pivot order in W_ (lower trapezoidal, perm_ as before).
   const int n = n_;
-  double* w = W_.data();
   const double* a = A.data();
-  for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) w[i + n * j] = a[i + n * j];
+  double* g = Y_.data();
+  double* dg = t_.data();  // Schur-complement diagonal
+  double* done = y_.data();  // 1 on the rows pivoted so far
+  double dmax = a[0];
+  for (int i = 0; i < n; ++i) {
+    dg[i] = a[i + n * i];
+    dmax = std::max(dmax, dg[i]);
+    done[i] = 0.0;
   }
-  for (int i = 0; i < n; ++i) perm_[i] = i;
-  double dmax = w[0];
-  for (int i = 1; i < n; ++i) dmax = std::max(dmax, w[i + n * i]);
   const double thr = std::max(tol_ * dmax, abs_tol_);
   int r = 0;
   for (; r < n; ++r) {
-    int p = r;
-    for (int i = r + 1; i < n; ++i) {
-      if (w[i + n * i] > w[p + n * p]) p = i;
+    int p = -1;
+    for (int i = 0; i < n; ++i) {
+      if (done[i] == 0.0 && (p < 0 || dg[i] > dg[p])) p = i;
     }
-    if (!(w[p + n * p] > thr)) break;
-    if (p != r) {
-      for (int j = 0; j < r; ++j) std::swap(w[r + n * j], w[p + n * j]);
-      std::swap(w[r + n * r], w[p + n * p]);
-      for (int i = r + 1; i < p; ++i) std::swap(w[i + n * r], w[p + n * i]);
-      for (int i = p + 1; i < n; ++i) std::swap(w[i + n * r], w[i + n * p]);
-      std::swap(perm_[r], perm_[p]);
+    if (!(dg[p] > thr)) break;
+    double* __restrict gr = g + n * r;
+    for (int i = 0; i < p; ++i) gr[i] = a[p + n * i];
+    for (int i = p; i < n; ++i) gr[i] = a[i + n * p];
+    for (int j = 0; j < r; ++j) {
+      const double* __restrict gj = g + n * j;
+      const double c = gj[p];
+      if (c == 0.0) continue;
+      for (int i = 0; i < n; ++i) gr[i] -= c * gj[i];
     }
-    double* wr = w + n * r;
-    const double g = std::sqrt(wr[r]);
-    wr[r] = g;
-    for (int i = r + 1; i < n; ++i) wr[i] /= g;
-    for (int j = r + 1; j < n; ++j) {  // trailing Schur complement, lower triangle
-      double* __restrict wj = w + n * j;  // column j, disjoint from column r
-      const double* __restrict wrr = wr;
-      const double c = wr[j];
-      for (int i = j; i < n; ++i) wj[i] -= c * wrr[i];
+    const double piv = std::sqrt(dg[p]);
+    done[p] = 1.0;
+    for (int i = 0; i < n; ++i) {
+      if (done[i] != 0.0) {
+        gr[i] = 0.0;
+      } else {
+        gr[i] /= piv;
+        dg[i] -= gr[i] * gr[i];
+      }
     }
+    gr[p] = piv;
+    perm_[r] = p;
   }
   rank_ = r;
+  int k = r;
+  for (int i = 0; i < n; ++i) {
+    if (done[i] == 0.0) perm_[k++] = i;
+  }
   if (r == 0) return;
-  // G = lower-trapezoidal first r columns (rows in pivot order).
-  for (int j = 1; j < r; ++j) {
-    for (int i = 0; i < j; ++i) w[i + n * j] = 0.0;
+  double* w = W_.data();
+  for (int j = 0; j < r; ++j) {
+    const double* gj = g + n * j;
+    for (int i = 0; i < n; ++i) w[i + n * j] = gj[perm_[i]];
   }
   if (r < n) {  // C = G'G = K K' (K in C_'s lower triangle, C_ is n x n)
     double* c = C_.data();
     for (int j = 0; j < r; ++j) {
-      for (int i = j; i < r; ++i) {  // G(:, i) . G(:, j), rows >= i (G is lower trapezoidal)
+      for (int i = j; i < r; ++i) {
         double acc = 0.0;
-        const double* gi = w + n * i;
-        const double* gj = w + n * j;
-        for (int k = i; k < n; ++k) acc += gi[k] * gj[k];
+        const double* gi = g + n * i;
+        const double* gj = g + n * j;
+        for (int l = 0; l < n; ++l) acc += gi[l] * gj[l];
         c[i + n * j] = acc;
       }
     }
     for (int j = 0; j < r; ++j) {  // in-place Cholesky of the r x r block (lower)
       double* cj = c + n * j;
-      for (int k = 0; k < j; ++k) {
-        const double* __restrict ck = c + n * k;
+      for (int l = 0; l < j; ++l) {
+        const double* __restrict cl = c + n * l;
         double* __restrict cjj = cj;
-        const double f = ck[j];
-        for (int i = j; i < r; ++i) cjj[i] -= f * ck[i];
+        const double f = cl[j];
+        for (int i = j; i < r; ++i) cjj[i] -= f * cl[i];
       }
       const double d = std::sqrt(cj[j]);
       cj[j] = d;

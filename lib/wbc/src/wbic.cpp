@@ -77,11 +77,10 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
 
 namespace {
 
-/// N -= V V' (V: first r columns), N symmetric: stays exactly symmetric (entries (i, j)
-/// and (j, i) subtract the same products, grouped and summed in the same order). Column
-/// j gets -sum_a V(j, a) V(:, a) in groups of up to four columns of V (one vectorised pass
-/// over N's column per group). Few columns: the full update; more: the lower triangle,
-/// mirrored.
+/// N -= V V' (V: first r columns), N symmetric: the lower triangle, column j getting
+/// -sum_a V(j, a) V(j:, a) in groups of up to four columns of V (one vectorised pass per
+/// group), then mirrored, so N stays exactly symmetric. (The full update without mirror,
+/// or a GEMM, measured 0.4-1 % more instructions per WBIC tick.)
 void symmetric_downdate(Eigen::MatrixXd& N, const Eigen::MatrixXd& V, int r) {
   using Seg = Eigen::Map<Eigen::VectorXd>;
   using CSeg = Eigen::Map<const Eigen::VectorXd>;
@@ -89,9 +88,8 @@ void symmetric_downdate(Eigen::MatrixXd& N, const Eigen::MatrixXd& V, int r) {
   const std::ptrdiff_t ldv = V.rows();
   double* nd = N.data();
   const double* vd = V.data();
-  const bool lower = r > 4;
   for (int j = 0; j < n; ++j) {
-    const int i0 = lower ? j : 0, m = n - i0;
+    const int i0 = j, m = n - j;
     Seg col(nd + static_cast<std::ptrdiff_t>(n) * j + i0, m);
     for (int a = 0; a < r; a += 4) {
       const double* v0 = vd + ldv * a + i0;
@@ -114,7 +112,6 @@ void symmetric_downdate(Eigen::MatrixXd& N, const Eigen::MatrixXd& V, int r) {
       }
     }
   }
-  if (!lower) return;
   for (int j = 0; j < n; ++j) {
     for (int i = j + 1; i < n; ++i) nd[j + static_cast<std::ptrdiff_t>(n) * i] = nd[i + static_cast<std::ptrdiff_t>(n) * j];
   }
