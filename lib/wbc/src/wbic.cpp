@@ -6,12 +6,11 @@ namespace rpc::wbc {
 
 Wbic::TaskWorkspace::TaskWorkspace(int d, int nv)
     : JpreT(Eigen::MatrixXd::Zero(nv, d)),
-      Jpre_pinv(Eigen::MatrixXd::Zero(nv, d)),
+      V(Eigen::MatrixXd::Zero(nv, d)),
       L(Eigen::MatrixXd::Zero(d, d)),
-      L_pinv(Eigen::MatrixXd::Zero(d, d)),
       F(Eigen::MatrixXd::Zero(d, d)),
       MinvJT(Eigen::MatrixXd::Zero(nv, d)),
-      Jbar(Eigen::MatrixXd::Zero(nv, d)),
+      W(Eigen::MatrixXd::Zero(nv, d)),
       r(Eigen::VectorXd::Zero(d)),
       r2(Eigen::VectorXd::Zero(d)),
       s(Eigen::VectorXd::Zero(d)),
@@ -36,13 +35,10 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   const auto Z = [](int r, int c) { return Eigen::MatrixXd::Zero(r, c); };
   Jc_ = Z(nc_, nv_);
   Lc_ = Z(nc_, nc_);
-  Lc_pinv_ = Z(nc_, nc_);
   Fc_ = Z(nc_, nc_);
   MinvJcT_ = Z(nv_, nc_);
-  Jc_bar_ = Z(nv_, nc_);
+  Wc_ = Z(nv_, nc_);
   JJt_ = Z(nc_, nc_);
-  JJt_pinv_ = Z(nc_, nc_);
-  Jc_pinv_ = Z(nv_, nc_);
   N_kin_ = Z(nv_, nv_);
   P_dyn_ = Z(nv_, nv_);
   Jc_dot_v_ = Eigen::VectorXd::Zero(nc_);
@@ -164,9 +160,9 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   MinvJcT_.noalias() = Minv_s * Jcs.transpose();
   Lc_.noalias() = Jc_ * MinvJcT_;
   r = pinv_c_.compute_factor(Lc_, Fc_);
-  auto W = Jc_bar_.leftCols(r);
+  auto W = Wc_.leftCols(r);
   W.noalias() = MinvJcT_ * Fc_.leftCols(r);
-  symmetric_downdate(P_dyn_, Jc_bar_, r);
+  symmetric_downdate(P_dyn_, Wc_, r);
   auto t = Jc_dot_v_ws_.head(r);
   t.noalias() = Fc_.leftCols(r).transpose() * Jc_dot_v_;
   qddot_cmd_.noalias() -= W * t;  // qddot_cmd_ is zero here
@@ -313,14 +309,14 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
     if (update_null_space) {  // J_pre^+ = J_pre' F F' = V F', N_kin -= V V'
       if (rank > 0) {
         const auto F = w.F.leftCols(rank);
-        auto V = w.Jpre_pinv.leftCols(rank);
+        auto V = w.V.leftCols(rank);
         V.noalias() = w.JpreT.lazyProduct(F);
         auto s = w.s.head(rank);
         s.noalias() = F.transpose() * w.r;
         dq_.noalias() += V * s;
         s.noalias() = F.transpose() * w.r2;
         qdot_cmd_.noalias() += V * s;
-        symmetric_downdate(N_kin_, w.Jpre_pinv, rank);
+        symmetric_downdate(N_kin_, w.V, rank);
       }
     } else {
       w.pinv.apply(w.r, w.s);
@@ -357,12 +353,12 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
   if (update_null_space) {  // Jbar_pre = (P_dyn J') F F' = W F', P_dyn -= W W'
     if (rank > 0) {
       const auto F = w.F.leftCols(rank);
-      auto W = w.Jbar.leftCols(rank);
+      auto W = w.W.leftCols(rank);
       W.noalias() = w.MinvJT.lazyProduct(F);
       auto s = w.s.head(rank);
       s.noalias() = F.transpose() * w.r;
       qddot_cmd_.noalias() += W * s;
-      symmetric_downdate(P_dyn_, w.Jbar, rank);
+      symmetric_downdate(P_dyn_, w.W, rank);
     }
   } else {
     w.pinv.apply(w.r, w.s);

@@ -17,8 +17,10 @@
 //    (x_des - x, rotation vector). Speed (all exact): M^-1 from the tree's sparse
 //    L'L factorisation (TreeInverse); the projectors are kept symmetric, N_kin
 //    (orthogonal projector) and P_dyn = N_dyn M^-1, so J_pre' = N_kin J',
-//    M^-1 J_pre' = P_dyn J', J_pre M^-1 J_pre' = J P_dyn J', and the updates are
-//    symmetric rank-d updates; these products run over the non-zero columns of J
+//    M^-1 J_pre' = P_dyn J', J_pre M^-1 J_pre' = J P_dyn J', and with L^+ = F F'
+//    (PseudoInverse::compute_factor) the updates are symmetric rank-r downdates
+//    N_kin -= V V', V = J_pre' F, and P_dyn -= W W', W = P_dyn J' F (no J_pre^+ or
+//    Jbar matrices); these products run over the non-zero columns of J
 //    only (a joint task reads them off the projectors); a task whose kinematic
 //    projection is below the pseudo-inverse threshold (a stance foot in the
 //    contact null space) is skipped at both levels, since its pseudo-inverses are
@@ -82,7 +84,9 @@ class Wbic {
  private:
   struct TaskWorkspace {
     TaskWorkspace(int d, int nv);
-    Eigen::MatrixXd JpreT, Jpre_pinv, L, L_pinv, F, MinvJT, Jbar;  ///< nv x d, except L, L_pinv, F
+    // nv x d: J_pre' = N_kin J', V = J_pre' F, M^-1 J_pre' = P_dyn J', W = (P_dyn J') F;
+    // d x d: L (J N_kin J' or J P_dyn J', lower triangle), F (L^+ = F F').
+    Eigen::MatrixXd JpreT, V, L, F, MinvJT, W;
     Eigen::VectorXd r, r2, s;
     PseudoInverse pinv;
   };
@@ -112,7 +116,7 @@ class Wbic {
   TreeInverse tree_inv_;
   static constexpr double kPinvAbsoluteTol = 1e-10;  ///< PseudoInverse absolute threshold
   int k_ = 0;  ///< number of non-zero columns of the current task's Jacobian (cols_)
-  Eigen::MatrixXd Minv_, Linv_, Jc_, Lc_, Lc_pinv_, MinvJcT_, Jc_bar_, JJt_, JJt_pinv_, Jc_pinv_;
+  Eigen::MatrixXd Minv_, Linv_, Jc_, Lc_, MinvJcT_, Wc_, JJt_;
   Eigen::MatrixXd N_kin_, P_dyn_, Jcs_, Pcs_, NPcs_;  ///< P_dyn_ = N_dyn M^-1 (symmetric)
   std::vector<int> cols_, row_col_, stack_cols_;
   Eigen::VectorXd Jc_dot_v_, Jc_dot_v_ws_;
