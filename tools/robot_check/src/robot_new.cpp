@@ -176,12 +176,13 @@ int branch_of(const Model& model, int body) {
   return b;
 }
 
-// The couplings the generator adds (rolling joints, see derive_couplings), besides the URDF's.
-std::vector<rpc::model::JointCoupling> g_extra_couplings;
+// `extra`: the couplings the generator adds (rolling joints, see derive_couplings; kept in
+// DerivedRobot::couplings), besides the URDF's.
+using Couplings = std::vector<rpc::model::JointCoupling>;
 
-void apply_couplings(const Model& model, Eigen::VectorXd& q) {
-  std::vector<rpc::model::JointCoupling> all = model.couplings();
-  all.insert(all.end(), g_extra_couplings.begin(), g_extra_couplings.end());
+void apply_couplings(const Model& model, const Couplings& extra, Eigen::VectorXd& q) {
+  Couplings all = model.couplings();
+  all.insert(all.end(), extra.begin(), extra.end());
   for (const auto& c : all) {
     const auto& s = model.joints()[static_cast<std::size_t>(model.joint_index(c.slave))];
     const auto& m = model.joints()[static_cast<std::size_t>(model.joint_index(c.master))];
@@ -189,11 +190,11 @@ void apply_couplings(const Model& model, Eigen::VectorXd& q) {
   }
 }
 
-bool is_slave(const Model& model, int joint) {
+bool is_slave(const Model& model, const Couplings& extra, int joint) {
   for (const auto& c : model.couplings()) {
     if (c.slave == model.joints()[static_cast<std::size_t>(joint)].name) return true;
   }
-  for (const auto& c : g_extra_couplings) {
+  for (const auto& c : extra) {
     if (c.slave == model.joints()[static_cast<std::size_t>(joint)].name) return true;
   }
   return false;
@@ -206,7 +207,8 @@ std::vector<rpc::model::JointCoupling> derive_couplings(const Model& model, Data
   std::vector<rpc::model::JointCoupling> out;
   rpc::model::forward_kinematics(model, data, q0);
   for (const auto& j : model.joints()) {
-    if (j.effort_limit > 0.0 || is_slave(model, model.joint_index(j.name))) continue;
+    // Only the URDF's couplings count here: the derived ones are what this function finds.
+    if (j.effort_limit > 0.0 || is_slave(model, Couplings{}, model.joint_index(j.name))) continue;
     const Eigen::Vector3d axis = data.X_WB[j.body].R * model.bodies()[static_cast<std::size_t>(j.body)].axis;
     std::string master;
     for (const auto& b : model.bodies()) {
@@ -364,15 +366,15 @@ double pitch_of(const Eigen::Matrix3d& R) {  // rotation about world y of R (R ~
   return std::atan2(R(0, 2), R(2, 2));
 }
 
-void crouch_leg(const Model& model, Data& data, const DerivedFoot& foot, double crouch, bool keep_level,
-                Eigen::VectorXd& q) {
+void crouch_leg(const Model& model, const Couplings& extra, Data& data, const DerivedFoot& foot, double crouch,
+                bool keep_level, Eigen::VectorXd& q) {
   const int fi = model.frame_index(foot.frame);
   rpc::model::forward_kinematics(model, data, q);
   std::vector<int> pitch;
   for (int j : chain_joints(model, model.frames()[fi].body)) {
     const auto& jt = model.joints()[static_cast<std::size_t>(j)];
     const auto& b = model.bodies()[static_cast<std::size_t>(jt.body)];
-    if (jt.type != rpc::model::JointType::kRevolute || is_slave(model, j) || jt.effort_limit <= 0.0) continue;
+    if (jt.type != rpc::model::JointType::kRevolute || is_slave(model, extra, j) || jt.effort_limit <= 0.0) continue;
     if (std::abs((data.X_WB[jt.body].R * b.axis).y()) > 0.95) pitch.push_back(j);
   }
   if (pitch.size() < 2) {
@@ -391,7 +393,7 @@ void crouch_leg(const Model& model, Data& data, const DerivedFoot& foot, double 
 
   auto residual = [&](const Eigen::VectorXd& qq) {
     Eigen::VectorXd qc = qq;
-    apply_couplings(model, qc);
+    apply_couplings(model, extra, qc);
     rpc::model::forward_kinematics(model, data, qc);
     Eigen::VectorXd r(static_cast<Eigen::Index>(k));
     r[0] = data.X_WF[fi].p.x() - target.x();
@@ -440,7 +442,7 @@ void crouch_leg(const Model& model, Data& data, const DerivedFoot& foot, double 
     if (!solve(s, qq)) continue;
     if (signs.size() == 2 && best.size() == 0) {
       Eigen::VectorXd qc = qq;
-      apply_couplings(model, qc);
+      apply_couplings(model, extra, qc);
       rpc::model::forward_kinematics(model, data, qc);
       const double knee_x = data.X_WB[knee.body].p.x();
       const double hip_x = data.X_WB[model.joints()[static_cast<std::size_t>(pitch[0])].body].p.x();
@@ -464,7 +466,7 @@ void nominal_legged(const RobotNewOptions& opt, const Model& model, Data& data, 
   d.crouch = opt.crouch > 0.0 ? opt.crouch : policy(d.kind).crouch;
   if (!(d.crouch > 0.3 && d.crouch <= 1.0)) throw RobotNewError("--crouch: must be in (0.3, 1], got " + num(d.crouch));
   if (d.crouch < 1.0) {
-    for (const auto& f : d.feet) crouch_leg(model, data, f, d.crouch, d.kind == RobotKind::kHumanoid, q);
+    for (const auto& f : d.feet) crouch_leg(model, d.couplings, data, f, d.crouch, d.kind == RobotKind::kHumanoid, q);
   }
 }
 
@@ -500,7 +502,7 @@ void choose_ee(const RobotNewOptions& opt, const Model& model, Data& data, const
   }
   // A gripper: the first prismatic joint whose body is a leaf of the tree (a finger).
   for (const auto& j : model.joints()) {
-    if (j.type != rpc::model::JointType::kPrismatic || is_slave(model, model.joint_index(j.name))) continue;
+    if (j.type != rpc::model::JointType::kPrismatic || is_slave(model, d.couplings, model.joint_index(j.name))) continue;
     bool leaf = true;
     for (const auto& b : model.bodies()) leaf = leaf && b.parent != j.body;
     if (leaf && std::isfinite(j.lower) && std::isfinite(j.upper)) {
@@ -640,9 +642,7 @@ DerivedRobot derive_robot(const RobotNewOptions& opt) {
   d.num_joints = static_cast<int>(model.joints().size());
   Eigen::VectorXd q = rpc::model::neutral_configuration(model);
   const KindPolicy& pol = policy(d.kind);
-  g_extra_couplings.clear();
-  g_extra_couplings = derive_couplings(model, data, q);
-  d.couplings = g_extra_couplings;
+  d.couplings = derive_couplings(model, data, q);
   if (legged) {
     choose_feet(opt, model, data, q, u, d);
     nominal_legged(opt, model, data, q, d);
@@ -655,10 +655,10 @@ DerivedRobot derive_robot(const RobotNewOptions& opt) {
   for (const auto& j : model.joints()) {
     double& x = q[j.idx_q];
     x = std::round(x * 1e4) * 1e-4;
-    if (x != 0.0 && !is_slave(model, model.joint_index(j.name))) d.nominal_posture.emplace_back(j.name, x);
+    if (x != 0.0 && !is_slave(model, d.couplings, model.joint_index(j.name))) d.nominal_posture.emplace_back(j.name, x);
   }
   (void)q0;
-  apply_couplings(model, q);
+  apply_couplings(model, d.couplings, q);
   if (legged) {
     rpc::model::forward_kinematics(model, data, q);
     double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, frames_z = 0.0;
