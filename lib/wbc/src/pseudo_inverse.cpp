@@ -39,43 +39,159 @@ bool PseudoInverse::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {
 }
 
 void PseudoInverse::factor_cholesky(const Eigen::MatrixXd& A) {
-  // Lower triangle only (LAPACK dpstrf's scheme): the symmetric swap of r and p
-  // exchanges (r,r)/(p,p), (i,r)/(p,i) for r < i < p, (i,r)/(i,p) for i > p, and
-  // rows r and p of the columns already factored.
+  // Left-looking diagonally pivoted Cholesky (lower triangle of A read): step r takes the
+  // largest remaining Schur-complement diagonal d(p) and forms only that column of G,
+  // g_r = (A(:, p) - G(:, <r) G(p, <r)') / sqrt(d(p)) (zero on the rows already pivoted),
+  // then d -= g_r.^2. O(n r^2) instead of the right-looking O(n^2 r) trailing updates (the
+  // joint task: n = 25, r ~ 10). G is built in the original row order (Y_), then stored
+  // in pivot order in W_ (lower trapezoidal, perm_ as before).
   const int n = n_;
-  W_.triangularView<Eigen::Lower>() = A.triangularView<Eigen::Lower>();
-  for (int i = 0; i < n; ++i) perm_[i] = i;
-  const double thr = std::max(tol_ * W_.diagonal().maxCoeff(), abs_tol_);
+  const double* a = A.data();
+  double* g = Y_.data();
+  double* dg = t_.data();  // Schur-complement diagonal
+  double* done = y_.data();  // 1 on the rows pivoted so far
+  double dmax = a[0];
+  for (int i = 0; i < n; ++i) {
+    dg[i] = a[i + n * i];
+    dmax = std::max(dmax, dg[i]);
+    done[i] = 0.0;
+  }
+  const double thr = std::max(tol_ * dmax, abs_tol_);
   int r = 0;
   for (; r < n; ++r) {
-    int p = r;
-    for (int i = r + 1; i < n; ++i) {
-      if (W_(i, i) > W_(p, p)) p = i;
+    int p = -1;
+    for (int i = 0; i < n; ++i) {
+      if (done[i] == 0.0 && (p < 0 || dg[i] > dg[p])) p = i;
     }
-    if (!(W_(p, p) > thr)) break;
-    if (p != r) {
-      for (int j = 0; j < r; ++j) std::swap(W_(r, j), W_(p, j));
-      std::swap(W_(r, r), W_(p, p));
-      for (int i = r + 1; i < p; ++i) std::swap(W_(i, r), W_(p, i));
-      for (int i = p + 1; i < n; ++i) std::swap(W_(i, r), W_(i, p));
-      std::swap(perm_[r], perm_[p]);
+    if (!(dg[p] > thr)) break;
+    double* __restrict gr = g + n * r;
+    for (int i = 0; i < p; ++i) gr[i] = a[p + n * i];
+    for (int i = p; i < n; ++i) gr[i] = a[i + n * p];
+    for (int j = 0; j < r; ++j) {
+      const double* __restrict gj = g + n * j;
+      const double c = gj[p];
+      if (c == 0.0) continue;
+      for (int i = 0; i < n; ++i) gr[i] -= c * gj[i];
     }
-    const double g = std::sqrt(W_(r, r));
-    W_(r, r) = g;
-    W_.col(r).tail(n - r - 1) /= g;
-    for (int j = r + 1; j < n; ++j) {  // trailing Schur complement, lower triangle
-      W_.col(j).segment(j, n - j) -= W_(j, r) * W_.col(r).segment(j, n - j);
+    const double piv = std::sqrt(dg[p]);
+    done[p] = 1.0;
+    for (int i = 0; i < n; ++i) {
+      if (done[i] != 0.0) {
+        gr[i] = 0.0;
+      } else {
+        gr[i] /= piv;
+        dg[i] -= gr[i] * gr[i];
+      }
     }
+    gr[p] = piv;
+    perm_[r] = p;
   }
   rank_ = r;
-  if (r == 0) return;
-  // G = lower-trapezoidal first r columns (rows in pivot order).
-  W_.leftCols(r).triangularView<Eigen::StrictlyUpper>().setZero();
-  if (r < n) {  // C = G'G = K K' (K in C_'s lower triangle)
-    auto C = C_.topLeftCorner(r, r);
-    C.noalias() = W_.leftCols(r).transpose() * W_.leftCols(r);
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(C);  // in place, no allocation
+  int k = r;
+  for (int i = 0; i < n; ++i) {
+    if (done[i] == 0.0) perm_[k++] = i;
   }
+  if (r == 0) return;
+  double* w = W_.data();
+  for (int j = 0; j < r; ++j) {
+    const double* gj = g + n * j;
+    for (int i = 0; i < n; ++i) w[i + n * j] = gj[perm_[i]];
+  }
+  if (r < n) {  // C = G'G = K K' (K in C_'s lower triangle, C_ is n x n)
+    double* c = C_.data();
+    for (int j = 0; j < r; ++j) {
+      for (int i = j; i < r; ++i) {
+        double acc = 0.0;
+        const double* gi = g + n * i;
+        const double* gj = g + n * j;
+        for (int l = 0; l < n; ++l) acc += gi[l] * gj[l];
+        c[i + n * j] = acc;
+      }
+    }
+    for (int j = 0; j < r; ++j) {  // in-place Cholesky of the r x r block (lower)
+      double* cj = c + n * j;
+      for (int l = 0; l < j; ++l) {
+        const double* __restrict cl = c + n * l;
+        double* __restrict cjj = cj;
+        const double f = cl[j];
+        for (int i = j; i < r; ++i) cjj[i] -= f * cl[i];
+      }
+      const double d = std::sqrt(cj[j]);
+      cj[j] = d;
+      for (int i = j + 1; i < r; ++i) cj[i] /= d;
+    }
+  }
+}
+
+int PseudoInverse::compute_factor(const Eigen::MatrixXd& A, Eigen::MatrixXd& F) {
+  // A^+ = F F', F = P G^-T (full rank) or P G C^-1 (rank r < n), see compute_cholesky.
+  const int n = n_;
+  if (n == 0) {
+    rank_ = 0;
+    return 0;
+  }
+  if (method_ == Method::kEigen) {
+    if (!compute_eigen(A, Y_)) {
+      rank_ = 0;
+      return 0;
+    }
+    int r = 0;
+    for (int i = 0; i < n; ++i) {
+      if (inv_s_(i) > 0.0) F.col(r++) = V_.col(i) * std::sqrt(inv_s_(i));
+    }
+    return r;
+  }
+  if (n == 1) {
+    s_(0) = A(0, 0);
+    rank_ = s_(0) > abs_tol_ ? 1 : 0;
+    if (rank_ == 1) F(0, 0) = 1.0 / std::sqrt(s_(0));
+    return rank_;
+  }
+  factor_cholesky(A);
+  const int r = rank_;
+  if (r == 0) return 0;
+  const double* w = W_.data();
+  double* z = Z_.data();  // n x n workspace
+  if (r == n) {  // Ginv = G^-1 (lower), column by column; F(perm[i], k) = Ginv(k, i)
+    for (int j = 0; j < n; ++j) {
+      double* x = z + n * j;
+      for (int i = 0; i < n; ++i) x[i] = 0.0;
+      x[j] = 1.0;
+      for (int k = j; k < n; ++k) {
+        const double* __restrict gk = w + n * k;  // W_ and Z_: distinct matrices
+        double* __restrict xx = x;
+        const double xk = xx[k] / gk[k];
+        xx[k] = xk;
+        for (int i = k + 1; i < n; ++i) xx[i] -= xk * gk[i];
+      }
+    }
+    for (int k = 0; k < n; ++k) {
+      for (int i = 0; i < n; ++i) F(perm_[i], k) = z[k + n * i];
+    }
+    return r;
+  }
+  // Z' = C^-1 G' = K^-T K^-1 G': for each row i of G, y = K^-1 g_i, then K^-T y.
+  const double* c = C_.data();
+  for (int i = 0; i < n; ++i) {
+    double* y = z + n * i;  // column i of Z' (length r), in Z_'s column i
+    for (int j = 0; j < r; ++j) y[j] = w[i + n * j];
+    for (int j = 0; j < r; ++j) {  // forward: K y = g
+      const double* kj = c + n * j;
+      const double yj = y[j] / kj[j];
+      y[j] = yj;
+      for (int l = j + 1; l < r; ++l) y[l] -= yj * kj[l];
+    }
+    for (int j = r - 1; j >= 0; --j) {  // backward: K' y = y
+      const double* kj = c + n * j;
+      double acc = y[j];
+      for (int l = j + 1; l < r; ++l) acc -= kj[l] * y[l];
+      y[j] = acc / kj[j];
+    }
+  }
+  for (int j = 0; j < r; ++j) {
+    for (int i = 0; i < n; ++i) F(perm_[i], j) = z[j + n * i];
+  }
+  return r;
 }
 
 void PseudoInverse::compute_cholesky(const Eigen::MatrixXd& A, Eigen::MatrixXd& A_pinv) {

@@ -5,12 +5,12 @@
 namespace rpc::wbc {
 
 Wbic::TaskWorkspace::TaskWorkspace(int d, int nv)
-    : Jpre(Eigen::MatrixXd::Zero(d, nv)),
-      Jpre_pinv(Eigen::MatrixXd::Zero(nv, d)),
+    : JpreT(Eigen::MatrixXd::Zero(nv, d)),
+      V(Eigen::MatrixXd::Zero(nv, d)),
       L(Eigen::MatrixXd::Zero(d, d)),
-      L_pinv(Eigen::MatrixXd::Zero(d, d)),
+      F(Eigen::MatrixXd::Zero(d, d)),
       MinvJT(Eigen::MatrixXd::Zero(nv, d)),
-      Jbar(Eigen::MatrixXd::Zero(nv, d)),
+      W(Eigen::MatrixXd::Zero(nv, d)),
       r(Eigen::VectorXd::Zero(d)),
       r2(Eigen::VectorXd::Zero(d)),
       s(Eigen::VectorXd::Zero(d)),
@@ -29,31 +29,28 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
       nfb_(act_.num_floating()),
       n_qp_(nfb_ + nf_),
       llt_(nv_),
+      tree_inv_(robot.model().dof_parent()),
       pinv_c_(nc_, 1e-9, kPinvAbsoluteTol),
       qp_(n_qp_ > 0 ? n_qp_ : 1, n_qp_ > 0 ? nfb_ + nf_ : 0, n_qp_ > 0 ? cs_.num_cone_rows() : 0) {
   const auto Z = [](int r, int c) { return Eigen::MatrixXd::Zero(r, c); };
   Jc_ = Z(nc_, nv_);
   Lc_ = Z(nc_, nc_);
-  Lc_pinv_ = Z(nc_, nc_);
+  Fc_ = Z(nc_, nc_);
   MinvJcT_ = Z(nv_, nc_);
-  Jc_bar_ = Z(nv_, nc_);
+  Wc_ = Z(nv_, nc_);
   JJt_ = Z(nc_, nc_);
-  JJt_pinv_ = Z(nc_, nc_);
-  Jc_pinv_ = Z(nv_, nc_);
   N_kin_ = Z(nv_, nv_);
-  N_dyn_ = Z(nv_, nv_);
+  P_dyn_ = Z(nv_, nv_);
   Jc_dot_v_ = Eigen::VectorXd::Zero(nc_);
+  Jc_dot_v_ws_ = Eigen::VectorXd::Zero(nc_);
   int max_d = 1;
   for (const auto& t : tci.tasks()) max_d = std::max(max_d, t->dim());
-  Jc_ws_ = Z(max_d, nv_);
   Minv_ = Z(nv_, nv_);
   Linv_ = Z(nv_, nv_);
   stack_cols_.assign(nv_, 0);
   Jcs_ = Z(nc_, nv_);
   Pcs_ = Z(nv_, nc_);
   NPcs_ = Z(nv_, nv_);
-  JbJcs_ = Z(nv_, nv_);
-  Nr_ws_ = Z(nv_, nv_);
   cols_.assign(nv_, 0);
   row_col_.assign(max_d, -1);
   ws_.reserve(tci.tasks().size());
@@ -74,16 +71,61 @@ Wbic::Wbic(const RobotSystem& robot, const TCIContainer& tci, const WbicConfig& 
   cmd_.resize(na_);
 }
 
+namespace {
+
+/// N -= V V' (V: first r columns), N symmetric: the lower triangle, column j getting
+/// -sum_a V(j, a) V(j:, a) in groups of up to four columns of V (one vectorised pass per
+/// group), then mirrored, so N stays exactly symmetric. (The full update without mirror,
+/// or a GEMM, measured 0.4-1 % more instructions per WBIC tick.)
+void symmetric_downdate(Eigen::MatrixXd& N, const Eigen::MatrixXd& V, int r) {
+  using Seg = Eigen::Map<Eigen::VectorXd>;
+  using CSeg = Eigen::Map<const Eigen::VectorXd>;
+  const int n = static_cast<int>(N.rows());
+  const std::ptrdiff_t ldv = V.rows();
+  double* nd = N.data();
+  const double* vd = V.data();
+  for (int j = 0; j < n; ++j) {
+    const int i0 = j, m = n - j;
+    Seg col(nd + static_cast<std::ptrdiff_t>(n) * j + i0, m);
+    for (int a = 0; a < r; a += 4) {
+      const double* v0 = vd + ldv * a + i0;
+      switch (std::min(4, r - a)) {
+        case 1:
+          col.noalias() -= v0[j - i0] * CSeg(v0, m);
+          break;
+        case 2:
+          col.noalias() -= v0[j - i0] * CSeg(v0, m) + v0[ldv + j - i0] * CSeg(v0 + ldv, m);
+          break;
+        case 3:
+          col.noalias() -= v0[j - i0] * CSeg(v0, m) + v0[ldv + j - i0] * CSeg(v0 + ldv, m) +
+                           v0[2 * ldv + j - i0] * CSeg(v0 + 2 * ldv, m);
+          break;
+        default:
+          col.noalias() -= v0[j - i0] * CSeg(v0, m) + v0[ldv + j - i0] * CSeg(v0 + ldv, m) +
+                           v0[2 * ldv + j - i0] * CSeg(v0 + 2 * ldv, m) +
+                           v0[3 * ldv + j - i0] * CSeg(v0 + 3 * ldv, m);
+          break;
+      }
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int i = j + 1; i < n; ++i) nd[j + static_cast<std::ptrdiff_t>(n) * i] = nd[i + static_cast<std::ptrdiff_t>(n) * j];
+  }
+}
+
+}  // namespace
+
 void Wbic::constraint_projection(const RobotSystem& robot) {
-  llt_.compute(robot.mass_matrix());
-  inverse_from_cholesky();
-  trace_Minv_ = Minv_.trace();
+  if (!tree_inv_.compute(robot.mass_matrix(), Minv_)) {
+    llt_.compute(robot.mass_matrix());
+    inverse_from_cholesky();
+  }
   Jc_.topRows(nf_) = cs_.Jc_active;
   Jc_.bottomRows(ni_) = cs_.J_int;
   Jc_dot_v_.head(nf_) = cs_.Jc_dot_v_active;
   Jc_dot_v_.tail(ni_) = cs_.J_int_dot_v;
   N_kin_.setIdentity();
-  N_dyn_.setIdentity();
+  P_dyn_ = Minv_;
   dq_.setZero();
   qdot_cmd_.setZero();
   qddot_cmd_.setZero();
@@ -96,26 +138,34 @@ void Wbic::constraint_projection(const RobotSystem& robot) {
   }
   auto Jcs = Jcs_.leftCols(k);
   for (int a = 0; a < k; ++a) Jcs.col(a) = Jc_.col(stack_cols_[a]);
-  // kinematic: Jc^+ = Jc^T (Jc Jc^T)^+,  N_kin = I - Jc^+ Jc
+  // kinematic: Jc^+ = Jc^T (Jc Jc^T)^+,  N_kin = I - Jc^+ Jc (symmetrised: an orthogonal projector)
+  // With (Jc Jc^T)^+ = F F' (PseudoInverse::compute_factor): Jc^+ Jc = V V', V = Jc^T F,
+  // non-zero on the stack columns only.
   JJt_.noalias() = Jcs * Jcs.transpose();
-  pinv_c_.compute(JJt_, JJt_pinv_);
-  auto P = Pcs_.topRows(k);  // rows of Jc^+ on the stack columns (Jc^+ is 0 elsewhere)
-  P.noalias() = Jcs.transpose() * JJt_pinv_;
+  int r = pinv_c_.compute_factor(JJt_, Fc_);
+  auto V = Pcs_.topLeftCorner(k, r);
+  V.noalias() = Jcs.transpose() * Fc_.leftCols(r);
   auto NP = NPcs_.topLeftCorner(k, k);
-  NP.noalias() = P * Jcs;
-  for (int b = 0; b < k; ++b)
-    for (int a = 0; a < k; ++a) N_kin_(stack_cols_[a], stack_cols_[b]) -= NP(a, b);
-  // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+,  N_dyn = I - Jbar_c Jc
+  NP.noalias() = V * V.transpose();
+  for (int b = 0; b < k; ++b) {
+    for (int a = 0; a < k; ++a) {
+      N_kin_(stack_cols_[a], stack_cols_[b]) -= 0.5 * (NP(a, b) + NP(b, a));
+    }
+  }
+  // dynamic: Jbar_c = M^-1 Jc^T (Jc M^-1 Jc^T)^+,  N_dyn = I - Jbar_c Jc, kept as
+  // P_dyn = N_dyn M^-1 = M^-1 - W W' with (Jc M^-1 Jc^T)^+ = F F', W = M^-1 Jc^T F
+  // (symmetric), and qddot_0 = -Jbar_c Jcdot v = -W (F' Jcdot v).
   auto Minv_s = NPcs_.leftCols(k);  // M^-1 on the stack columns (NP is consumed above)
   for (int a = 0; a < k; ++a) Minv_s.col(a) = Minv_.col(stack_cols_[a]);
   MinvJcT_.noalias() = Minv_s * Jcs.transpose();
   Lc_.noalias() = Jc_ * MinvJcT_;
-  pinv_c_.compute(Lc_, Lc_pinv_);
-  Jc_bar_.noalias() = MinvJcT_ * Lc_pinv_;
-  auto JbJ = JbJcs_.leftCols(k);
-  JbJ.noalias() = Jc_bar_ * Jcs;
-  for (int a = 0; a < k; ++a) N_dyn_.col(stack_cols_[a]) -= JbJ.col(a);
-  qddot_cmd_.noalias() -= Jc_bar_ * Jc_dot_v_;  // qddot_cmd_ is zero here
+  r = pinv_c_.compute_factor(Lc_, Fc_);
+  auto W = Wc_.leftCols(r);
+  W.noalias() = MinvJcT_ * Fc_.leftCols(r);
+  symmetric_downdate(P_dyn_, Wc_, r);
+  auto t = Jc_dot_v_ws_.head(r);
+  t.noalias() = Fc_.leftCols(r).transpose() * Jc_dot_v_;
+  qddot_cmd_.noalias() -= W * t;  // qddot_cmd_ is zero here
 }
 
 void Wbic::inverse_from_cholesky() {
@@ -146,13 +196,12 @@ void Wbic::inverse_from_cholesky() {
   }
 }
 
-bool Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
-                          Eigen::MatrixXd& out) {
-  // out = J N over the non-zero columns of J only (task Jacobians are sparse: a
-  // joint task has one entry per row, a foot task the base and one leg).
+bool Wbic::scan_columns(const Eigen::MatrixXd& J) {
+  // The non-zero columns of J (cols_[0..k_)); a selection has at most one non-zero per row
+  // (row_col_[i], -1 for an empty row).
   const int d = static_cast<int>(J.rows());
   int k = 0;
-  bool selection = true;  // at most one non-zero per row
+  bool selection = true;
   for (int i = 0; i < d; ++i) row_col_[i] = -1;
   for (int c = 0; c < nv_; ++c) {
     bool nz = false;
@@ -164,65 +213,92 @@ bool Wbic::sparse_product(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N,
     }
     if (nz) cols_[k++] = c;
   }
+  k_ = k;
+  return selection;
+}
+
+double Wbic::project(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S, bool selection,
+                     Eigen::MatrixXd& out, Eigen::MatrixXd& L, bool form_out) const {
+  // out = S J' (nv x d) and L = J S J' (d x d, lower triangle), S symmetric, summed over
+  // the non-zero columns of J; a selection reads L off S (and, with form_out false, leaves
+  // out alone: the caller uses S's columns). Returns ||S J'||_F^2.
+  const int d = static_cast<int>(J.rows());
+  double sq = 0.0;
   if (selection) {
-    bool unit = true;  // rows of the identity: J = S, a joint selection
     for (int i = 0; i < d; ++i) {
-      if (row_col_[i] < 0) {
-        out.row(i).setZero();
-        unit = false;
+      const int c = row_col_[i];
+      if (c < 0) {
+        if (form_out) out.col(i).setZero();
+      } else if (form_out) {
+        out.col(i) = J(i, c) * S.col(c);
+        sq += out.col(i).squaredNorm();
       } else {
-        out.row(i) = J(i, row_col_[i]) * N.row(row_col_[i]);
-        unit = unit && J(i, row_col_[i]) == 1.0;
+        sq += J(i, c) * J(i, c) * S.col(c).squaredNorm();
       }
     }
-    return unit;
-  }
-  if (2 * k > nv_) {
-    if (d <= kFewRows) {  // a few rows: row-vector times matrix (GEMV), no GEMM packing of N
-      for (int i = 0; i < d; ++i) out.row(i).noalias() = J.row(i) * N;
-    } else {
-      out.noalias() = J * N;
+    for (int b = 0; b < d; ++b) {
+      for (int a = b; a < d; ++a) {
+        const int ca = row_col_[a], cb = row_col_[b];
+        L(a, b) = ca < 0 || cb < 0 ? 0.0 : J(a, ca) * J(b, cb) * S(ca, cb);
+      }
     }
-    return false;
+    return sq;
   }
-  auto Jc = Jc_ws_.topLeftCorner(d, k);
-  auto Nr = Nr_ws_.topRows(k);
-  for (int a = 0; a < k; ++a) {
-    Jc.col(a) = J.col(cols_[a]);
-    Nr.row(a) = N.row(cols_[a]);
+  const int k = k_;
+  if (2 * k > nv_) {  // dense rows: matrix-vector products
+    for (int i = 0; i < d; ++i) out.col(i).noalias() = S * J.row(i).transpose();
+  } else {
+    for (int i = 0; i < d; ++i) {
+      auto o = out.col(i);
+      o = J(i, cols_[0]) * S.col(cols_[0]);
+      for (int a = 1; a < k; ++a) o.noalias() += J(i, cols_[a]) * S.col(cols_[a]);
+    }
   }
-  out.noalias() = Jc * Nr;
-  return false;
+  for (int b = 0; b < d; ++b) {
+    for (int a = b; a < d; ++a) {
+      double acc = 0.0;
+      for (int c = 0; c < k; ++c) acc += J(a, cols_[c]) * out(cols_[c], b);
+      L(a, b) = acc;
+    }
+  }
+  return out.squaredNorm();
+}
+
+void Wbic::add_selected(const Eigen::MatrixXd& J, const Eigen::MatrixXd& S,
+                        const Eigen::VectorXd& s, Eigen::VectorXd& x) const {
+  // x += S J' s for a selection J (row i: J(i, row_col_[i]) e'), straight from S's columns.
+  for (int i = 0; i < static_cast<int>(J.rows()); ++i) {
+    const int c = row_col_[i];
+    if (c >= 0) x.noalias() += (J(i, c) * s(i)) * S.col(c);
+  }
 }
 
 void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
-  // Two shortcuts, both exact:
-  //  * a projected Jacobian with ||J_pre||_F^2 (times tr M^-1 at the dynamic level)
-  //    <= absolute_tol has every eigenvalue of J_pre J_pre' (J_pre M^-1 J_pre')
-  //    below the pseudo-inverse's absolute threshold, so its pseudo-inverse is 0
-  //    and the task changes nothing (a stance foot's task in the contact null space);
-  //  * the last task needs no null-space update, so J_pre^+ r is applied as
-  //    J_pre' (L^+ r) without forming J_pre^+.
+  // Both projectors are kept symmetric: N_kin (an orthogonal projector, N' = N = N N) and
+  // P_dyn = N_dyn M^-1 (N_dyn M^-1 = M^-1 N_dyn' and N_dyn N_dyn = N_dyn). Hence
+  //   kinematic: J_pre' = N_kin J',  J_pre J_pre' = J N_kin J',  N_kin -= J_pre^+ J_pre
+  //              = J_pre' L^+ J_pre (symmetric);
+  //   dynamic:   M^-1 J_pre' = P_dyn J',  J_pre M^-1 J_pre' = J P_dyn J',
+  //              Jbar_pre = P_dyn J' L^+,  P_dyn -= Jbar_pre J_pre M^-1 = Jbar_pre (P_dyn J')'.
+  // Products run over J's non-zero columns; a joint selection reads L off the projector.
+  // Shortcuts: a task whose pseudo-inverse is 0 changes nothing and is skipped
+  // (kinematic: ||J_pre||_F^2 <= absolute_tol, then at both levels, see below; dynamic:
+  // max diag(L) <= absolute_tol, the pseudo-inverse's own rank-0 condition), e.g. a stance
+  // foot in the contact null space; the last task applies its pseudo-inverses to vectors
+  // (no null-space update).
   const Eigen::MatrixXd& J = t.jacobian();
   const double tol = kPinvAbsoluteTol;
-  //  * a joint selection J = S: N_kin is an orthogonal projector and N_dyn M^-1
-  //    is symmetric with N_dyn idempotent, so J_pre J_pre' = S N_kin S' and
-  //    J_pre M^-1 J_pre' = S N_dyn M^-1 S' are read off instead of multiplied.
+  const bool selection = scan_columns(J);
+  if (k_ == 0) return;  // J = 0: nothing to do at either level
   // Kinematic level: position and velocity commands.
-  const bool unit = sparse_product(J, N_kin_, w.Jpre);
-  const int d = t.dim();
-  if (w.Jpre.squaredNorm() > tol) {
-    if (unit) {
-      for (int b = 0; b < d; ++b) {
-        for (int a = 0; a < d; ++a) {
-          w.L(a, b) = 0.5 * (N_kin_(row_col_[a], row_col_[b]) + N_kin_(row_col_[b], row_col_[a]));
-        }
-      }
-    } else {
-      w.L.noalias() = w.Jpre * w.Jpre.transpose();
-    }
+  // The last task with a selection J (a joint task) uses the projectors' columns directly.
+  const bool form = update_null_space || !selection;
+  const double sq = project(J, N_kin_, selection, w.JpreT, w.L, form);
+  const bool in_span = !(sq > tol);
+  if (!in_span) {
+    int rank = 0;
     if (update_null_space) {
-      w.pinv.compute(w.L, w.L_pinv);
+      rank = w.pinv.compute_factor(w.L, w.F);
     } else {
       w.pinv.factor(w.L);
     }
@@ -230,49 +306,67 @@ void Wbic::task_step(const Task& t, TaskWorkspace& w, bool update_null_space) {
     w.r.noalias() -= J * dq_;
     w.r2 = t.desired_vel();
     w.r2.noalias() -= J * qdot_cmd_;
-    if (update_null_space) {
-      w.Jpre_pinv.noalias() = w.Jpre.transpose() * w.L_pinv;
-      dq_.noalias() += w.Jpre_pinv * w.r;
-      qdot_cmd_.noalias() += w.Jpre_pinv * w.r2;
-      N_kin_.noalias() -= w.Jpre_pinv * w.Jpre;
+    if (update_null_space) {  // J_pre^+ = J_pre' F F' = V F', N_kin -= V V'
+      if (rank > 0) {
+        const auto F = w.F.leftCols(rank);
+        auto V = w.V.leftCols(rank);
+        V.noalias() = w.JpreT.lazyProduct(F);
+        auto s = w.s.head(rank);
+        s.noalias() = F.transpose() * w.r;
+        dq_.noalias() += V * s;
+        s.noalias() = F.transpose() * w.r2;
+        qdot_cmd_.noalias() += V * s;
+        symmetric_downdate(N_kin_, w.V, rank);
+      }
     } else {
       w.pinv.apply(w.r, w.s);
-      dq_.noalias() += w.Jpre.transpose() * w.s;
+      if (form) {
+        dq_.noalias() += w.JpreT * w.s;
+      } else {
+        add_selected(J, N_kin_, w.s, dq_);
+      }
       w.pinv.apply(w.r2, w.s);
-      qdot_cmd_.noalias() += w.Jpre.transpose() * w.s;
+      if (form) {
+        qdot_cmd_.noalias() += w.JpreT * w.s;
+      } else {
+        add_selected(J, N_kin_, w.s, qdot_cmd_);
+      }
     }
   }
   // Acceleration level: dynamically consistent pseudo-inverse.
-  sparse_product(J, N_dyn_, w.Jpre);
-  if (w.Jpre.squaredNorm() * trace_Minv_ <= tol) return;
-  if (d <= kFewRows) {  // a few columns: matrix-vector products, no GEMM packing of M^-1
-    for (int i = 0; i < d; ++i) w.MinvJT.col(i).noalias() = Minv_ * w.Jpre.row(i).transpose();
-  } else {
-    w.MinvJT.noalias() = Minv_ * w.Jpre.transpose();
-  }
-  if (unit) {
-    for (int b = 0; b < d; ++b) {
-      for (int a = 0; a < d; ++a) {
-        w.L(a, b) = 0.5 * (w.MinvJT(row_col_[a], b) + w.MinvJT(row_col_[b], a));
-      }
-    }
-  } else {
-    w.L.noalias() = w.Jpre * w.MinvJT;
-  }
+  // J N_kin = 0 <=> J in the row space of the stack above <=> J N_dyn = 0 (N_kin and N_dyn
+  // have the same range, the stack's null space): such a task (a stance foot) is skipped
+  // here too. Its J P_dyn J' is only rounding noise (~1e-12 on the humanoid, below the
+  // 1e-10 threshold, but P_dyn = M^-1 - ... carries the scale of M^-1), whereas the
+  // kinematic test sees ||J N_kin||^2 ~ 1e-28.
+  if (in_span) return;
+  project(J, P_dyn_, selection, w.MinvJT, w.L, form);
+  if (w.L.diagonal().maxCoeff() <= tol) return;
+  int rank = 0;
   if (update_null_space) {
-    w.pinv.compute(w.L, w.L_pinv);
+    rank = w.pinv.compute_factor(w.L, w.F);
   } else {
     w.pinv.factor(w.L);
   }
   w.r = t.xddot_cmd() - t.jdot_v();
   w.r.noalias() -= J * qddot_cmd_;
-  if (update_null_space) {
-    w.Jbar.noalias() = w.MinvJT * w.L_pinv;
-    qddot_cmd_.noalias() += w.Jbar * w.r;
-    N_dyn_.noalias() -= w.Jbar * w.Jpre;
+  if (update_null_space) {  // Jbar_pre = (P_dyn J') F F' = W F', P_dyn -= W W'
+    if (rank > 0) {
+      const auto F = w.F.leftCols(rank);
+      auto W = w.W.leftCols(rank);
+      W.noalias() = w.MinvJT.lazyProduct(F);
+      auto s = w.s.head(rank);
+      s.noalias() = F.transpose() * w.r;
+      qddot_cmd_.noalias() += W * s;
+      symmetric_downdate(P_dyn_, w.W, rank);
+    }
   } else {
     w.pinv.apply(w.r, w.s);
-    qddot_cmd_.noalias() += w.MinvJT * w.s;
+    if (form) {
+      qddot_cmd_.noalias() += w.MinvJT * w.s;
+    } else {
+      add_selected(J, P_dyn_, w.s, qddot_cmd_);
+    }
   }
 }
 
@@ -292,9 +386,17 @@ bool Wbic::solve_qp(const RobotSystem& robot) {
     status_ = rpc::qp::QpStatus::Optimal;
     return true;
   }
-  G_.setZero();
-  G_.diagonal().head(nfb_).setConstant(config_.w_floating);
-  G_.diagonal().tail(nf_).setConstant(config_.w_rf);
+  // G depends on the weights only: factorised once and reused while they are unchanged
+  // (QpSolver::solve starts every solve from the stored L^-T).
+  if (!qp_.has_hessian() || hessian_w_[0] != config_.w_floating || hessian_w_[1] != config_.w_rf) {
+    G_.setZero();
+    G_.diagonal().head(nfb_).setConstant(config_.w_floating);
+    G_.diagonal().tail(nf_).setConstant(config_.w_rf);
+    status_ = qp_.set_hessian(G_);
+    if (status_ != rpc::qp::QpStatus::Optimal) return false;
+    hessian_w_[0] = config_.w_floating;
+    hessian_w_[1] = config_.w_rf;
+  }
   g0_.head(nfb_).setZero();
   g0_.tail(nf_) = -config_.w_rf * cs_.F_des;
   CE_.setZero();
@@ -308,8 +410,6 @@ bool Wbic::solve_qp(const RobotSystem& robot) {
   ce0_.tail(nf_).setZero();
   CI_.rightCols(nf_) = cs_.U;
   ci0_ = -cs_.lower;
-  status_ = qp_.set_hessian(G_);
-  if (status_ != rpc::qp::QpStatus::Optimal) return false;
   const auto& res = qp_.solve(g0_, CE_, ce0_, CI_, ci0_, warm_);
   status_ = res.status;
   if (!res.optimal()) {
