@@ -23,7 +23,8 @@ locomotion:
   sway_frequency: 0.4
 manipulation:
   hands:
-    - {name: r_hand, pos_task: r_hand_pos, ori_task: r_hand_ori, reference: torso, duration: 2.0}
+    - {name: r_hand, pos_task: r_hand_pos, ori_task: r_hand_ori, reference: torso, duration: 2.0,
+       ki: 2000.0, ki_max_acc: 15.0}  # integral action: holds a payload (kp 400, kd 40: ki < 16000)
 ihwbc:
   lambda_qddot: 1.0e-6
   lambda_rf: 1.0e-6

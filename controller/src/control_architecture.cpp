@@ -144,6 +144,7 @@ void ControlArchitecture::build_tasks() {
       throw ConfigError(cfg_.file + ": manipulation.hands." + h.name + ".reference: torso needs torso_frame");
     }
     hands_.push_back(std::make_unique<HandTrajectoryManager>(*p, *o, h.reference == "torso"));
+    hands_.back()->set_integral(h.ki, h.ki_max_acc);
     std::string frame;
     for (const TaskSpec& s : cfg_.tasks) {
       if (s.name == h.pos_task) frame = s.frame;

@@ -67,7 +67,7 @@ void load_manipulation(const Config& m, ControllerConfig& cfg) {
   m.check_keys({"hands", "gripper_joint", "gripper_open", "gripper_closed"});
   if (m.has("hands")) {
     for (const Config& h : m.list("hands")) {
-      h.check_keys({"name", "pos_task", "ori_task", "reference", "duration"});
+      h.check_keys({"name", "pos_task", "ori_task", "reference", "duration", "ki", "ki_max_acc"});
       HandSpec s;
       s.name = h.get<std::string>("name");
       s.pos_task = h.get<std::string>("pos_task");
@@ -77,6 +77,10 @@ void load_manipulation(const Config& m, ControllerConfig& cfg) {
         throw ConfigError(h.where("reference", "expected world or torso"));
       }
       s.duration = h.get_or<double>("duration", 2.0);
+      s.ki = h.get_or<double>("ki", 0.0);
+      s.ki_max_acc = h.get_or<double>("ki_max_acc", s.ki_max_acc);
+      if (!(s.ki >= 0.0)) throw ConfigError(h.where("ki", "must be >= 0"));
+      if (!(s.ki_max_acc > 0.0)) throw ConfigError(h.where("ki_max_acc", "must be > 0"));
       cfg.hands.push_back(s);
     }
   }

@@ -163,6 +163,35 @@ TEST(SimRobot, HumanoidStartsOnTheGroundInItsPosture) {
   EXPECT_NEAR(s.imu_accel_I.z(), 9.81, 0.2);  // at rest: specific force = +g up
 }
 
+// The payload scene option (issue 17): a 2 kg cube welded to the right hand in the simulated
+// robot only. Standing, the feet carry the robot's weight plus the payload's, in both engines
+// (2 % of the robot's weight is 8 N, the payload weighs 19.6 N); a link the URDF does not have is
+// an error naming the config key.
+TEST(SimRobot, PayloadWeighsOnTheFeetInBothEngines) {
+  for (const char* engine : {"humanoid_mujoco", "humanoid_ode"}) {
+    SimConfig cfg = config(engine);
+    cfg.payload.link = "r_hand";
+    cfg.payload.mass = 2.0;
+    cfg.payload.offset = Eigen::Vector3d(0.0, 0.0, -0.1);
+    SimRobot r(cfg);
+    const auto model = rpc::model::Model::from_urdf(cfg.spec.urdf_path, rpc::model::BaseType::kFloating);
+    run(r, hold(cfg.initial_q, 2000, 10), 500);
+    rpc::interface::GroundTruth gt;
+    gt.resize(2);
+    r.read_truth(gt);
+    const double weight = (model.total_mass() + 2.0) * 9.81;
+    EXPECT_NEAR(gt.foot_force_W(2, 0) + gt.foot_force_W(2, 1), weight, 0.01 * weight) << engine;
+    EXPECT_EQ(gt.num_other_contacts, 0) << engine << ": the payload has no collision geometry";
+    cfg.payload.link = "no_such_link";
+    try {
+      SimRobot bad(cfg);
+      ADD_FAILURE() << "accepted a payload on a missing link";
+    } catch (const rpc::config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("payload.link"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // A push starts at its effect time (not at reception) and lasts its duration of robot time.
 TEST(SimRobot, PushActsFromItsStartTimeForItsDuration) {
   SimConfig cfg = config("humanoid_mujoco");

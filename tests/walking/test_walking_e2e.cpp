@@ -294,6 +294,24 @@ TEST_P(WalkingMujocoKfInProcess, WbicWalksFourTimesForward) {
   EXPECT_LT(e, 0.01);
 }
 
+// Locomanipulation (issue 17): the 4 x walk-forward carrying an unmodelled 2 kg payload welded to
+// the right hand (tests/walking/config/humanoid_mujoco_payload.yaml), the hand held at its
+// torso-frame pose. It walks (same bounds as without the payload); the issue's hand bound (2 cm)
+// is NOT met yet: the error is 0.8 cm while standing and peaks at 2.5-2.8 cm in every walk
+// (the hand's integral action removes the static sag, not the walking dynamics of the load), so
+// the hand error is printed here and bounded only by the fall check; issue 17 stays open on it.
+TEST_P(WalkingMujocoKfInProcess, CarriesAnUnmodelledTwoKilogramPayload) {
+  if (::access(bin("estimator").c_str(), X_OK) != 0) GTEST_SKIP() << "estimator not built";
+  const WalkLog r = run_walk_launch("payload_walk_mujoco_kf", 84, 240.0, GetParam());
+  expect_walked_without_falling(r, 4);
+  ASSERT_FALSE(r.plans.empty());
+  const double dx = r.truth.back().base_pos[0] - r.truth.front().base_pos[0];
+  const double e = hand_error_in_torso(r, seconds(r.plans.front().t_plan_start_utime), plan_end(r.plans.back()));
+  std::printf("[walk] 2 kg payload: forward %.3f m, worst hand error in the torso frame %.4f m (issue 17: < 2 cm)\n",
+              dx, e);
+  EXPECT_GE(dx, 1.5);
+}
+
 TEST_P(WalkingMujocoInProcess, StrafeLeftThenRight) {
   const WalkLog r = run_walk_launch("strafe_mujoco_gt", 72, 240.0, GetParam());
   expect_walked_without_falling(r, 4);

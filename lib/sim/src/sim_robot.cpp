@@ -1,6 +1,12 @@
 #include "rpc/sim/sim_robot.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "rpc/model/data.hpp"
@@ -46,11 +52,64 @@ void load_noise(const Config& c, NoiseConfig& n) {
   if (c.has("accel_bias")) n.accel_bias = c.get_eigen("accel_bias", 3);
 }
 
+void load_payload(const Config& c, PayloadConfig& p) {
+  c.check_keys({"link", "mass", "offset", "half_size"});
+  p.link = c.get<std::string>("link");
+  p.mass = c.get<double>("mass");
+  if (!(p.mass > 0.0)) c.fail("mass", "must be > 0 kg");
+  if (c.has("offset")) p.offset = c.get_eigen("offset", 3);
+  p.half_size = c.get_or<double>("half_size", p.half_size);
+  if (!(p.half_size > 0.0)) c.fail("half_size", "must be > 0 m");
+}
+
+/// Writes text to a new file beside `near` (so relative mesh paths still resolve) and removes it
+/// when it goes out of scope.
+struct TempFile {
+  std::string path;
+  TempFile(const std::string& near, const std::string& text) {
+    const auto slash = near.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : near.substr(0, slash);
+    path = dir + "/.rpc_payload_" + std::to_string(::getpid()) + "_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)) +
+           ".urdf";
+    std::ofstream f(path);
+    f << text;
+    if (!f) throw std::runtime_error("SimRobot: cannot write " + path);
+  }
+  ~TempFile() { std::remove(path.c_str()); }
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("SimRobot: cannot read " + path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
 }  // namespace
+
+std::string urdf_with_payload(const std::string& urdf_text, const PayloadConfig& p) {
+  if (urdf_text.find("<link name=\"" + p.link + "\"") == std::string::npos)
+    throw std::runtime_error("payload: no link '" + p.link + "' in the URDF");
+  const auto end = urdf_text.rfind("</robot>");
+  if (end == std::string::npos) throw std::runtime_error("payload: the URDF has no </robot>");
+  const double s = 2.0 * p.half_size, I = p.mass * s * s / 6.0;  // solid cube
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "  <link name=\"rpc_payload\">\n"
+                "    <inertial><origin xyz=\"0 0 0\"/><mass value=\"%.17g\"/>"
+                "<inertia ixx=\"%.17g\" ixy=\"0\" ixz=\"0\" iyy=\"%.17g\" iyz=\"0\" izz=\"%.17g\"/></inertial>\n"
+                "    <visual><geometry><box size=\"%.17g %.17g %.17g\"/></geometry></visual>\n"
+                "  </link>\n"
+                "  <joint name=\"rpc_payload_fixed\" type=\"fixed\"><parent link=\"%s\"/><child link=\"rpc_payload\"/>"
+                "<origin xyz=\"%.17g %.17g %.17g\" rpy=\"0 0 0\"/></joint>\n",
+                p.mass, I, I, I, s, s, s, p.link.c_str(), p.offset.x(), p.offset.y(), p.offset.z());
+  return urdf_text.substr(0, end) + buf + urdf_text.substr(end);
+}
 
 SimConfig load_sim_config(const Config& c, const rpc::robot::RobotDescription& robot) {
   c.check_keys({"robot", "engine", "physics_substeps", "foot_contact_threshold", "ground_friction", "joint_damping",
-                "joint_armature", "initial", "fixture", "noise", "bridge"});
+                "joint_armature", "initial", "fixture", "noise", "payload", "bridge"});
   SimConfig s;
   s.file = c.file();
   s.engine = c.get<std::string>("engine");
@@ -71,6 +130,7 @@ SimConfig load_sim_config(const Config& c, const rpc::robot::RobotDescription& r
   s.initial_q = robot.nominal_q;
   s.effort_limit = robot.effort_max;
   if (c.has("initial")) load_initial(c.child("initial"), robot, s);
+  if (c.has("payload")) load_payload(c.child("payload"), s.payload);
   if (c.has("fixture")) {
     const Config f = c.child("fixture");
     f.check_keys({"enabled", "kp", "kd", "release_after"});
@@ -84,13 +144,25 @@ SimConfig load_sim_config(const Config& c, const rpc::robot::RobotDescription& r
 }
 
 SimRobot::SimRobot(const SimConfig& cfg) : cfg_(cfg), rng_(cfg.noise.seed) {
+  SimRobotSpec spec = cfg_.spec;
+  std::unique_ptr<TempFile> payload_urdf;  // the robot with its payload, for the engines only
+  if (!cfg_.payload.link.empty()) {
+    std::string text;
+    try {
+      text = urdf_with_payload(read_file(spec.urdf_path), cfg_.payload);
+    } catch (const std::runtime_error& e) {
+      throw ConfigError(cfg_.file + ": payload.link: " + e.what() + " (" + spec.urdf_path + ")");
+    }
+    payload_urdf = std::make_unique<TempFile>(spec.urdf_path, text);
+    spec.urdf_path = payload_urdf->path;
+  }
   try {
-    backend_ = make_backend(cfg_.engine, cfg_.spec);
+    backend_ = make_backend(cfg_.engine, spec);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(cfg_.file + ": engine: " + e.what());
   }
   const auto model = rpc::model::Model::from_urdf(
-      cfg_.spec.urdf_path, cfg_.spec.floating_base ? rpc::model::BaseType::kFloating : rpc::model::BaseType::kFixed);
+      spec.urdf_path, spec.floating_base ? rpc::model::BaseType::kFloating : rpc::model::BaseType::kFixed);
   if (cfg_.initial_q.size() != backend_->num_joints() || cfg_.effort_limit.size() != backend_->num_joints()) {
     throw std::invalid_argument("SimRobot: initial posture / effort limits do not have one entry per joint");
   }

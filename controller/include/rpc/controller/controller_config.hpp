@@ -62,6 +62,8 @@ struct ContactSpec {
 struct HandSpec {
   std::string name, pos_task, ori_task, reference = "world";
   double duration = 2.0;
+  double ki = 0.0;           ///< integral gain of the hand position [1/s^3] (0: none)
+  double ki_max_acc = 10.0;  ///< anti-windup: |ki I| <= this per axis [m/s^2]
 };
 
 struct ControllerConfig {

@@ -4,6 +4,11 @@
 // the torso frame; a torso-frame target is re-expressed in the world at every
 // tick with the torso's current pose, so the hand stays put relative to the
 // torso while the robot walks.
+// Integral action (set_integral(ki, a_max)): the position task's acceleration gets
+//   a += ki * I,  I += e dt (e: the task's world position error of the previous tick),
+// |ki I| clamped to a_max per axis (anti-windup), so a constant unmodelled load on the hand (a
+// payload: with kp = 400 1/s^2 a 2 kg payload sagged 2.5-2.8 cm) is held without a steady
+// error. ki = 0 (default): no integral. Stable for ki < kp kd (Routh, double integrator).
 // Real-time safety: plan() and update() do not allocate.
 #pragma once
 
@@ -20,6 +25,13 @@ class HandTrajectoryManager {
  public:
   HandTrajectoryManager(rpc::wbc::Task& pos, rpc::wbc::Task& ori, bool torso_reference)
       : pos_(pos), ori_(ori), torso_ref_(torso_reference) {}
+
+  void set_integral(double ki, double a_max) {
+    ki_ = ki;
+    i_max_ = ki > 0.0 ? a_max / ki : 0.0;
+    integral_.setZero();
+  }
+  const Eigen::Vector3d& integral() const { return integral_; }
 
   /// From (p0, q0) to (p1, q1), both in the reference frame (world or torso).
   void plan(double t0, double duration, const Eigen::Vector3d& p0, const Eigen::Quaterniond& q0,
@@ -83,6 +95,15 @@ class HandTrajectoryManager {
       w = w_WT + wr;
       dw = R_WT * dw + w_WT.cross(wr);
     }
+    if (ki_ > 0.0) {
+      const double dt = t - t_int_;
+      if (dt > 0.0 && dt < 0.1 && pos_.pos_err().size() == 3) {
+        integral_ += pos_.pos_err() * dt;
+        integral_ = integral_.cwiseMax(-i_max_).cwiseMin(i_max_);
+      }
+      t_int_ = t;
+      a += ki_ * integral_;
+    }
     pos_.set_desired_pos(p);
     pos_.set_desired_vel(v);
     pos_.set_desired_acc(a);
@@ -107,6 +128,8 @@ class HandTrajectoryManager {
   Eigen::Vector3d p_last_ = Eigen::Vector3d::Zero();  ///< the previous retarget's target and time
   Eigen::Quaterniond q_last_ = Eigen::Quaterniond::Identity();
   double t_last_ = -1e9;
+  double ki_ = 0.0, i_max_ = 0.0, t_int_ = -1e9;
+  Eigen::Vector3d integral_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace rpc::controller

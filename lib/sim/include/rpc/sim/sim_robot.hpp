@@ -18,6 +18,10 @@
 //   fixture: {enabled: false, kp: 5000, kd: 500, release_after: 0}   # virtual base fixture
 //   noise: {seed: 1, gyro_std: 0, gyro_bias: [0,0,0], accel_std: 0, accel_bias: [0,0,0],
 //           joint_pos_std: 0, joint_vel_std: 0}
+//   payload: {link: r_hand, mass: 2.0, offset: [0, 0, -0.05], half_size: 0.03}
+//                                  # a solid cube welded to `link` (offset in the link frame), in
+//                                  # the simulated robot only: the controllers' model does not
+//                                  # know it (an unmodelled load); no collision geometry
 //   bridge: {...}                  # the bridge section (rpc::bridge, not read here)
 //
 // Stepping: step(targets, utime) runs `substeps` physics steps from the state at robot time
@@ -59,6 +63,17 @@ struct FixtureConfig {
   double release_after = 0.0;      ///< [s robot], 0: only on operator command
 };
 
+struct PayloadConfig {
+  std::string link;  ///< empty: no payload
+  double mass = 0.0;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  double half_size = 0.03;
+};
+
+/// The robot's URDF text with the payload added (a link rpc_payload on a fixed joint to
+/// payload.link, a solid cube's inertia). Throws std::runtime_error when the link does not exist.
+std::string urdf_with_payload(const std::string& urdf_text, const PayloadConfig& payload);
+
 struct SimConfig {
   std::string file;
   std::string engine;
@@ -74,6 +89,7 @@ struct SimConfig {
   Eigen::VectorXd effort_limit;
   FixtureConfig fixture;
   NoiseConfig noise;
+  PayloadConfig payload;
 };
 
 /// Reads the keys above from `c` (a sim config that also holds `bridge:`). Throws ConfigError.
