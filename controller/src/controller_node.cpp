@@ -324,13 +324,10 @@ const char* ControllerNode::take_teleop(const rpc::teleop_target_t& m) {
   const bool keep_orientation = q.coeffs().isZero(0.0);  // quat (0, 0, 0, 0): keep the target's
   // The target's frame (TELEOP.reference; empty: the hand's own) to the hand's reference frame.
   Eigen::Vector3d p_ref = p;
-  const Eigen::Quaterniond q_WT = arch_.torso_orientation();
   if (h.torso_reference() && m.reference == "world") {
-    p_ref = q_WT.conjugate() * (p - arch_.torso_position());
-    q = q_WT.conjugate() * q;
+    world_to_torso(arch_, p_ref, q);
   } else if (!h.torso_reference() && m.reference == "torso") {
-    p_ref = arch_.torso_position() + q_WT * p;
-    q = q_WT * q;
+    torso_to_world(arch_, p_ref, q);
   }
   if (keep_orientation) q = h.target_ori();
   const char* reason = nullptr;
@@ -427,15 +424,13 @@ void ControllerNode::publish_controller_status(int64_t utime, int64_t seq) {
     const HandTrajectoryManager& h = *arch_.hands()[static_cast<std::size_t>(i)];
     Eigen::Vector3d p = h.target_pos();
     Eigen::Quaterniond o = h.target_ori();
-    if (h.torso_reference()) {  // torso -> world at the current torso pose
-      const Eigen::Quaterniond q_WT = arch_.torso_orientation();
-      p = arch_.torso_position() + q_WT * p;
-      o = q_WT * o;
-    }
     Eigen::Vector3d hand_p;  // measured, in the hand's reference frame
     Eigen::Quaterniond hand_q;
     hand_pose(arch_, i, hand_p, hand_q);
-    if (h.torso_reference()) hand_p = arch_.torso_position() + arch_.torso_orientation() * hand_p;
+    if (h.torso_reference()) {  // torso -> world at the current torso pose
+      torso_to_world(arch_, p, o);
+      torso_to_world(arch_, hand_p, hand_q);
+    }
     auto& tp = st.hand_target_pos[static_cast<std::size_t>(i)];
     auto& tq = st.hand_target_quat[static_cast<std::size_t>(i)];
     auto& hp = st.hand_pos[static_cast<std::size_t>(i)];

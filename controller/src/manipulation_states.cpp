@@ -12,11 +12,19 @@ void hand_pose(const ControlArchitecture& arch, int index, Eigen::Vector3d& p, E
   const auto& X_WH = arch.robot().frame_pose(pos->tracked_frame());
   p = X_WH.p;
   q = Eigen::Quaterniond(X_WH.R);
-  if (h.torso_reference()) {
-    const Eigen::Matrix3d R_WT = arch.torso_orientation().toRotationMatrix();
-    p = R_WT.transpose() * (p - arch.torso_position());
-    q = Eigen::Quaterniond(R_WT.transpose()) * q;
-  }
+  if (h.torso_reference()) world_to_torso(arch, p, q);
+}
+
+void torso_to_world(const ControlArchitecture& arch, Eigen::Vector3d& p, Eigen::Quaterniond& q) {
+  const Eigen::Quaterniond q_WT = arch.torso_orientation();
+  p = arch.torso_position() + q_WT * p;
+  q = q_WT * q;
+}
+
+void world_to_torso(const ControlArchitecture& arch, Eigen::Vector3d& p, Eigen::Quaterniond& q) {
+  const Eigen::Quaterniond q_TW = arch.torso_orientation().conjugate();
+  p = q_TW * (p - arch.torso_position());
+  q = q_TW * q;
 }
 
 bool reach_to(ControlArchitecture& arch, int index, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,

@@ -47,5 +47,8 @@ bool reach_to(ControlArchitecture& arch, int index, const Eigen::Vector3d& p, co
 
 /// Current pose of hand `index` in its reference frame.
 void hand_pose(const ControlArchitecture& arch, int index, Eigen::Vector3d& p, Eigen::Quaterniond& q);
+/// A pose in the torso frame to the world at the current torso pose (in place), and back.
+void torso_to_world(const ControlArchitecture& arch, Eigen::Vector3d& p, Eigen::Quaterniond& q);
+void world_to_torso(const ControlArchitecture& arch, Eigen::Vector3d& p, Eigen::Quaterniond& q);
 
 }  // namespace rpc::controller
