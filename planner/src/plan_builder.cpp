@@ -110,29 +110,17 @@ bool PlanBuilder::build(const PlanRequest& req, LocomotionPlan& out) {
 }
 
 void PlanBuilder::increments(const PlanRequest& req, double& dx, double& dy, double& dyaw, int& n) const {
-  const auto& fc = cfg_.footsteps;
-  dx = dy = dyaw = 0.0;
-  n = req.num_steps > 0 ? req.num_steps : fc.num_steps;
-  switch (req.command) {
-    case WalkCommand::Forward: dx = fc.step_length; break;
-    case WalkCommand::Backward: dx = -fc.step_length; break;
-    case WalkCommand::StrafeLeft: dy = fc.strafe_length; break;
-    case WalkCommand::StrafeRight: dy = -fc.strafe_length; break;
-    case WalkCommand::TurnLeft: dyaw = fc.turn_angle; break;
-    case WalkCommand::TurnRight: dyaw = -fc.turn_angle; break;
-    case WalkCommand::InPlace:
-      if (req.num_steps == 0 && cfg_.in_place_steps > 0) n = cfg_.in_place_steps;
-      break;
-    case WalkCommand::Velocity: {
-      const double T = cfg_.dcm.t_ss + cfg_.dcm.t_ds;
-      dx = req.velocity.x() * T;
-      dy = req.velocity.y() * T;
-      dyaw = req.velocity.z() * T;
-      n = req.num_steps > 0 ? req.num_steps : cfg_.velocity_horizon;
-      break;
-    }
-    case WalkCommand::Stop: n = 0; break;
+  generator_.increment(req.command, dx, dy, dyaw);
+  n = req.num_steps > 0 ? req.num_steps : cfg_.footsteps.num_steps;
+  if (req.command == WalkCommand::InPlace && req.num_steps == 0 && cfg_.in_place_steps > 0) n = cfg_.in_place_steps;
+  if (req.command == WalkCommand::Velocity) {
+    const double T = cfg_.dcm.t_ss + cfg_.dcm.t_ds;
+    dx = req.velocity.x() * T;
+    dy = req.velocity.y() * T;
+    dyaw = req.velocity.z() * T;
+    n = req.num_steps > 0 ? req.num_steps : cfg_.velocity_horizon;
   }
+  if (req.command == WalkCommand::Stop) n = 0;
 }
 
 void PlanBuilder::fill_plan(const PlanRequest& req, LocomotionPlan& out) {
@@ -144,18 +132,10 @@ void PlanBuilder::fill_plan(const PlanRequest& req, LocomotionPlan& out) {
   if (req.continue_from != PlanRequest::kStanding) {  // continuing a walk from the foot that landed last
     generator_.generate_continuation(dx, dy, dyaw, n, req.continue_from == PlanRequest::kLeftLanded ? left : right,
                                      steps_);
-  } else if (cmd == WalkCommand::Velocity) {
-    generator_.generate_increments(dx, dy, dyaw, n, generator_.first_swing(dx, dy, dyaw, left, right), left,
-                                   right, steps_);
-  } else if (n != cfg_.footsteps.num_steps) {
-    rpc::planning::FootstepConfig fc = cfg_.footsteps;
-    fc.num_steps = n;
-    rpc::planning::FootstepGenerator(fc).generate(cmd, left, right, steps_);
   } else {
-    generator_.generate(cmd, left, right, steps_);
-  }
-  if (steps_.empty()) {  // walk-velocity (0, 0, 0) from standing: step in place
-    generator_.generate_increments(0.0, 0.0, 0.0, n, rpc::planning::FootSide::Right, left, right, steps_);
+    const rpc::planning::FootSide first = cmd == WalkCommand::Velocity ? generator_.first_swing(dx, dy, dyaw, left, right)
+                                                                       : generator_.first_swing(cmd, left, right);
+    generator_.generate_increments(dx, dy, dyaw, n, first, left, right, steps_);
   }
   DcmState s;
   s.com = req.com;

@@ -89,9 +89,8 @@ std::vector<Footstep> FootstepGenerator::generate(WalkCommand command, const Foo
   return out;
 }
 
-void FootstepGenerator::generate(WalkCommand command, const Footstep& left_stance,
-                                 const Footstep& right_stance, std::vector<Footstep>& out) const {
-  double dx = 0.0, dy = 0.0, dyaw = 0.0;
+void FootstepGenerator::increment(WalkCommand command, double& dx, double& dy, double& dyaw) const {
+  dx = dy = dyaw = 0.0;
   switch (command) {
     case WalkCommand::Forward:
       dx = config_.step_length;
@@ -112,10 +111,16 @@ void FootstepGenerator::generate(WalkCommand command, const Footstep& left_stanc
       dyaw = -config_.turn_angle;
       break;
     case WalkCommand::InPlace:
-    case WalkCommand::Velocity:  // increments come from the velocity: generate_increments()
+    case WalkCommand::Velocity:  // the increment comes from the velocity (PlanBuilder)
     case WalkCommand::Stop:
       break;
   }
+}
+
+void FootstepGenerator::generate(WalkCommand command, const Footstep& left_stance,
+                                 const Footstep& right_stance, std::vector<Footstep>& out) const {
+  double dx, dy, dyaw;
+  increment(command, dx, dy, dyaw);
   generate_increments(dx, dy, dyaw, config_.num_steps,
                       first_swing(command, left_stance, right_stance), left_stance, right_stance,
                       out);

@@ -41,6 +41,10 @@ class FootstepGenerator {
   void generate(WalkCommand command, const Footstep& left_stance, const Footstep& right_stance,
                 std::vector<Footstep>& out) const;
 
+  /// The body increment per footstep of a discrete command (the table above); zero for
+  /// InPlace, Velocity and Stop.
+  void increment(WalkCommand command, double& dx, double& dy, double& dyaw) const;
+
   /// General form: `n` increments (dx, dy [m], dyaw [rad]) in the moving mid-feet frame,
   /// `first` swings first. Adds the closing step unless the increment is zero.
   void generate_increments(double dx, double dy, double dyaw, int n, FootSide first,
