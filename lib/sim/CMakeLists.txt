@@ -31,6 +31,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/ode.cmake)
 # rpc_sim: the PhysicsBackend interface, the MuJoCo backend and make_backend() (MuJoCo | ODE).
 # No LCM: bridge devices (sim_bridge, motor_emulator) are built on it.
 # SimRobot: a robot in an engine as bridge devices and the motor emulator use it.
-add_library(rpc_sim STATIC src/mujoco_backend.cpp src/make_backend.cpp src/sim_robot.cpp)
+add_library(rpc_sim STATIC src/mujoco_backend.cpp src/make_backend.cpp src/sim_robot.cpp src/terrain.cpp)
 target_include_directories(rpc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rpc_sim PUBLIC rpc_sim_mujoco_model rpc_sim_ode rpc_model rpc_interface rpc_robot rpc_config)

@@ -12,6 +12,7 @@
 #include "rpc/model/model.hpp"
 #include "rpc/sim/mujoco_backend.hpp"
 #include "rpc/sim/sim_robot.hpp"
+#include "rpc/sim/terrain.hpp"
 
 using namespace rpc::sim;
 
@@ -189,6 +190,73 @@ TEST(SimRobot, PayloadWeighsOnTheFeetInBothEngines) {
     } catch (const rpc::config::ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("payload.link"), std::string::npos) << e.what();
     }
+  }
+}
+
+// The terrain scene option (issue 17): every box's top face lies on the profile (closed form), and
+// the box reaches below the ground, so the surface has no gap at a join.
+TEST(Terrain, BoxTopFacesLieOnTheProfile) {
+  TerrainProfile p;
+  const double rise = 0.8 * std::tan(5.0 * M_PI / 180.0);
+  p.points = {{1.0, 0.0}, {1.8, rise}, {2.4, rise}, {3.2, 0.0}, {4.0, 0.0}, {4.0, 0.02}, {4.6, 0.02}, {4.6, 0.0}};
+  const std::vector<TerrainBox> boxes = terrain_boxes(p);
+  ASSERT_EQ(boxes.size(), 4u) << "ramp up, plateau, ramp down, step";
+  for (const TerrainBox& b : boxes) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(b.pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    for (double u : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+      const Eigen::Vector3d top = b.center + R * Eigen::Vector3d(u * b.half_size.x(), 0.0, b.half_size.z());
+      EXPECT_NEAR(top.z(), terrain_height(p, top.x(), 0.0), 1e-12) << "x " << top.x();
+      const Eigen::Vector3d bottom = b.center + R * Eigen::Vector3d(u * b.half_size.x(), 0.0, -b.half_size.z());
+      EXPECT_LT(bottom.z(), -0.05);
+    }
+  }
+  EXPECT_NEAR(boxes[0].pitch, -5.0 * M_PI / 180.0, 1e-12) << "rising towards +x";
+  EXPECT_DOUBLE_EQ(terrain_height(p, 0.5, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(terrain_height(p, 4.0, 0.0), 0.02) << "a vertical step: the higher side";
+  EXPECT_DOUBLE_EQ(terrain_height(p, 2.0, 2.0), 0.0) << "beside the terrain";
+  TerrainProfile bad = p;
+  bad.points[3].x() = 1.5;
+  EXPECT_THROW(terrain_boxes(bad), std::invalid_argument);
+}
+
+// The robot stands on a 0.1 m plateau in both engines exactly as on the flat ground, 0.1 m higher:
+// the feet carry its weight, no other body touches, and after 0.5 s the base is 0.1 m above where
+// it is on the flat ground to 1 mm (the joints' sag under kp is the same on both); a profile whose
+// x decreases is an error naming the key.
+TEST(SimRobot, StandsOnTerrainInBothEngines) {
+  for (const char* engine : {"humanoid_mujoco", "humanoid_ode"}) {
+    double z_flat = 0.0;
+    for (const bool plateau : {false, true}) {
+      SimConfig cfg = config(engine);
+      if (plateau) {
+        cfg.terrain.points = {{-1.0, 0.0}, {-1.0, 0.1}, {1.0, 0.1}, {1.0, 0.0}};
+        cfg.spec.terrain = terrain_boxes(cfg.terrain);
+      }
+      SimRobot r(cfg);
+      run(r, hold(cfg.initial_q, 2000, 10), 500);
+      rpc::interface::GroundTruth gt;
+      gt.resize(2);
+      r.read_truth(gt);
+      if (!plateau) {
+        z_flat = gt.base_pos_W.z();
+        continue;
+      }
+      const auto model = rpc::model::Model::from_urdf(cfg.spec.urdf_path, rpc::model::BaseType::kFloating);
+      const double weight = model.total_mass() * 9.81;
+      EXPECT_NEAR(gt.foot_force_W(2, 0) + gt.foot_force_W(2, 1), weight, 0.02 * weight) << engine;
+      EXPECT_TRUE(gt.foot_contact[0] && gt.foot_contact[1]) << engine;
+      EXPECT_EQ(gt.num_other_contacts, 0) << engine;
+      EXPECT_NEAR(gt.base_pos_W.z() - z_flat, 0.1, 0.001) << engine << ": standing on the box";
+    }
+  }
+  const auto c = rpc::config::Config::from_string(
+      "robot: humanoid\nengine: mujoco\nterrain: {profile: [[1, 0], [0.5, 0.1]]}\n", "scene.yaml");
+  try {
+    load_sim_config(c, rpc::robot::load_robot("humanoid"));
+    ADD_FAILURE() << "accepted a profile whose x decreases";
+  } catch (const rpc::config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("terrain.profile"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scene.yaml"), std::string::npos) << e.what();
   }
 }
 

@@ -82,6 +82,7 @@ void MujocoBackend::build_model() {
   opt.floating_base = spec_.floating_base;
   opt.fuse_static_bodies = false;
   opt.add_ground = true;
+  opt.terrain = spec_.terrain;
   opt.timestep = spec_.timestep;
   opt.mimic_equalities = false;  // all couplings are added below, with this step's solref
   rpc::sim::MjModelPtr base = rpc::sim::load_mujoco_model(spec_.urdf_path, opt);
@@ -112,8 +113,7 @@ void MujocoBackend::build_model() {
   for (int k = 0; k < 3; ++k) m_->opt.gravity[k] = model_.gravity()[k];  // one gravity: the model's
   for (int g = 0; g < m_->ngeom; ++g) {
     m_->geom_friction[3 * g] = spec_.ground_friction;
-    if (m_->geom_bodyid[g] == 0) {
-      ground_geom_ = g;
+    if (m_->geom_bodyid[g] == 0) {  // the ground box and the terrain boxes
       m_->geom_contype[g] = 1;
       m_->geom_conaffinity[g] = 1;
     } else {  // robot geoms touch the ground only
@@ -210,8 +210,8 @@ void MujocoBackend::collect_contacts() {
   non_foot_contacts_ = 0;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
-    const bool g1 = c.geom1 == ground_geom_;
-    const bool g2 = c.geom2 == ground_geom_;
+    const bool g1 = m->geom_bodyid[c.geom1] == 0;  // world geoms: the ground and the terrain
+    const bool g2 = m->geom_bodyid[c.geom2] == 0;
     if (g1 == g2) continue;
     const int robot_geom = g1 ? c.geom2 : c.geom1;
     const int body = m->geom_bodyid[robot_geom];

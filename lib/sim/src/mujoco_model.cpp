@@ -57,6 +57,16 @@ std::string world_link(const MujocoModelOptions& options) {
   if (options.add_ground) {
     s += "    <collision name=\"ground\">\n      <origin xyz=\"0 0 -0.05\" rpy=\"0 0 0\"/>\n"
          "      <geometry><box size=\"100 100 0.1\"/></geometry>\n    </collision>\n";
+    char buf[512];
+    int k = 0;
+    for (const TerrainBox& b : options.terrain) {
+      std::snprintf(buf, sizeof buf,
+                    "    <collision name=\"terrain_%d\">\n      <origin xyz=\"%.17g %.17g %.17g\" rpy=\"0 %.17g 0\"/>\n"
+                    "      <geometry><box size=\"%.17g %.17g %.17g\"/></geometry>\n    </collision>\n",
+                    k++, b.center.x(), b.center.y(), b.center.z(), b.pitch, 2.0 * b.half_size.x(),
+                    2.0 * b.half_size.y(), 2.0 * b.half_size.z());
+      s += buf;
+    }
   }
   return s + "  </link>\n";
 }

@@ -102,10 +102,9 @@ void OdeBackend::collide_with_ground() {
   const double erp = contact_erp(spec_.timestep);
   const double cfm = contact_cfm(spec_.timestep);
   int n = 0;
-  for (const GeomSlot& g : geoms_) {
-    // Capacity is kMaxContactsPerGeom per geom, so this never overflows.
-    const int k =
-        dCollide(g.id, ground_, kMaxContactsPerGeom, &pool.contact[n].geom, sizeof(dContact));
+  const auto collide = [&](const GeomSlot& g, dxGeom* piece) {
+    // Capacity is kMaxContactsPerGeom per geom and ground piece, so this never overflows.
+    const int k = dCollide(g.id, piece, kMaxContactsPerGeom, &pool.contact[n].geom, sizeof(dContact));
     for (int i = n; i < n + k; ++i) {
       dContact& c = pool.contact[i];
       c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
@@ -119,6 +118,17 @@ void OdeBackend::collide_with_ground() {
       pool.body[i] = g.body;
     }
     n += k;
+  };
+  for (const GeomSlot& g : geoms_) {
+    collide(g, ground_);
+    if (terrain_.empty()) continue;
+    double a[6];
+    dGeomGetAABB(g.id, a);
+    for (std::size_t t = 0; t < terrain_.size(); ++t) {
+      const std::array<double, 6>& b = terrain_aabb_[t];
+      if (a[0] > b[1] || a[1] < b[0] || a[2] > b[3] || a[3] < b[2] || a[4] > b[5] || a[5] < b[4]) continue;
+      collide(g, terrain_[t]);
+    }
   }
   num_contacts_ = n;
 }

@@ -105,6 +105,17 @@ OdeBackend::OdeBackend(const SimRobotSpec& spec)
   dWorldSetCFM(world_, kJointCfm);
   contact_group_ = dJointGroupCreate(0);
   ground_ = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
+  for (const TerrainBox& b : spec_.terrain) {
+    dxGeom* g = dCreateBox(nullptr, 2.0 * b.half_size.x(), 2.0 * b.half_size.y(), 2.0 * b.half_size.z());
+    dGeomSetPosition(g, b.center.x(), b.center.y(), b.center.z());
+    dMatrix3 R;
+    dRFromAxisAndAngle(R, 0.0, 1.0, 0.0, b.pitch);
+    dGeomSetRotation(g, R);
+    std::array<double, 6> aabb{};
+    dGeomGetAABB(g, aabb.data());
+    terrain_.push_back(g);
+    terrain_aabb_.push_back(aabb);
+  }
 
   for (const auto& j : model_.joints()) joint_names_.push_back(j.name);
   q_model_ = rpc::model::neutral_configuration(model_);
@@ -123,7 +134,9 @@ OdeBackend::OdeBackend(const SimRobotSpec& spec)
     release();
     throw;
   }
-  contacts_ = std::make_unique<ContactPool>(static_cast<int>(geoms_.size()) * kMaxContactsPerGeom);
+  // kMaxContactsPerGeom per geom and ground piece (the plane and each terrain box): never full.
+  contacts_ = std::make_unique<ContactPool>(static_cast<int>(geoms_.size() * (1 + terrain_.size())) *
+                                            kMaxContactsPerGeom);
   foot_readings_.resize(feet_.size());
   // Start in the neutral posture (joints 0 clamped into their limits), base at
   // the world origin; callers place the robot with set_state() before stepping.
@@ -143,6 +156,9 @@ void OdeBackend::release() {
   for (GeomSlot& g : geoms_) dGeomDestroy(g.id);
   geoms_.clear();
   if (ground_ != nullptr) dGeomDestroy(ground_);
+  for (dxGeom* g : terrain_) dGeomDestroy(g);
+  terrain_.clear();
+  terrain_aabb_.clear();
   if (contact_group_ != nullptr) dJointGroupDestroy(contact_group_);
   if (world_ != nullptr) dWorldDestroy(world_);  // destroys bodies and joints
   ground_ = nullptr;

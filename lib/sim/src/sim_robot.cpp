@@ -52,6 +52,21 @@ void load_noise(const Config& c, NoiseConfig& n) {
   if (c.has("accel_bias")) n.accel_bias = c.get_eigen("accel_bias", 3);
 }
 
+void load_terrain(const Config& c, TerrainProfile& t) {
+  c.check_keys({"profile", "width", "y", "run_out"});
+  for (const auto& [x, z] : c.get_pairs<double>("profile")) t.points.emplace_back(x, z);
+  t.width = c.get_or<double>("width", t.width);
+  t.y = c.get_or<double>("y", t.y);
+  t.run_out = c.get_or<double>("run_out", t.run_out);
+  if (!(t.width > 0.0)) c.fail("width", "must be > 0 m");
+  if (!(t.run_out >= 0.0)) c.fail("run_out", "must be >= 0 m");
+  try {
+    validate(t);
+  } catch (const std::invalid_argument& e) {
+    c.fail("profile", e.what());
+  }
+}
+
 void load_payload(const Config& c, PayloadConfig& p) {
   c.check_keys({"link", "mass", "offset", "half_size"});
   p.link = c.get<std::string>("link");
@@ -109,7 +124,7 @@ std::string urdf_with_payload(const std::string& urdf_text, const PayloadConfig&
 
 SimConfig load_sim_config(const Config& c, const rpc::robot::RobotDescription& robot) {
   c.check_keys({"robot", "engine", "physics_substeps", "foot_contact_threshold", "ground_friction", "joint_damping",
-                "joint_armature", "initial", "fixture", "noise", "payload", "bridge"});
+                "joint_armature", "initial", "fixture", "noise", "payload", "terrain", "bridge"});
   SimConfig s;
   s.file = c.file();
   s.engine = c.get<std::string>("engine");
@@ -131,6 +146,10 @@ SimConfig load_sim_config(const Config& c, const rpc::robot::RobotDescription& r
   s.effort_limit = robot.effort_max;
   if (c.has("initial")) load_initial(c.child("initial"), robot, s);
   if (c.has("payload")) load_payload(c.child("payload"), s.payload);
+  if (c.has("terrain")) {
+    load_terrain(c.child("terrain"), s.terrain);
+    s.spec.terrain = terrain_boxes(s.terrain);
+  }
   if (c.has("fixture")) {
     const Config f = c.child("fixture");
     f.check_keys({"enabled", "kp", "kd", "release_after"});
@@ -193,7 +212,7 @@ void SimRobot::compute_initial_state(const rpc::model::Model& model) {
     for (const auto& f : cfg_.spec.foot_frames) {
       lowest = std::min(lowest, data.X_WF[static_cast<std::size_t>(model.frame_index(f))].p.z());
     }
-    base0_.pos_W.z() = cfg_.sole_clearance - lowest;
+    base0_.pos_W.z() = cfg_.sole_clearance - lowest + terrain_height(cfg_.terrain, cfg_.base_xy.x(), cfg_.base_xy.y());
   }
 }
 

@@ -68,7 +68,6 @@ class MujocoBackend : public PhysicsBackend {
   std::vector<int> jnt_qposadr_, jnt_dofadr_, jnt_actuator_;
   int free_qposadr_ = -1, free_dofadr_ = -1;
   int root_body_ = 1;
-  int ground_geom_ = 0;
   int imu_site_ = -1, accel_adr_ = -1, gyro_adr_ = -1, quat_adr_ = -1;
   std::vector<int> foot_body_;       ///< MuJoCo body that carries each foot's collision geoms
   std::vector<int> sole_body_;       ///< MuJoCo body of each sole frame

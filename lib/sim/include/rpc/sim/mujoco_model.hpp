@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "rpc/model/model.hpp"
+#include "rpc/sim/terrain.hpp"
 
 namespace rpc::sim {
 
@@ -50,6 +51,7 @@ struct MujocoModelOptions {
   std::string free_joint_name = "root";  ///< MuJoCo name of that free joint
   bool fuse_static_bodies = false;       ///< MuJoCo fusestatic (false keeps frame links)
   bool add_ground = false;               ///< ground box, top at z = 0
+  std::vector<TerrainBox> terrain;       ///< static boxes on the world body (with add_ground)
   double timestep = 0.001;               ///< mjOption.timestep [s]
   std::string mjcf_extra;                ///< MJCF elements appended inside <mujoco> (see above)
   /// One <equality><joint> per URDF <mimic> (q_slave = ratio q_master + offset,

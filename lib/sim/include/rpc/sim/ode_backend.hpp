@@ -43,8 +43,9 @@
 //    Anything else (prismatic joints, skew axes, joints apart in the tree) is
 //    refused at construction with the reason: ODE's joints connect two bodies,
 //    and e.g. two parallel prismatic fingers need three.
-//  - Ground: plane z = 0. Robot geoms collide only with the ground (no
-//    self-collision), dCollide with up to kMaxContactsPerGeom points per geom.
+//  - Ground: plane z = 0, plus spec.terrain's static boxes. Robot geoms collide only with the
+//    ground and the terrain (no self-collision), dCollide with up to kMaxContactsPerGeom points
+//    per geom and ground piece (terrain boxes whose bounding box the geom's misses are skipped).
 //    Contacts: friction pyramid (dContactApprox1), mu = spec.ground_friction,
 //    soft normal: spring kContactStiffness per point, damper kContactDamping
 //    per point, turned into ERP/CFM for spec.timestep (contact_erp/cfm below).
@@ -77,6 +78,7 @@
 // once). set_state() re-creates the transmission joints (allocates).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -184,6 +186,8 @@ class OdeBackend final : public PhysicsBackend {
   dxWorld* world_ = nullptr;
   dxJointGroup* contact_group_ = nullptr;
   dxGeom* ground_ = nullptr;
+  std::vector<dxGeom*> terrain_;         ///< static terrain boxes (no body)
+  std::vector<std::array<double, 6>> terrain_aabb_;
   std::vector<BodySlot> bodies_;
   std::vector<JointSlot> joints_;
   std::vector<GeomSlot> geoms_;

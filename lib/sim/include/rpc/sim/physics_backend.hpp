@@ -1,7 +1,8 @@
 // PhysicsBackend: what a bridge device needs from a physics engine (MuJoCo or ODE).
 //
 // A backend is built from a robot's URDF (the single source of truth) and a
-// SimRobotSpec, and simulates it on a flat ground with friction. It knows
+// SimRobotSpec, and simulates it on a flat ground (plus optional static terrain boxes, see
+// terrain.hpp) with friction. It knows
 // nothing about LCM, commands or safety: the bridge core evaluates the joint
 // impedance law at every physics step and hands the backend joint torques.
 //
@@ -33,6 +34,7 @@
 #include <vector>
 
 #include "rpc/model/joint_coupling.hpp"
+#include "rpc/sim/terrain.hpp"
 
 namespace rpc::sim {
 
@@ -48,6 +50,7 @@ struct SimRobotSpec {
   double ground_friction = 1.0;          ///< Coulomb coefficient foot/ground
   double joint_damping = 0.0;            ///< passive viscous damping on every joint [N m s/rad]
   double joint_armature = 0.0;           ///< reflected rotor inertia on every joint [kg m^2]
+  std::vector<TerrainBox> terrain;       ///< static boxes on the ground (same friction)
 };
 
 struct BaseState {

@@ -13,7 +13,8 @@
 //   joint_damping: 0.0             # passive viscous damping [N m s/rad]
 //   joint_armature: 0.0            # reflected rotor inertia [kg m^2]
 //   initial: {base_xy: [0, 0], base_yaw: 0, base_height: auto, joints: {l_hip_pitch: -0.4}}
-//                                  # base_height auto: the lowest foot frame at its ground height;
+//                                  # base_height auto: the lowest foot frame at its ground height
+//                                  # (over the terrain's height at base_xy);
 //                                  # joints: overrides of the nominal posture
 //   fixture: {enabled: false, kp: 5000, kd: 500, release_after: 0}   # virtual base fixture
 //   noise: {seed: 1, gyro_std: 0, gyro_bias: [0,0,0], accel_std: 0, accel_bias: [0,0,0],
@@ -22,6 +23,8 @@
 //                                  # a solid cube welded to `link` (offset in the link frame), in
 //                                  # the simulated robot only: the controllers' model does not
 //                                  # know it (an unmodelled load); no collision geometry
+//   terrain: {profile: [[1.0, 0], [1.8, 0.07]], width: 3}   # static ground boxes in both engines
+//                                  # (a height profile along x: ramps, plateaus, steps; terrain.hpp)
 //   bridge: {...}                  # the bridge section (rpc::bridge, not read here)
 //
 // Stepping: step(targets, utime) runs `substeps` physics steps from the state at robot time
@@ -90,6 +93,7 @@ struct SimConfig {
   FixtureConfig fixture;
   NoiseConfig noise;
   PayloadConfig payload;
+  TerrainProfile terrain;  ///< empty: flat ground (spec.terrain holds its boxes)
 };
 
 /// Reads the keys above from `c` (a sim config that also holds `bridge:`). Throws ConfigError.
