@@ -40,6 +40,10 @@ walking:                   # DCM walking (controller/include/rpc/controller/walk
   plan_timeout: 1.0
   touchdown_height: 0.005
   touchdown_min_phase: 0.5
+  search_speed: 0.2                 # late contact: keep descending at 0.2 m/s, at most 4 cm
+  max_search_depth: 0.04
+  slope_tolerance: 0.035            # rad (2 deg): a stance sole tilted less is flat ground,
+  plane_tolerance: 0.01             #   and its plane must pass within 1 cm of the landed sole
   max_steps: 32
   dcm_feedback: 3.0
   weight_ramp: 0.05                 # foot task weights ramp over 50 ms at lift-off and touchdown

@@ -19,6 +19,7 @@ in_place_steps: 20
 max_stance_width: 0.5
 min_stance_width: 0.05
 max_stance_height_diff: 0.05
+max_slope: 0.35          # rad (20 deg): a continuation on a steeper estimated ground is refused
 velocity:                 # walk-velocity: continuous walking, replanned at every touchdown
   horizon: 3              # body increments per plan (+1 closing step)
   max_step_length: 0.15   # m per footstep (0.27 m/s at 0.55 s per step)

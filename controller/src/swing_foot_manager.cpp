@@ -1,6 +1,7 @@
 #include "rpc/controller/swing_foot_manager.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rpc::controller {
 
@@ -17,9 +18,9 @@ void SwingFootManager::lift_off(double t0, double t1, const rpc::planning::Foots
                                 double h) {
   t0_ = t0;
   t1_ = std::max(t1, t0 + 1e-3);
-  h_ = h;
   target_ = target;
   const Eigen::Vector3d p0 = sole_position();
+  h_ = h + 0.5 * std::abs(target.position.z() - p0.z());  // the apex clears the higher end by h
   const Eigen::Quaterniond q0 = sole_orientation();
   line_ = rpc::interp::MinJerkCurveVec<3>(t0_, t1_, p0, target.position);
   Eigen::Quaterniond q1 = target.orientation;
@@ -64,6 +65,11 @@ void SwingFootManager::update(double t) {
   }
   Eigen::Vector3d p, v, a;
   line_.evaluate(t, p, v, a);
+  if (t > t1_ && search_speed_ > 0.0) {  // late contact: keep descending, down to the search depth
+    const double depth = std::min(search_speed_ * (t - t1_), max_search_depth_);
+    p.z() -= depth;
+    if (depth < max_search_depth_) v.z() = -search_speed_;
+  }
   const double T = t1_ - t0_;
   const double s = std::clamp((t - t0_) / T, 0.0, 1.0);
   const double b = 16.0 * s * s * (1.0 - s) * (1.0 - s);
@@ -87,11 +93,13 @@ void SwingFootManager::touch_down(double t) {
   contact_.set_active(true);
   swinging_ = false;
   if (weight_ramp_ > 0.0) {  // hold the footstep (the curve's end) while the weights ramp down
-    const Eigen::Quaterniond q = ori_curve_.orientation(t1_);
+    // Hold the sole where it touched: an early contact stays where the ground is.
+    const Eigen::Quaterniond q = sole_orientation();
+    const Eigen::Vector3d p = sole_position();
     const Eigen::Vector3d zero = Eigen::Vector3d::Zero();  // a plain vector: an expression would be
                                                            // evaluated into a heap temporary by Ref
     const Eigen::Vector4d q_wxyz(q.w(), q.x(), q.y(), q.z());
-    pos_.set_desired_pos(target_.position);
+    pos_.set_desired_pos(p);
     pos_.set_desired_vel(zero);
     pos_.set_desired_acc(zero);
     ori_.set_desired_pos(q_wxyz);

@@ -10,7 +10,7 @@ using rpc::config::ConfigError;
 
 void load_walking_config(const Config& w, const rpc::robot::RobotDescription& robot, WalkingConfig& cfg) {
   w.check_keys({"feet", "swing_height", "plan_margin", "plan_timeout", "touchdown_height",
-                "touchdown_min_phase", "max_steps", "dcm_feedback", "max_velocity", "velocity_ramp", "weight_ramp"});
+                "touchdown_min_phase", "search_speed", "max_search_depth", "slope_tolerance", "plane_tolerance", "max_steps", "dcm_feedback", "max_velocity", "velocity_ramp", "weight_ramp"});
   bool seen_left = false, seen_right = false;
   for (const Config& f : w.list("feet")) {
     f.check_keys({"contact", "pos_task", "ori_task"});
@@ -36,6 +36,12 @@ void load_walking_config(const Config& w, const rpc::robot::RobotDescription& ro
   cfg.touchdown_height = w.get_or<double>("touchdown_height", cfg.touchdown_height);
   cfg.touchdown_min_phase = w.get_or<double>("touchdown_min_phase", cfg.touchdown_min_phase);
   cfg.max_steps = w.get_or<int>("max_steps", cfg.max_steps);
+  for (auto [key, v] : {std::pair<const char*, double*>{"search_speed", &cfg.search_speed},
+                        {"max_search_depth", &cfg.max_search_depth}, {"slope_tolerance", &cfg.slope_tolerance},
+                        {"plane_tolerance", &cfg.plane_tolerance}}) {
+    *v = w.get_or<double>(key, *v);
+    if (!(*v >= 0.0)) throw ConfigError(w.where(key, "must be >= 0"));
+  }
   cfg.dcm_feedback = w.get_or<double>("dcm_feedback", cfg.dcm_feedback);
   if (!(cfg.swing_height > 0.0)) throw ConfigError(w.where("swing_height", "must be > 0"));
   if (!(cfg.plan_margin > 0.0)) throw ConfigError(w.where("plan_margin", "must be > 0"));

@@ -28,6 +28,7 @@ WalkingCoordinator::WalkingCoordinator(ControlArchitecture& arch, const WalkingC
                         "' not among the contacts");
     const std::size_t k = f.left ? 0 : 1;
     feet_[k] = std::make_unique<SwingFootManager>(arch.robot(), c->tracked_frame(), *p, *o, *c, cfg_.weight_ramp);
+    feet_[k]->set_search(cfg_.search_speed, cfg_.max_search_depth);
     for (auto& m : arch.force_managers()) {
       if (&m->contact() == c) force_[k] = m.get();
     }
@@ -156,7 +157,23 @@ void WalkingCoordinator::on_touchdown(int i, double now, double t_splice) {
   // The soles where the plan put them (the landed foot at its footstep): the continuation keeps
   // the plan's geometry; the measured soles differ by the tracking error (and, right after a
   // push, by a foot that is not flat yet).
-  planned_sole_[step_is_left(i) ? 0 : 1] = footstep(i);
+  // On terrain the ground decides: a foot that landed more than touchdown_height from its
+  // footstep's height re-bases the continuation at the measured height, and the stance sole (on
+  // the ground through the swing) gives the plane the next footsteps lie on.
+  const std::size_t k = step_is_left(i) ? 0 : 1;
+  planned_sole_[k] = footstep(i);
+  r.ground_normal.setZero();
+  if (has_contact_meas_) {
+    const double z = feet_[k]->sole_position().z();
+    if (std::abs(z - planned_sole_[k].position.z()) > cfg_.touchdown_height) planned_sole_[k].position.z() = z;
+    // A tilted stance sole is a slope only if its plane also carries the landed sole (a foot on a
+    // step's edge is tilted too).
+    const Eigen::Vector3d n = feet_[1 - k]->sole_orientation() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d d = planned_sole_[k].position - planned_sole_[1 - k].position;
+    if (std::acos(std::min(1.0, n.z())) > cfg_.slope_tolerance && std::abs(n.dot(d)) / n.z() < cfg_.plane_tolerance) {
+      r.ground_normal = n;
+    }
+  }
   r.left_pos = planned_sole_[0].position;
   r.left_quat = planned_sole_[0].orientation;
   r.right_pos = planned_sole_[1].position;
@@ -317,12 +334,12 @@ double WalkingCoordinator::ds_end(int i) const {
   return plan_.t_start + plan_.phases[k].t_end();
 }
 
-bool WalkingCoordinator::touchdown_detected(bool left, double now) const {
+bool WalkingCoordinator::swing_done(bool left, double now) const {
   const SwingFootManager& f = *feet_[left ? 0 : 1];
   const double T = f.swing_end() - f.swing_start();
   if (now - f.swing_start() < cfg_.touchdown_min_phase * T) return false;
-  if (has_contact_meas_ && contact_meas_[left ? 0 : 1]) return true;
-  return f.height_above_target() < cfg_.touchdown_height;
+  if (has_contact_meas_) return contact_meas_[left ? 0 : 1] || f.search_exhausted(now);
+  return now >= f.swing_end() - 1e-7 || f.height_above_target() < cfg_.touchdown_height;
 }
 
 void WalkingCoordinator::finish(double now) {

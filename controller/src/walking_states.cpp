@@ -55,11 +55,12 @@ void SingleSupportSwingState::one_step(double now) {
 }
 
 bool SingleSupportSwingState::end_of_state(double now) const {
-  return now >= t_end_ - 1e-7 || walk_.touchdown_detected(left_, now);
+  return walk_.swing_done(left_, now);
 }
 
 void SingleSupportSwingState::last_visit(double now) {
   if (now < t_end_ - 1e-7) ++early_;
+  if (now > t_end_ + 1e-7) ++late_;
   walk_.foot(left_).touch_down(now);
 }
 

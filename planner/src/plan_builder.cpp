@@ -60,7 +60,15 @@ bool PlanBuilder::validate(const PlanRequest& req, std::string& reason) const {
     return (reason = buf, false);
   }
   if (std::abs(req.left_pos.z() - req.right_pos.z()) > cfg_.max_stance_height_diff) {
-    return (reason = "stance feet at different heights (flat ground only)", false);
+    std::snprintf(buf, sizeof buf, "stance feet %.3f m apart in height, more than max_stance_height_diff %.3f m",
+                  std::abs(req.left_pos.z() - req.right_pos.z()), cfg_.max_stance_height_diff);
+    return (reason = buf, false);
+  }
+  if (!req.ground_normal.allFinite() ||
+      (!req.ground_normal.isZero(0.0) && !(req.ground_normal.z() > cfg_.min_ground_normal_z * req.ground_normal.norm()))) {
+    std::snprintf(buf, sizeof buf, "ground normal (%.3f, %.3f, %.3f): a slope beyond max_slope", req.ground_normal.x(),
+                  req.ground_normal.y(), req.ground_normal.z());
+    return (reason = buf, false);
   }
   if (!std::isfinite(req.t_start) || !std::isfinite(req.t_request) || req.t_start < req.t_request) {
     return (reason = "plan start before the request time", false);
@@ -131,7 +139,7 @@ void PlanBuilder::fill_plan(const PlanRequest& req, LocomotionPlan& out) {
   increments(req, dx, dy, dyaw, n);
   if (req.continue_from != PlanRequest::kStanding) {  // continuing a walk from the foot that landed last
     generator_.generate_continuation(dx, dy, dyaw, n, req.continue_from == PlanRequest::kLeftLanded ? left : right,
-                                     steps_);
+                                     req.ground_normal, steps_);
   } else {
     const rpc::planning::FootSide first = cmd == WalkCommand::Velocity ? generator_.first_swing(dx, dy, dyaw, left, right)
                                                                        : generator_.first_swing(cmd, left, right);

@@ -16,7 +16,7 @@ using rpc::config::ConfigError;
 PlannerConfig load_planner_config(const std::string& path) {
   const Config c = Config::load(path);
   c.check_keys({"robot", "footsteps", "dcm", "in_place_steps", "segment_resolution", "max_steps",
-                "max_stance_width", "min_stance_width", "max_stance_height_diff", "velocity"});
+                "max_stance_width", "min_stance_width", "max_stance_height_diff", "max_slope", "velocity"});
   PlannerConfig cfg;
   cfg.file = path;
   const rpc::robot::RobotDescription robot = rpc::robot::load_robot_of(c);
@@ -71,6 +71,9 @@ PlannerConfig load_planner_config(const std::string& path) {
   }
   if (!(cfg.max_stance_height_diff > 0.0))
     throw ConfigError(c.where("max_stance_height_diff", "must be > 0"));
+  const double max_slope = c.get_or<double>("max_slope", std::acos(cfg.min_ground_normal_z));
+  if (!(max_slope >= 0.0 && max_slope < 0.5 * M_PI)) throw ConfigError(c.where("max_slope", "must be in [0, pi/2) rad"));
+  cfg.min_ground_normal_z = std::cos(max_slope);
   if (c.has("velocity")) {
     const Config v = c.child("velocity");
     v.check_keys({"horizon", "max_step_length", "max_step_turn"});

@@ -180,6 +180,32 @@ TEST(FootstepGenerator, InPlaceSteppingKeepsFeetAtNominal) {
   expect_side_by_side(steps.back(), steps[steps.size() - 2], c.step_width);
 }
 
+// Terrain (issue 17): a continuation with a ground normal puts every footstep on the plane
+// through the landed sole (n . (p - p_landed) = 0), each sole's z axis along n, with the same
+// horizontal positions and yaw as on flat ground; a zero normal is the flat continuation.
+TEST(FootstepGenerator, ContinuationLiesOnTheEstimatedGroundPlane) {
+  const FootstepGenerator gen(config());
+  const Footstep landed(Vector3d(0.4, 0.11, 0.03), yaw_quaternion(0.2), FootSide::Left);
+  std::vector<Footstep> flat, zero, plane;
+  gen.generate_continuation(0.15, 0.0, 0.1, 3, landed, flat);
+  gen.generate_continuation(0.15, 0.0, 0.1, 3, landed, Vector3d::Zero(), zero);
+  const double slope = 5.0 * M_PI / 180.0;
+  const Vector3d n = (Vector3d(-std::sin(slope), 0.02, std::cos(slope))).normalized();
+  gen.generate_continuation(0.15, 0.0, 0.1, 3, landed, n, plane);
+  ASSERT_EQ(plane.size(), 4u);
+  ASSERT_EQ(zero.size(), flat.size());
+  for (std::size_t i = 0; i < plane.size(); ++i) {
+    EXPECT_TRUE(zero[i].position.isApprox(flat[i].position, kTol)) << i;
+    EXPECT_NEAR(n.dot(plane[i].position - landed.position), 0.0, kTol) << i;
+    EXPECT_NEAR(plane[i].position.x(), flat[i].position.x(), kTol) << i;
+    EXPECT_NEAR(plane[i].position.y(), flat[i].position.y(), kTol) << i;
+    EXPECT_GT(plane[i].position.z(), landed.position.z()) << i << ": uphill ahead";
+    EXPECT_TRUE((plane[i].orientation * Vector3d::UnitZ()).isApprox(n, kTol)) << i;
+    EXPECT_NEAR(wrap_angle(yaw_of(plane[i].orientation) - yaw_of(flat[i].orientation)), 0.0, 1e-12) << i;
+    EXPECT_EQ(plane[i].side, flat[i].side);
+  }
+}
+
 TEST(FootstepGenerator, RejectsBadConfig) {
   FootstepConfig c = config();
   c.step_length = 0.0;

@@ -28,6 +28,9 @@
 #include <fstream>
 
 #include "rpc/model/robot_system.hpp"
+#include "rpc/robot/robot_description.hpp"
+#include "rpc/sim/sim_robot.hpp"
+#include "rpc/sim/terrain.hpp"
 #include "walk_log.hpp"
 
 using namespace rpc::test;
@@ -171,6 +174,7 @@ class WalkingMujocoKf : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingOde : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingMujocoInProcess : public ::testing::TestWithParam<LaunchMode> {};  // (launch_mode.hpp)
 class WalkingMujocoKfInProcess : public ::testing::TestWithParam<LaunchMode> {};
+class WalkingTerrainKfInProcess : public ::testing::TestWithParam<std::string> {};  // the engine
 class WalkVelocityKf : public ::testing::TestWithParam<LaunchMode> {};
 class WalkVelocityKfInProcess : public ::testing::TestWithParam<LaunchMode> {};
 
@@ -226,6 +230,7 @@ Eigen::Vector2d final_feet(const WalkLog& r) {
 }
 
 constexpr double kStepWidth = 0.16;  // config/planner/humanoid.yaml footsteps.step_width
+constexpr double kFootHalfLength = 0.08;  // config/robots/humanoid/robot.yaml feet half_length
 
 }  // namespace
 
@@ -411,6 +416,66 @@ TEST_P(WalkVelocityKfInProcess, VelocityChangedEveryTwoSecondsAndALateralPush) {
   EXPECT_NEAR(feet.y(), kStepWidth, 0.02);
 }
 
+// Terrain (issue 17): walk-velocity 0.2 m/s over a 5 deg ramp up, a plateau, the ramp down and a
+// 2 cm step up and down (tests/walking/config/humanoid_<engine>_terrain.yaml), KF-estimated, in
+// MuJoCo and ODE. The walker is blind: the contacts are its terrain sensor (a late contact searches
+// down, a landed foot re-bases the next plan at its height, the stance sole's tilt is the plane).
+// It must cross everything without a fall and stop beyond the step, and every plan request's two
+// soles must differ in height as the ground under them does, to 1.5 cm (the estimate's frame drifts
+// in z, so differences: a walker planning on flat ground would be 5.2 cm off on the ramp's ends).
+// Soles within half a foot of a step's edge are left out (the ground under them is two heights).
+// On the ramps, the slopes the requests carry are the ramp's 5 deg to 1.5 deg.
+TEST_P(WalkingTerrainKfInProcess, UpAndDownTheRampAndOverTheStep) {
+  const std::string engine = GetParam();
+  const auto cfg_file = std::string(RPC_SOURCE_DIR) + "/tests/walking/config/humanoid_" + engine + "_terrain.yaml";
+  const auto c = rpc::config::Config::load(cfg_file);
+  const rpc::sim::SimConfig scene = rpc::sim::load_sim_config(c, rpc::robot::load_robot_of(c));
+  ASSERT_FALSE(scene.terrain.empty());
+  const WalkLog r = run_walk_launch("walk_terrain_" + engine + "_kf", engine == "mujoco" ? 85 : 86, 300.0, LaunchMode::kInProcess);
+  expect_continuous_walk(r);
+  ASSERT_FALSE(r.truth.empty());
+  const double x_end = r.truth.back().base_pos[0];
+  EXPECT_GT(x_end, scene.terrain.points.back().x() + 0.2) << "walked beyond the step";
+  std::vector<double> edges;  // vertical steps of the profile
+  for (std::size_t i = 1; i < scene.terrain.points.size(); ++i) {
+    if (scene.terrain.points[i].x() == scene.terrain.points[i - 1].x()) edges.push_back(scene.terrain.points[i].x());
+  }
+  const auto near_edge = [&](double x) {
+    for (double e : edges) {
+      if (std::abs(x - e) < kFootHalfLength) return true;
+    }
+    return false;
+  };
+  double worst = 0.0;
+  int compared = 0, sloped = 0, slope_checked = 0;
+  double worst_slope = 0.0;
+  const double ramp = 5.0 * M_PI / 180.0;
+  for (const auto& q : r.requests) {
+    const double xl = q.left_sole.pos[0], xr = q.right_sole.pos[0];
+    if (q.continue_from == 0 || near_edge(xl) || near_edge(xr)) continue;
+    const double truth = rpc::sim::terrain_height(scene.terrain, xl, q.left_sole.pos[1]) -
+                         rpc::sim::terrain_height(scene.terrain, xr, q.right_sole.pos[1]);
+    worst = std::max(worst, std::abs(q.left_sole.pos[2] - q.right_sole.pos[2] - truth));
+    ++compared;
+    const Eigen::Vector3d n(q.ground_normal);
+    if (n.isZero(0.0)) continue;
+    ++sloped;
+    const bool up = std::min(xl, xr) > 0.5 + kFootHalfLength && std::max(xl, xr) < 1.1 - kFootHalfLength;
+    const bool down = std::min(xl, xr) > 1.5 + kFootHalfLength && std::max(xl, xr) < 2.1 - kFootHalfLength;
+    if (!up && !down) continue;
+    ++slope_checked;
+    const double pitch = std::atan2(-n.x(), n.z());  // rising towards +x is positive
+    worst_slope = std::max(worst_slope, std::abs(pitch - (up ? ramp : -ramp)));
+  }
+  std::printf("[terrain] %s: reached x %.3f m; %d requests compared, worst sole height difference error %.4f m; "
+              "%d carried a slope (%d on a ramp, worst %.2f deg off 5 deg)\n",
+              engine.c_str(), x_end, compared, worst, sloped, slope_checked, worst_slope * 180.0 / M_PI);
+  EXPECT_GE(compared, 20);
+  EXPECT_LT(worst, 0.015);
+  EXPECT_GE(slope_checked, 3) << "the up ramp's slope at least";
+  EXPECT_LT(worst_slope, 1.5 * M_PI / 180.0);
+}
+
 // Teleop (issue 17): a 50 Hz streamed circle of 10 cm radius, tracked standing (RMS < 1 cm) and
 // while walking at 0.2 m/s (RMS < 2 cm); the controller retargets from its current reference.
 TEST_P(WalkingMujocoKfInProcess, StreamedHandCircleStandingAndWhileWalking) {
@@ -436,4 +501,6 @@ INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKfInProcess, kInProcessOnly, mode_n
 INSTANTIATE_TEST_SUITE_P(Modes, WalkVelocityKfInProcess, kInProcessOnly, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKf, kBothModes, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kInProcessOnly, mode_name);
+INSTANTIATE_TEST_SUITE_P(Engines, WalkingTerrainKfInProcess, ::testing::Values("mujoco", "ode"),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoInProcess, kInProcessOnly, mode_name);  // (launch_mode.hpp)

@@ -17,6 +17,7 @@
 #include "alloc_counter.hpp"
 #include "rpc/controller/control_architecture.hpp"
 #include "rpc/controller/interrupt_handler.hpp"
+#include "rpc/controller/walking_states.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/codec/codec.hpp"
 #include "rpc/interp/hermite_curve_vec.hpp"
@@ -247,6 +248,18 @@ TEST(PlanBuilder, ForwardPlanIsConsistent) {
   EXPECT_NEAR(p.final_pelvis.pos[2], 0.75, 1e-9);
 }
 
+// The planner's answer to a controller request, through the codec both ways (as PLAN_REQUEST
+// and LOCOMOTION_PLAN carry them).
+void answer(const PlanRequest& req, LocomotionPlan& plan) {
+  rpc::planner::PlanBuilder b(planner_config());
+  rpc::plan_request_t req_msg{};
+  rpc::codec::to_msg(req, req_msg);
+  rpc::locomotion_plan_t msg{};
+  ASSERT_TRUE(build(b, req_msg, msg)) << msg.reason;
+  plan.reserve(32, 64 * 32 + 64);
+  ASSERT_TRUE(rpc::codec::from_msg(msg, plan));
+}
+
 TEST(PlanBuilder, RejectsWhatItCannotPlanWithAReason) {
   rpc::planner::PlanBuilder b(planner_config());
   rpc::locomotion_plan_t p{};
@@ -270,6 +283,22 @@ TEST(PlanBuilder, RejectsWhatItCannotPlanWithAReason) {
   r.base_quat[0] = 2.0;
   EXPECT_FALSE(build(b, r, p));
   EXPECT_NE(p.reason.find("quaternion"), std::string::npos) << p.reason;
+  // Terrain: stance feet 3 cm apart in height are planned (max_stance_height_diff 5 cm), 6 cm are
+  // not; a ground normal steeper than max_slope (20 deg) is refused.
+  r = standing_request("walk-forward");
+  r.left_sole.pos[2] += 0.03;
+  EXPECT_TRUE(build(b, r, p)) << p.reason;
+  r.left_sole.pos[2] += 0.03;
+  EXPECT_FALSE(build(b, r, p));
+  EXPECT_NE(p.reason.find("max_stance_height_diff"), std::string::npos) << p.reason;
+  r = standing_request("walk-forward");
+  r.ground_normal[0] = std::sin(0.3);
+  r.ground_normal[2] = std::cos(0.3);
+  EXPECT_TRUE(build(b, r, p)) << p.reason;
+  r.ground_normal[0] = std::sin(0.4);
+  r.ground_normal[2] = std::cos(0.4);
+  EXPECT_FALSE(build(b, r, p));
+  EXPECT_NE(p.reason.find("max_slope"), std::string::npos) << p.reason;
 }
 
 TEST(WalkingController, PlanRunsTheWalkingStatesWithoutAllocating) {
@@ -290,14 +319,8 @@ TEST(WalkingController, PlanRunsTheWalkingStatesWithoutAllocating) {
   PlanRequest req;
   ASSERT_TRUE(arch.walking()->take_request(req));
   EXPECT_FALSE(arch.walking()->take_request(req)) << "published once";
-  rpc::planner::PlanBuilder b(planner_config());
-  rpc::plan_request_t req_msg{};
-  rpc::codec::to_msg(req, req_msg);
-  rpc::locomotion_plan_t msg{};
-  ASSERT_TRUE(build(b, req_msg, msg)) << msg.reason;
   LocomotionPlan plan;
-  plan.reserve(32, 64 * 32 + 64);
-  ASSERT_TRUE(rpc::codec::from_msg(msg, plan));
+  ASSERT_NO_FATAL_FAILURE(answer(req, plan));
   ASSERT_TRUE(arch.walking()->deliver(plan, &reason)) << reason;
   std::set<std::string> visited;
   std::size_t allocations = 0;
@@ -339,6 +362,55 @@ TEST(WalkingController, PlanRunsTheWalkingStatesWithoutAllocating) {
   EXPECT_EQ(arch.locomotion().current_name(), "Balance");
   EXPECT_EQ(arch.walking()->plans_completed(), 1);
   for (const auto& c : arch.tci().contacts()) EXPECT_TRUE(c->active());
+}
+
+// Terrain (issue 17), late contact: with measured contacts a swing does not end at its planned
+// end; the foot's target keeps descending at walking.search_speed below the footstep (1 cm after
+// 50 ms at 0.2 m/s), down to max_search_depth, and the swing ends at the tick the contact is
+// measured. (The robot is frozen here: only the references move.)
+TEST(WalkingController, LateContactSearchesDownAndEndsOnContact) {
+  ControlArchitecture arch(humanoid_config());
+  InterruptHandler ih(arch);
+  WalkingCoordinator& walk = *arch.walking();
+  const WalkingConfig& wc = arch.config().walking;
+  ASSERT_GT(wc.search_speed, 0.0);
+  Eigen::VectorXd q, v;
+  standing_state(arch, q, v);
+  const char* reason = "";
+  double t = 0.0;
+  for (int k = 0; k < 1150; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  ASSERT_TRUE(ih.handle("walk-forward", t, &reason)) << reason;
+  PlanRequest req;
+  ASSERT_TRUE(walk.take_request(req));
+  LocomotionPlan plan;
+  ASSERT_NO_FATAL_FAILURE(answer(req, plan));
+  ASSERT_TRUE(walk.deliver(plan, &reason)) << reason;
+  // Run to the first swing with both feet measured in contact.
+  for (; arch.locomotion().current_name().find("SingleSupportSwing") == std::string::npos; t += 0.001) {
+    walk.set_measured_contacts(true, true);
+    ASSERT_TRUE(arch.update(t, q, v));
+    ASSERT_LT(t, 5.0);
+  }
+  const bool left = arch.locomotion().current_name()[0] == 'L';
+  const std::string swing = arch.locomotion().current_name();
+  const double t_end = walk.swing_end(walk.step());
+  const double z_step = walk.footstep(walk.step()).position.z();
+  const rpc::wbc::Task& task = *arch.tci().find_task(left ? "l_foot_pos" : "r_foot_pos");
+  const double late = 0.05;
+  for (; t < t_end + late - 1e-9; t += 0.001) {  // the swinging foot finds no ground
+    walk.set_measured_contacts(!left, left);
+    ASSERT_TRUE(arch.update(t, q, v));
+    ASSERT_EQ(arch.locomotion().current_name(), swing) << "t = " << t;
+  }
+  const double searched = z_step - task.desired_pos()[2];
+  EXPECT_NEAR(searched, wc.search_speed * (t - 0.001 - t_end), 1.5 * wc.search_speed * 0.001);
+  EXPECT_NEAR(task.desired_vel()[2], -wc.search_speed, 1e-12);
+  walk.set_measured_contacts(true, true);  // the ground, at last
+  ASSERT_TRUE(arch.update(t, q, v));
+  EXPECT_NE(arch.locomotion().current_name(), swing) << "the contact ends the swing";
+  const auto* st = dynamic_cast<const SingleSupportSwingState*>(arch.locomotion().find(swing));
+  ASSERT_NE(st, nullptr);
+  EXPECT_EQ(st->late_touchdowns(), 1);
 }
 
 // Continuous walking in the controller (the planner answered in the same tick, as the lockstep

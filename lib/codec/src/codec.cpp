@@ -246,6 +246,7 @@ bool from_msg(const rpc::plan_request_t& m, rpc::planning::PlanRequest& out) {
   out.t_transfer = m.t_transfer;
   out.dcm_vel = get3(m.dcm_vel);
   out.velocity = get3(m.velocity);
+  out.ground_normal = get3(m.ground_normal);
   return true;
 }
 
@@ -267,6 +268,7 @@ void to_msg(const rpc::planning::PlanRequest& in, rpc::plan_request_t& m) {
   m.t_transfer = in.t_transfer;
   put3(in.dcm_vel, m.dcm_vel);
   put3(in.velocity, m.velocity);
+  put3(in.ground_normal, m.ground_normal);
 }
 
 // ---- LOCOMOTION_PLAN ------------------------------------------------------------------------

@@ -154,6 +154,31 @@ FootSide FootstepGenerator::first_swing(double dx, double dy, double dyaw, const
 
 void FootstepGenerator::generate_continuation(double dx, double dy, double dyaw, int n, const Footstep& landed,
                                               std::vector<Footstep>& out) const {
+  generate_continuation(dx, dy, dyaw, n, landed, Eigen::Vector3d::Zero(), out);
+}
+
+void FootstepGenerator::generate_continuation(double dx, double dy, double dyaw, int n, const Footstep& landed,
+                                              const Eigen::Vector3d& ground_normal,
+                                              std::vector<Footstep>& out) const {
+  generate_flat_continuation(dx, dy, dyaw, n, landed, out);
+  if (ground_normal.isZero(0.0)) return;
+  const Eigen::Vector3d nrm = ground_normal.normalized();
+  for (Footstep& f : out) {  // onto the plane through the landed sole, tilted with it
+    const Eigen::Vector3d d = f.position - landed.position;
+    f.position.z() = landed.position.z() - (nrm.x() * d.x() + nrm.y() * d.y()) / nrm.z();
+    // Sole z along the normal, sole x in the vertical plane of the footstep's heading (so the
+    // heading, i.e. the yaw, stays the flat footstep's).
+    const double yaw = yaw_of(f.orientation);
+    const Eigen::Vector3d h(std::cos(yaw), std::sin(yaw), 0.0);
+    const Eigen::Vector3d x = (nrm.z() * h - h.dot(nrm) * Eigen::Vector3d::UnitZ()).normalized();
+    Eigen::Matrix3d R;
+    R << x, nrm.cross(x), nrm;
+    f.orientation = Eigen::Quaterniond(R);
+  }
+}
+
+void FootstepGenerator::generate_flat_continuation(double dx, double dy, double dyaw, int n, const Footstep& landed,
+                                                   std::vector<Footstep>& out) const {
   out.clear();
   // The body frame the landed foot was placed in: its sole pose minus the nominal lateral offset.
   const double yaw = yaw_of(landed.orientation);

@@ -10,6 +10,10 @@
 //     plan_timeout: 1.0             # wall time the process waits for a due plan, s (> 0)
 //     touchdown_height: 0.01        # kinematic touchdown: sole below footstep z + this, m
 //     touchdown_min_phase: 0.5      # touchdown is only detected after this swing fraction
+//     search_speed: 0.2             # late contact: the swing foot keeps descending at this speed,
+//     max_search_depth: 0.04        #   down to this far below the footstep, m/s and m (>= 0)
+//     slope_tolerance: 0.035        # rad: a stance sole tilted less is flat ground (estimation noise)
+//     plane_tolerance: 0.01         # m: ... and its plane must pass this close to the landed sole
 //     max_steps: 32                 # capacity reserved for plans (footsteps), > 0
 //     dcm_feedback: 0.0             # k_xi of the CoM acceleration feedback (>= 0)
 //     weight_ramp: 0.05             # foot task weights ramp at lift-off / touchdown, s (0: switch)
@@ -18,6 +22,12 @@
 //
 // walk-velocity: the commanded velocity is clamped to max_velocity; each footstep's velocity
 // moves towards it by at most velocity_ramp * T (T: the plan's step period).
+//
+// Terrain (the contacts are the only terrain sensor): with measured contacts (STATE) a swing ends
+// on contact, early or late (a late one searches down); a foot that landed more than
+// touchdown_height from its footstep's height re-bases the next plan at the measured height, and
+// the stance sole's tilt (beyond slope_tolerance) is the ground plane the next footsteps lie on, if
+// that plane passes within plane_tolerance of the landed sole (else the ground is taken as flat).
 //
 // The tasks named here must be link_pos / link_ori tasks of the `tasks:` list;
 // the walking managers keep them disabled except while their foot swings.
@@ -49,6 +59,10 @@ struct WalkingConfig {
   double plan_timeout = 1.0;
   double touchdown_height = 0.01;
   double touchdown_min_phase = 0.5;
+  double search_speed = 0.2;
+  double max_search_depth = 0.04;
+  double slope_tolerance = 0.035;
+  double plane_tolerance = 0.01;
   int max_steps = 32;
   double dcm_feedback = 0.0;
   double weight_ramp = 0.0;

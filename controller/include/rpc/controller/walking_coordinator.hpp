@@ -116,7 +116,10 @@ class WalkingCoordinator {
   DcmManager& dcm() { return *dcm_; }
   /// The plan's DCM at robot time t (valid while walking()).
   Eigen::Vector3d dcm_des(double t) const { return dcm_->dcm(t); }
-  bool touchdown_detected(bool left, double now) const;
+  /// The swing of that foot is over at `now`: with measured contacts, on contact (early or late;
+  /// a late one searches down) or when the search ran out; without, at the swing's end or when the
+  /// sole is within touchdown_height of its footstep.
+  bool swing_done(bool left, double now) const;
   /// Ends the walk: holds the final CoM / torso in the floating-base manager.
   void finish(double now);
   const WalkingConfig& config() const { return cfg_; }

@@ -49,13 +49,14 @@ class SingleSupportSwingState : public State {
   void last_visit(double now) override;
   const std::string& next_state() const override { return next_; }
   int early_touchdowns() const { return early_; }
+  int late_touchdowns() const { return late_; }
 
  private:
   WalkingCoordinator& walk_;
   bool left_;
   std::string next_;
   double t_end_ = 0.0;
-  int early_ = 0;
+  int early_ = 0, late_ = 0;
 };
 
 class ContactTransitionEndState : public State {

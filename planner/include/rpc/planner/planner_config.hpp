@@ -12,6 +12,7 @@
 //   max_stance_width: 0.5       # reject when the stance soles are farther apart (xy), m
 //   min_stance_width: 0.05      # ... or closer than this, m
 //   max_stance_height_diff: 0.05  # ... or at heights differing by more, m
+//   max_slope: 0.35               # rad: a continuation's ground normal tilted more is refused
 //   velocity:                   # walk-velocity (continuous walking, replanned at each touchdown)
 //     horizon: 3                # body increments per plan (+1 closing step), >= 1
 //     max_step_length: 0.15     # |vx| T per footstep, m (T = t_ss + t_ds)
@@ -36,6 +37,7 @@ struct PlannerConfig {
   double max_stance_width = 0.5;
   double min_stance_width = 0.05;
   double max_stance_height_diff = 0.05;
+  double min_ground_normal_z = 0.9394;  ///< cos(max_slope)
   int velocity_horizon = 3;
   double max_step_length = 0.15;
   double max_step_turn = 0.25;

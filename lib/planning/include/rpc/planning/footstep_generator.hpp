@@ -64,12 +64,19 @@ class FootstepGenerator {
   /// its nominal lateral offset. The other foot swings first; `n` increments (dx, dy, dyaw) in
   /// the moving frame, then always a closing step putting the trailing foot beside the other
   /// (n = 0: only the closing step, which ends a walk with the feet together). n + 1 footsteps.
+  /// `ground_normal` (world, unit; zero = flat): the footsteps lie on the plane through the landed
+  /// sole with that normal, tilted with it (the terrain as the contacts estimate it).
+  void generate_continuation(double dx, double dy, double dyaw, int n, const Footstep& landed,
+                             const Eigen::Vector3d& ground_normal, std::vector<Footstep>& out) const;
   void generate_continuation(double dx, double dy, double dyaw, int n, const Footstep& landed,
                              std::vector<Footstep>& out) const;
 
   const FootstepConfig& config() const { return config_; }
 
  private:
+  void generate_flat_continuation(double dx, double dy, double dyaw, int n, const Footstep& landed,
+                                  std::vector<Footstep>& out) const;
+
   FootstepConfig config_;
 };
 

@@ -32,6 +32,9 @@ struct PlanRequest {
   Eigen::Vector3d dcm_vel = Eigen::Vector3d::Zero();  ///< DCM velocity at t_start, m/s
   /// Walk velocity (Velocity): forward, lateral [m/s] in the heading frame, yaw rate [rad/s].
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  /// Continuing: the normal of the ground plane through the landed foot (world, unit), estimated
+  /// from the contacts; the footsteps lie on that plane. Zero means flat (0, 0, 1).
+  Eigen::Vector3d ground_normal = Eigen::Vector3d::Zero();
 };
 
 }  // namespace rpc::planning
