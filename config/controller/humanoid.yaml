@@ -8,8 +8,8 @@ contacts:
 tasks:
   - {name: com, type: com, kp: [100, 100, 100], kd: [20, 20, 20], weight: [100, 100, 100]}
   - {name: torso_ori, type: link_ori, frame: torso, kp: 100, kd: 20, weight: 50}
-  - {name: r_hand_pos, type: link_pos, frame: r_hand_contact, kp: 400, kd: 40, weight: 50}
-  - {name: r_hand_ori, type: link_ori, frame: r_hand_contact, kp: 50, kd: 10, weight: 10}
+  - {name: r_hand_pos, type: link_pos, frame: r_hand_contact, kp: 400, kd: 80, weight: 50}  # kd 80: damped under an unmodelled load (docs/walking.md)
+  - {name: r_hand_ori, type: link_ori, frame: r_hand_contact, kp: 400, kd: 40, weight: 10}  # (kp 50: 16 deg under the load)
   - {name: l_foot_pos, type: link_pos, frame: l_foot_contact, kp: 300, kd: 30, weight: 100}
   - {name: l_foot_ori, type: link_ori, frame: l_foot_contact, kp: 300, kd: 30, weight: 100}
   - {name: r_foot_pos, type: link_pos, frame: r_foot_contact, kp: 300, kd: 30, weight: 100}
@@ -24,7 +24,7 @@ locomotion:
 manipulation:
   hands:
     - {name: r_hand, pos_task: r_hand_pos, ori_task: r_hand_ori, reference: torso, duration: 2.0,
-       ki: 2000.0, ki_max_acc: 15.0}  # integral action: holds a payload (kp 400, kd 40: ki < 16000)
+       ki: 2000.0, ki_max_acc: 15.0}  # integral action: holds a payload (kp 400, kd 80: ki < 32000)
 ihwbc:
   lambda_qddot: 1.0e-6
   lambda_rf: 1.0e-6

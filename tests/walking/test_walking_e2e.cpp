@@ -65,9 +65,15 @@ void expect_walked_without_falling(const WalkLog& r, int expected_plans) {
               e, f.min_base_z);
 }
 
-/// The right hand's position in the torso frame (from GROUND_TRUTH's base and SENSORS' joints),
-/// sampled every `every` ticks over [t0, t1]: (robot time, position).
-std::vector<std::pair<double, Eigen::Vector3d>> hand_in_torso(const WalkLog& r, double t0, double t1, int every = 1) {
+struct HandSample {
+  double t = 0.0;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();      ///< position in the torso frame
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  ///< orientation in the torso frame
+};
+
+/// The right hand's pose in the torso frame (from GROUND_TRUTH's base and SENSORS' joints),
+/// sampled every `every` ticks over [t0, t1].
+std::vector<HandSample> hand_pose_in_torso(const WalkLog& r, double t0, double t1, int every = 1) {
   rpc::model::RobotSystem robot(
       rpc::model::Model::from_urdf(
           std::string(RPC_SOURCE_DIR) + "/config/robots/humanoid/humanoid.urdf",
@@ -75,7 +81,7 @@ std::vector<std::pair<double, Eigen::Vector3d>> hand_in_torso(const WalkLog& r, 
       {"torso", "r_hand_contact"});
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.nq()), v = Eigen::VectorXd::Zero(robot.nv());
   const int torso = robot.tracked_index("torso"), hand = robot.tracked_index("r_hand_contact");
-  std::vector<std::pair<double, Eigen::Vector3d>> out;
+  std::vector<HandSample> out;
   std::size_t k = 0;
   for (const auto& g : r.truth) {
     if (seconds(g.utime) < t0 || seconds(g.utime) > t1 || g.seq % every != 0) continue;
@@ -88,8 +94,15 @@ std::vector<std::pair<double, Eigen::Vector3d>> hand_in_torso(const WalkLog& r, 
     robot.update(q, v);
     const auto& X_WT = robot.frame_pose(torso);
     const auto& X_WH = robot.frame_pose(hand);
-    out.emplace_back(seconds(g.utime), X_WT.R.transpose() * (X_WH.p - X_WT.p));
+    out.push_back({seconds(g.utime), X_WT.R.transpose() * (X_WH.p - X_WT.p), X_WT.R.transpose() * X_WH.R});
   }
+  return out;
+}
+
+/// (robot time, the right hand's position in the torso frame), as hand_pose_in_torso.
+std::vector<std::pair<double, Eigen::Vector3d>> hand_in_torso(const WalkLog& r, double t0, double t1, int every = 1) {
+  std::vector<std::pair<double, Eigen::Vector3d>> out;
+  for (const HandSample& h : hand_pose_in_torso(r, t0, t1, every)) out.emplace_back(h.t, h.p);
   return out;
 }
 
@@ -301,20 +314,29 @@ TEST_P(WalkingMujocoKfInProcess, WbicWalksFourTimesForward) {
 
 // Locomanipulation (issue 17): the 4 x walk-forward carrying an unmodelled 2 kg payload welded to
 // the right hand (tests/walking/config/humanoid_mujoco_payload.yaml), the hand held at its
-// torso-frame pose. It walks (same bounds as without the payload); the issue's hand bound (2 cm)
-// is NOT met yet: the error is 0.8 cm while standing and peaks at 2.5-2.8 cm in every walk
-// (the hand's integral action removes the static sag, not the walking dynamics of the load), so
-// the hand error is printed here and bounded only by the fall check; issue 17 stays open on it.
+// torso-frame pose. It walks (same bounds as without the payload) and the hand's position stays
+// within the issue's 2 cm of its target in the torso frame over the whole walk, its orientation
+// within 5 deg. (The unmodelled load lowers the arm's effective task gains; with the hand's kd at
+// 40 the loaded arm rang at every step, 2.5-2.8 cm; see docs/walking.md.)
 TEST_P(WalkingMujocoKfInProcess, CarriesAnUnmodelledTwoKilogramPayload) {
   if (::access(bin("estimator").c_str(), X_OK) != 0) GTEST_SKIP() << "estimator not built";
   const WalkLog r = run_walk_launch("payload_walk_mujoco_kf", 84, 240.0, GetParam());
   expect_walked_without_falling(r, 4);
   ASSERT_FALSE(r.plans.empty());
   const double dx = r.truth.back().base_pos[0] - r.truth.front().base_pos[0];
-  const double e = hand_error_in_torso(r, seconds(r.plans.front().t_plan_start_utime), plan_end(r.plans.back()));
-  std::printf("[walk] 2 kg payload: forward %.3f m, worst hand error in the torso frame %.4f m (issue 17: < 2 cm)\n",
-              dx, e);
+  const double t0 = seconds(r.plans.front().t_plan_start_utime), t1 = plan_end(r.plans.back());
+  const double e = hand_error_in_torso(r, t0, t1);
+  const auto& target = r.teleop.back().target;
+  const Eigen::Quaterniond q_target(target.quat[0], target.quat[1], target.quat[2], target.quat[3]);
+  double worst_angle = 0.0;
+  for (const HandSample& h : hand_pose_in_torso(r, t0, t1)) {
+    worst_angle = std::max(worst_angle, q_target.normalized().angularDistance(Eigen::Quaterniond(h.R)));
+  }
+  std::printf("[walk] 2 kg payload: forward %.3f m, worst hand error in the torso frame %.4f m (issue 17: < 2 cm), "
+              "%.2f deg\n", dx, e, worst_angle * 180.0 / M_PI);
   EXPECT_GE(dx, 1.5);
+  EXPECT_LT(e, 0.02);
+  EXPECT_LT(worst_angle, 5.0 * M_PI / 180.0);
 }
 
 TEST_P(WalkingMujocoInProcess, StrafeLeftThenRight) {
