@@ -7,6 +7,7 @@
 #include "rpc/runtime/clock.hpp"
 #include "rpc/runtime/loop_stats.hpp"
 #include "rpc/runtime/rate_loop.hpp"
+#include "rpc/runtime/spin_wait.hpp"
 
 using rpc::runtime::LoopStats;
 using rpc::runtime::RateLoop;
@@ -25,6 +26,44 @@ TEST(RateLoop, AbsoluteDeadlinesAndMisses) {
   EXPECT_FALSE(loop.wait());
   EXPECT_EQ(loop.misses(), misses_before + 1);
   EXPECT_EQ(loop.ticks(), 51);
+}
+
+// Spinning waits never return before their deadline (nothing is asserted about how soon after),
+// and the checking variant returns as soon as its check reports input.
+TEST(SpinWait, NeverReturnsBeforeTheDeadline) {
+  using rpc::runtime::mono_ns;
+  for (int64_t lead : {0LL, 1000LL, 50000LL, 300000LL}) {
+    const int64_t deadline = mono_ns() + lead;
+    EXPECT_GE(rpc::runtime::spin_until_ns(deadline), deadline);
+    EXPECT_GE(mono_ns(), deadline);
+    int checks = 0;
+    const int64_t d2 = mono_ns() + lead;
+    EXPECT_EQ(rpc::runtime::spin_until_ns(d2, 10000, [&] { return ++checks, 0; }), 0);
+    EXPECT_GE(mono_ns(), d2);
+  }
+  int checks = 0;
+  const int64_t far = mono_ns() + 10000000000LL;  // 10 s: input ends the wait long before
+  EXPECT_EQ(rpc::runtime::spin_until_ns(far, 10000, [&] { return ++checks == 3 ? 7 : 0; }), 7);
+  EXPECT_EQ(checks, 3);
+  EXPECT_LT(mono_ns(), far);
+}
+
+TEST(SpinWait, RateLoopSpinsToAbsoluteDeadlinesWithoutAllocating) {
+  RateLoop loop(0.001, 5, rpc::runtime::WaitMode::kSpin);
+  loop.start();
+  loop.wait();
+  rpc::test::AllocGuard allocs;
+  for (int i = 0; i < 20; ++i) {
+    const int64_t deadline = loop.next_deadline_ns();
+    loop.wait();
+    EXPECT_GE(rpc::runtime::mono_ns(), deadline);
+  }
+  EXPECT_EQ(allocs.count(), 0u);
+  rpc::runtime::WaitMode m = rpc::runtime::WaitMode::kSleep;
+  EXPECT_TRUE(rpc::runtime::parse_wait_mode("spin", &m));
+  EXPECT_EQ(m, rpc::runtime::WaitMode::kSpin);
+  EXPECT_FALSE(rpc::runtime::parse_wait_mode("busy", &m));
+  EXPECT_EQ(m, rpc::runtime::WaitMode::kSpin);
 }
 
 TEST(RateLoop, RejectsNonPositivePeriod) { EXPECT_THROW(RateLoop(0.0), std::invalid_argument); }

@@ -15,9 +15,10 @@
 
 namespace rpc::runtime {
 
-RateLoop::RateLoop(double period_s, int max_lag_periods)
+RateLoop::RateLoop(double period_s, int max_lag_periods, WaitMode mode)
     : period_ns_(static_cast<int64_t>(std::llround(period_s * 1e9))),
-      max_lag_periods_(max_lag_periods) {
+      max_lag_periods_(max_lag_periods),
+      mode_(mode) {
   if (!(period_s > 0.0) || period_ns_ <= 0) throw std::invalid_argument("RateLoop: period must be > 0");
 }
 
@@ -31,6 +32,8 @@ bool RateLoop::wait() {
     on_time = false;
     ++misses_;
     if (now - next_ns_ > max_lag_periods_ * period_ns_) next_ns_ = now;  // re-anchor
+  } else if (mode_ == WaitMode::kSpin) {
+    spin_until_ns(next_ns_);
   } else {
     timespec ts{};
     ts.tv_sec = static_cast<time_t>(next_ns_ / 1000000000);

@@ -6,21 +6,24 @@
 // after more than `max_lag_periods` of lag the schedule is re-anchored to now
 // (no burst of catch-up ticks).
 // Real-time safety: wait() performs no allocation; it blocks only in
-// clock_nanosleep, which is the point.
+// clock_nanosleep, which is the point (or, with WaitMode::kSpin, spins on the clock to the
+// deadline without a system call: spin_wait.hpp, only on a pinned CPU).
 #pragma once
 
 #include <cstdint>
 #include <string>
 
+#include "rpc/runtime/spin_wait.hpp"
+
 namespace rpc::runtime {
 
 class RateLoop {
  public:
-  explicit RateLoop(double period_s, int max_lag_periods = 5);
+  explicit RateLoop(double period_s, int max_lag_periods = 5, WaitMode mode = WaitMode::kSleep);
 
   /// Anchors the schedule at the current time (first deadline = now + period).
   void start();
-  /// Sleeps until the next deadline. Returns false when the deadline had already
+  /// Sleeps (or spins) until the next deadline. Returns false when the deadline had already
   /// passed (a miss).
   bool wait();
 
@@ -33,6 +36,7 @@ class RateLoop {
  private:
   int64_t period_ns_;
   int max_lag_periods_;
+  WaitMode mode_;
   int64_t next_ns_ = 0;
   int64_t misses_ = 0;
   int64_t ticks_ = 0;
