@@ -33,7 +33,7 @@ bool RateLoop::wait() {
     ++misses_;
     if (now - next_ns_ > max_lag_periods_ * period_ns_) next_ns_ = now;  // re-anchor
   } else if (mode_ == WaitMode::kSpin) {
-    spin_until_ns(next_ns_);
+    spin_wait_until_ns(next_ns_, [] { return 0; });
   } else {
     timespec ts{};
     ts.tv_sec = static_cast<time_t>(next_ns_ / 1000000000);
@@ -46,6 +46,22 @@ bool RateLoop::wait() {
   next_ns_ += period_ns_;
   ++ticks_;
   return on_time;
+}
+
+NormalPriorityWindow::NormalPriorityWindow() {
+  sched_param p{};
+  policy_ = sched_getscheduler(0);
+  if ((policy_ != SCHED_FIFO && policy_ != SCHED_RR) || sched_getparam(0, &p) != 0) return;
+  priority_ = p.sched_priority;
+  sched_param normal{};
+  lowered_ = sched_setscheduler(0, SCHED_OTHER, &normal) == 0;
+}
+
+NormalPriorityWindow::~NormalPriorityWindow() {
+  if (!lowered_) return;
+  sched_param p{};
+  p.sched_priority = priority_;
+  sched_setscheduler(0, policy_, &p);
 }
 
 bool try_enable_realtime(const char* process_name, int priority) {
