@@ -57,7 +57,12 @@ int InProcessHost::run(double duration_s) {
       for (auto& n : nodes_) wake = std::min(wake, n->wakeup_us());
       const int64_t wait = std::clamp<int64_t>(wake - rpc::runtime::mono_us(), 0, 20000);
       if (wait <= 0) continue;
-      if (mirror_) {
+      if (wait_mode_ == rpc::runtime::WaitMode::kSpin) {  // (rpc/runtime/spin_wait.hpp), looking at the mirror
+        rpc::bus::LcmBus* mirror = mirror_.get();
+        rpc::runtime::spin_wait_until_ns(rpc::runtime::mono_ns() + wait * 1000,
+                                         [mirror] { return mirror != nullptr ? mirror->handle(0) : 0; });
+        if (mirror_) mirror_->handle(0);  // (what came since the last look)
+      } else if (mirror_) {
         mirror_->handle(wait);
       } else {
         const int64_t t = rpc::runtime::mono_us() + wait;

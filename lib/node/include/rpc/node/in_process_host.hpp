@@ -9,6 +9,9 @@
 // system call for them.
 // run(): start() every node in order, then loop { deliver all; poll every node } until a node
 // finishes (its exit code), the wall duration passes, or a stop is requested; stop() in reverse.
+// Between wake-ups it sleeps (in the mirror's poll, or clock_nanosleep) or, with
+// set_wait_mode(kSpin) on a pinned thread, busy-waits (rpc/runtime/spin_wait.hpp), looking at the
+// mirror every rpc::runtime::kSpinCheckNs.
 #pragma once
 
 #include <memory>
@@ -19,6 +22,7 @@
 #include "rpc/bus/lcm_bus.hpp"
 #include "rpc/bus/memory_bus.hpp"
 #include "rpc/node/node.hpp"
+#include "rpc/runtime/spin_wait.hpp"
 
 namespace rpc::node {
 
@@ -34,6 +38,8 @@ class InProcessHost {
   /// A context for a node of this host.
   NodeContext context(const rpc::runtime::ProcessArgs& args) { return NodeContext{*bus_, args, true}; }
   void add(std::unique_ptr<Node> node);
+  /// How run() waits between wake-ups (default: sleep). Spin only on a thread pinned to its CPU.
+  void set_wait_mode(rpc::runtime::WaitMode mode) { wait_mode_ = mode; }
   const std::vector<std::unique_ptr<Node>>& nodes() const { return nodes_; }
   /// 0 duration: until a node finishes or a stop request. Returns the finishing node's code
   /// (0 after a stop request or the duration; 1 when a node threw).
@@ -44,6 +50,7 @@ class InProcessHost {
   std::unique_ptr<rpc::bus::AsyncPublisher> mirror_sender_;  ///< sends on mirror_, off the servo thread
   std::unique_ptr<rpc::bus::MemoryBus> bus_;
   std::vector<std::unique_ptr<Node>> nodes_;
+  rpc::runtime::WaitMode wait_mode_ = rpc::runtime::WaitMode::kSleep;
 };
 
 }  // namespace rpc::node
