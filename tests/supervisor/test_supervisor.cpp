@@ -155,6 +155,25 @@ TEST(Supervisor, BadLaunchFileNamesFileAndKey) {
   EXPECT_NE(r.output().find("bad_key.yaml: processes[0].exce: unknown key"), std::string::npos) << r.output();
 }
 
+// `wait: spin` takes a whole CPU: refused without a pinned CPU, and when another process pinned
+// to that CPU would not preempt the spinner (it would starve), naming the file and the key.
+TEST(Supervisor, SpinWithoutPinnedCpuOrOverAnotherProcessIsRefused) {
+  SupRun r = start_supervisor({"up", "spin_no_cpus"}, 30);
+  int status = rpc::test::wait_for(r.pid, 10.0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(r.output().find("spin_no_cpus.yaml: processes[0].realtime.wait: spin needs cpus"), std::string::npos)
+      << r.output();
+  EXPECT_EQ(r.output().find("started"), std::string::npos) << "nothing may start: " << r.output();
+  SupRun s = start_supervisor({"up", "spin_starves"}, 31);
+  status = rpc::test::wait_for(s.pid, 10.0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(s.output().find("spin_starves.yaml: processes[0].realtime.wait: spin on cpus 1 would starve 'beta'"),
+            std::string::npos)
+      << s.output();
+}
+
 TEST(Supervisor, ScenarioExitCodeDecidesTheRun) {
   SupRun ok = start_supervisor({"up", "scenario_ok"}, 16);
   int status = rpc::test::wait_for(ok.pid, 20.0);

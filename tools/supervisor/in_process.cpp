@@ -37,17 +37,23 @@ Factory factory_of(const std::string& exec) {
 }
 
 // One thread runs every node: it takes the highest real-time priority of the launch's processes
-// and the CPUs of that process (the servo path's placement); none when the launch sets none.
-void apply_launch_realtime(const LaunchFile& launch) {
+// and the CPUs of that process (the servo path's placement); none when the launch sets none. It
+// spins between ticks when a process of the launch spins (`wait: spin`: the one thread is the
+// whole servo path), on the CPUs of the highest-priority process, which must have some.
+rpc::runtime::WaitMode apply_launch_realtime(const LaunchFile& launch) {
   const ProcessSpec* top = nullptr;
+  const ProcessSpec* spinner = nullptr;
   for (const auto& p : launch.processes) {
     if (p.rt_priority > 0 && (top == nullptr || p.rt_priority > top->rt_priority)) top = &p;
+    if (p.rt_wait == rpc::runtime::WaitMode::kSpin && spinner == nullptr) spinner = &p;
   }
-  if (top == nullptr) return;
+  if (top == nullptr && spinner != nullptr) top = spinner;
+  if (top == nullptr) return rpc::runtime::WaitMode::kSleep;
   rpc::runtime::ProcessArgs args;
-  args.extra["rt-priority"] = std::to_string(top->rt_priority);
+  if (top->rt_priority > 0) args.extra["rt-priority"] = std::to_string(top->rt_priority);
   if (!top->cpus.empty()) args.extra["cpus"] = top->cpus;
-  rpc::node::apply_realtime(args, rpc::runtime::Logger("supervisor"));
+  if (spinner != nullptr) args.extra["rt-wait"] = "spin";
+  return rpc::node::apply_realtime(args, rpc::runtime::Logger("supervisor"));
 }
 
 }  // namespace
@@ -61,6 +67,21 @@ bool in_process_capable(const LaunchFile& launch, std::string* why) {
       }
       return false;
     }
+  }
+  // (the placement apply_launch_realtime takes)
+  const ProcessSpec* top = nullptr;
+  const ProcessSpec* spinner = nullptr;
+  for (const auto& p : launch.processes) {
+    if (p.rt_priority > 0 && (top == nullptr || p.rt_priority > top->rt_priority)) top = &p;
+    if (p.rt_wait == rpc::runtime::WaitMode::kSpin && spinner == nullptr) spinner = &p;
+  }
+  if (spinner != nullptr && top != nullptr && top->cpus != spinner->cpus) {
+    if (why != nullptr) {
+      *why = launch.path + ": process '" + spinner->name + "': realtime.wait: spin: in process the one thread spins on "
+             "the cpus of the highest-priority process '" + top->name + "' (" + (top->cpus.empty() ? "none" : top->cpus) +
+             "), not on " + spinner->cpus + ": give both the same cpus";
+    }
+    return false;
   }
   return true;
 }
@@ -106,7 +127,7 @@ int run_in_process(const LaunchFile& launch, const std::string& mirror_url, doub
   std::printf("supervisor: all %zu nodes in one process%s%s; Ctrl-C stops them\n", launch.processes.size(),
               mirror_url.empty() ? "" : ", mirrored on ", mirror_url.c_str());
   std::fflush(stdout);
-  apply_launch_realtime(launch);
+  host.set_wait_mode(apply_launch_realtime(launch));
   const int code = host.run(duration_s);
   if (log) {
     log->close();

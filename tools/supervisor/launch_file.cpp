@@ -24,6 +24,19 @@ bool is_executable(const std::string& p) {
 }
 }  // namespace
 
+std::set<int> parse_cpu_list(const std::string& list) {
+  std::set<int> out;
+  std::size_t i = 0;
+  while (i <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', i), list.size());
+    const std::string item = list.substr(i, comma - i);
+    if (item.empty() || item.size() > 4 || item.find_first_not_of("0123456789") != std::string::npos) return {};
+    out.insert(std::stoi(item));
+    i = comma + 1;
+  }
+  return out;
+}
+
 std::vector<std::string> list_launches(const std::string& dir) {
   std::vector<std::string> out;
   if (DIR* d = ::opendir(dir.c_str())) {
@@ -79,10 +92,16 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
     s.scenario = role == "scenario";
     if (p.has("realtime")) {
       const Config rt = p.child("realtime");
-      rt.check_keys({"priority", "cpus"});
+      rt.check_keys({"priority", "cpus", "wait"});
       s.rt_priority = rt.get_or<int>("priority", 0);
       if (s.rt_priority < 0 || s.rt_priority > 99) rt.fail("priority", "must be in 1..99 (SCHED_FIFO)");
       s.cpus = rt.get_or<std::string>("cpus", "");
+      if (!s.cpus.empty() && parse_cpu_list(s.cpus).empty()) rt.fail("cpus", "expected CPU numbers separated by commas, got '" + s.cpus + "'");
+      const std::string wait = rt.get_or<std::string>("wait", "sleep");
+      if (!rpc::runtime::parse_wait_mode(wait, &s.rt_wait)) rt.fail("wait", "expected sleep or spin, got '" + wait + "'");
+      if (s.rt_wait == rpc::runtime::WaitMode::kSpin && s.cpus.empty()) {
+        rt.fail("wait", "spin needs cpus: spinning takes a whole CPU, only a pinned one (e.g. cpus: \"1\")");
+      }
     }
     if (p.has("restart")) {
       const Config r = p.child("restart");
@@ -117,6 +136,24 @@ LaunchFile load_launch(const std::string& dir, const std::string& name) {
     lf.processes.push_back(std::move(s));
   }
   if (lf.processes.empty()) throw rpc::config::ConfigError(lf.path + ": processes: empty");
+  // A process that spins keeps its CPU: whatever else is pinned there must preempt it.
+  const std::vector<Config> entries = cfg.list("processes");
+  for (std::size_t i = 0; i < lf.processes.size(); ++i) {
+    const ProcessSpec& spinner = lf.processes[i];
+    if (spinner.rt_wait != rpc::runtime::WaitMode::kSpin) continue;
+    const std::set<int> mine = parse_cpu_list(spinner.cpus);
+    for (const ProcessSpec& other : lf.processes) {
+      if (&other == &spinner || other.cpus.empty()) continue;
+      bool shared = false;
+      for (int c : parse_cpu_list(other.cpus)) shared = shared || mine.count(c) > 0;
+      if (!shared || (other.rt_wait != rpc::runtime::WaitMode::kSpin && other.rt_priority > spinner.rt_priority)) continue;
+      entries[i].child("realtime").fail(
+          "wait", "spin on cpus " + spinner.cpus + " would starve '" + other.name + "' (cpus " + other.cpus + ", " +
+                      (other.rt_wait == rpc::runtime::WaitMode::kSpin ? std::string("spinning too")
+                                                                     : "priority " + std::to_string(other.rt_priority)) +
+                      "): a process sharing a spinning CPU needs a higher priority and must sleep");
+    }
+  }
   return lf;
 }
 

@@ -19,7 +19,13 @@
 //                                   # scenario: its exit ends the run (0 = success)
 //       realtime: {priority: 80, cpus: "1"}   # optional: SCHED_FIFO priority (mlockall) and CPU
 //                                   # affinity of the process (--rt-priority / --cpus); the
-//                                   # servo path (bridge, estimator, controller) uses it
+//                                   # servo path (bridge, estimator, controller) uses it.
+//                                   # wait: spin (default sleep) busy-waits between ticks instead
+//                                   # of sleeping (rpc/runtime/spin_wait.hpp): the CPU never
+//                                   # idles, at the price of that whole CPU. Only with cpus;
+//                                   # refused when another process pinned there does not have a
+//                                   # higher priority (it would starve). The supervisor and the
+//                                   # processes without cpus then keep off the spinning CPUs
 //       restart: {policy: on-failure, max: 3, backoff: 0.2}
 //                                   # never (default): its exit stops the launch (exit 1);
 //                                   # on-failure: a non-zero exit or a signal restarts it after
@@ -32,8 +38,11 @@
 //                                   # restart policy; `never` stops the launch) or stop (the launch)
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
+
+#include "rpc/runtime/spin_wait.hpp"
 
 namespace rpc::supervisor {
 
@@ -47,6 +56,7 @@ struct ProcessSpec {
   bool scenario = false;
   int rt_priority = 0;  ///< 0: none
   std::string cpus;     ///< "": no affinity
+  rpc::runtime::WaitMode rt_wait = rpc::runtime::WaitMode::kSleep;  ///< kSpin: only with cpus
   enum class Restart { kNever, kOnFailure, kAlways };
   Restart restart = Restart::kNever;
   int max_restarts = 3;
@@ -64,6 +74,9 @@ struct LaunchFile {
   std::string auth_key;  ///< "": no authentication
   std::vector<ProcessSpec> processes;
 };
+
+/// "1" or "0,1" -> {0, 1} (the `cpus` of a launch file); empty for anything else.
+std::set<int> parse_cpu_list(const std::string& list);
 
 /// Names of the launch files (without .yaml) in `dir`, sorted.
 std::vector<std::string> list_launches(const std::string& dir);

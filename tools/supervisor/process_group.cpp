@@ -40,6 +40,7 @@ bool ProcessGroup::spawn(Child& c) {
   args.insert(args.end(), {"--name", spec.name});
   if (spec.rt_priority > 0) args.insert(args.end(), {"--rt-priority", std::to_string(spec.rt_priority)});
   if (!spec.cpus.empty()) args.insert(args.end(), {"--cpus", spec.cpus});
+  if (spec.rt_wait == rpc::runtime::WaitMode::kSpin) args.insert(args.end(), {"--rt-wait", "spin"});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
