@@ -10,9 +10,10 @@
 //     is 1 ms over the per-tick compute sum (bridge + estimator + controller p50), the speed of
 //     the loop if moving messages cost nothing.
 //
-//   bench_process latency [--seconds S]
+//   bench_process latency [--seconds S] [--launch NAME]
 //     Real-time humanoid balance at 1 kHz (bench/process/launch/humanoid_balance_rt.yaml: servo
-//     path on CPU 1 under SCHED_FIFO, from the launch file), multi-process then in-process.
+//     path on CPU 1 under SCHED_FIFO, from the launch file; --launch humanoid_balance_rt_spin: the
+//     same with the servo CPU spinning between ticks), multi-process then in-process.
 //     One lcm-logger records every channel; its receive stamps give SENSORS -> JOINT_COMMAND per
 //     tick (matched by seq), the two hops inside (SENSORS -> STATE -> JOINT_COMMAND), and the
 //     raw LCM hop SENSORS -> SENSORS_ECHO of lcm_echo (bytes echoed on the nodes' transport, no decode, SCHED_FIFO on CPU 0)
@@ -210,8 +211,8 @@ std::vector<double> hop(const Stamps& s, const std::string& from, const std::str
   return out;
 }
 
-int bench_latency(double seconds) {
-  std::printf("load before: %s\n\n", load_line().c_str());
+int bench_latency(double seconds, const std::string& launch) {
+  std::printf("launch %s, load before: %s\n\n", launch.c_str(), load_line().c_str());
   std::printf("| mode | hop (logger stamps) | samples | missing | p50 us | p90 us | p99 us | max us |\n"
               "|---|---|---|---|---|---|---|---|\n");
   int salt = 40;
@@ -223,7 +224,7 @@ int bench_latency(double seconds) {
     usleep(200000);
     char dur[32];
     std::snprintf(dur, sizeof(dur), "%.1f", seconds);
-    std::vector<std::string> argv{kBin + "rpc_supervisor", "up", "humanoid_balance_rt", "--launch-dir",
+    std::vector<std::string> argv{kBin + "rpc_supervisor", "up", launch, "--launch-dir",
                                   kRoot + "/bench/process/launch", "--lcm", url, "--log", log, "--duration", dur};
     if (in_process) argv.emplace_back("--in-process");
     const pid_t sup = rpc::test::spawn(argv);
@@ -312,19 +313,21 @@ int main(int argc, char** argv) {
   const std::string what = argc >= 2 ? argv[1] : "all";
   int runs = 1;
   double seconds = 12.0;
+  std::string launch = "humanoid_balance_rt";
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "--runs") runs = std::atoi(argv[i + 1]);
     if (k == "--seconds") seconds = std::atof(argv[i + 1]);
+    if (k == "--launch") launch = argv[i + 1];
   }
   if (::chdir(kRoot.c_str()) != 0) return 2;
   int code = 0;
   if (what == "rtf" || what == "all") code |= bench_rtf(runs);
-  if (what == "latency" || what == "all") code |= bench_latency(seconds);
+  if (what == "latency" || what == "all") code |= bench_latency(seconds, launch);
   if (what == "rate" || what == "all") code |= bench_rate(std::min(seconds, 6.0));
   if (what == "hogs") code |= bench_hogs(argc >= 4 ? seconds : 60.0);
   if (what != "rtf" && what != "latency" && what != "rate" && what != "all" && what != "hogs") {
-    std::fprintf(stderr, "usage: bench_process [rtf|latency|rate|hogs|all] [--runs N] [--seconds S]\n");
+    std::fprintf(stderr, "usage: bench_process [rtf|latency|rate|hogs|all] [--runs N] [--seconds S] [--launch NAME]\n");
     return 2;
   }
   return code;
