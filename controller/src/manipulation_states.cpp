@@ -27,6 +27,17 @@ void world_to_torso(const ControlArchitecture& arch, Eigen::Vector3d& p, Eigen::
   q = q_TW * q;
 }
 
+namespace {
+/// Every hand's tasks from its curve at `now`, a torso-frame curve carried by the torso's pose and twist.
+void update_hands(ControlArchitecture& arch, double now) {
+  const Eigen::Matrix3d R = arch.torso_orientation().toRotationMatrix();
+  const Eigen::Vector3d p = arch.torso_position();
+  Eigen::Vector3d v, w;
+  arch.torso_twist(v, w);
+  for (auto& h : arch.hands()) h->update(now, R, p, v, w);
+}
+}  // namespace
+
 bool reach_to(ControlArchitecture& arch, int index, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
               double duration, double now, const char** reason) {
   if (index < 0 || index >= static_cast<int>(arch.hands().size())) {
@@ -37,8 +48,8 @@ bool reach_to(ControlArchitecture& arch, int index, const Eigen::Vector3d& p, co
     if (reason != nullptr) *reason = "target must be finite, unit quaternion, duration > 0";
     return false;
   }
-  if (!arch.manipulation().request("Reach", reason)) return false;
   HandTrajectoryManager& h = *arch.hands()[static_cast<std::size_t>(index)];
+  if (!arch.manipulation().request(h.continues_stream(now) ? "Teleop" : "Reach", reason)) return false;
   h.retarget(now, duration, p, q.normalized());  // from where the reference is now: no jump
   return true;
 }
@@ -57,21 +68,26 @@ void HandHoldState::first_visit(double now) {
 }
 
 void HandHoldState::one_step(double now) {
-  const Eigen::Matrix3d R = arch_.torso_orientation().toRotationMatrix();
-  const Eigen::Vector3d p = arch_.torso_position();
-  Eigen::Vector3d v, w;
-  arch_.torso_twist(v, w);
-  for (auto& h : arch_.hands()) h->update(now, R, p, v, w);
+  update_hands(arch_, now);
 }
 
 HandReachState::HandReachState(ControlArchitecture& arch) : State("Reach"), arch_(arch) {}
 
 void HandReachState::one_step(double now) {
-  const Eigen::Matrix3d R = arch_.torso_orientation().toRotationMatrix();
-  const Eigen::Vector3d p = arch_.torso_position();
-  Eigen::Vector3d v, w;
-  arch_.torso_twist(v, w);
-  for (auto& h : arch_.hands()) h->update(now, R, p, v, w);
+  update_hands(arch_, now);
+}
+
+HandTeleopState::HandTeleopState(ControlArchitecture& arch) : State("Teleop"), arch_(arch) {}
+
+void HandTeleopState::one_step(double now) {
+  update_hands(arch_, now);
+}
+
+bool HandTeleopState::end_of_state(double now) const {
+  for (const auto& h : const_cast<ControlArchitecture&>(arch_).hands()) {
+    if (!h->done(now) || now - h->last_target_time() <= HandTrajectoryManager::kStreamWindow) return false;
+  }
+  return true;
 }
 
 bool HandReachState::end_of_state(double now) const {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include "alloc_counter.hpp"
 #include "rpc/controller/control_architecture.hpp"
@@ -183,6 +184,44 @@ TEST(HandReach, AStreamOfTargetsMovesAtTheStreamsSpeed) {
   // one tick at 0.1 m/s is 0.1 mm
   EXPECT_LT(worst_step, 1.02 * kSpeed * 0.001) << "the reference stops and goes at each target";
   EXPECT_LT((h.position_at(t) - (p0 + dir * (kSpeed * kPeriod * 50))).norm(), 1e-9);
+}
+
+// The paper's teleop state: a target that continues a stream (within kStreamWindow of the
+// previous one) runs in Teleop, which stays there between the 50 Hz targets (no Hold in between)
+// and goes back to Hold once the last curve is done and kStreamWindow has passed with no target;
+// a lone target is a Reach; no tick allocates.
+TEST(HandReach, AStreamRunsInTeleopAndEndsInHold) {
+  ControlArchitecture arch(humanoid_config("ihwbc"));
+  Eigen::VectorXd q, v;
+  standing_state(arch, q, v);
+  double t = 0.0;
+  for (int k = 0; k < 1200; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  Eigen::Vector3d p0;
+  Eigen::Quaterniond q0;
+  hand_pose(arch, 0, p0, q0);
+  const char* reason = "";
+  ASSERT_TRUE(reach_to(arch, 0, p0 + Eigen::Vector3d(0.0, 0.0, 0.01), q0, 0.5, t, &reason)) << reason;
+  arch.update(t, q, v);
+  EXPECT_EQ(arch.manipulation().current_name(), "Reach") << "a lone target";
+  for (int k = 0; k < 600; ++k) arch.update(t += 0.001, q, v);
+  EXPECT_EQ(arch.manipulation().current_name(), "Hold");
+  std::set<std::string> during;
+  std::size_t allocations = 0;
+  for (int i = 1; i <= 25; ++i) {  // 0.5 s of a 50 Hz stream
+    ASSERT_TRUE(reach_to(arch, 0, p0 + Eigen::Vector3d(0.002 * i, 0.0, 0.01), q0, 0.02, t, &reason)) << reason;
+    for (int k = 0; k < 20; ++k) {
+      rpc::test::AllocGuard guard;
+      arch.update(t += 0.001, q, v);
+      allocations += guard.count();
+      if (i > 1) during.insert(arch.manipulation().current_name());
+    }
+  }
+  EXPECT_EQ(during, std::set<std::string>{"Teleop"}) << "the stream stays in Teleop";
+  EXPECT_EQ(allocations, 0u);
+  const double t_last = arch.hands()[0]->last_target_time();
+  while (arch.manipulation().current_name() == "Teleop" && t < t_last + 1.0) arch.update(t += 0.001, q, v);
+  EXPECT_EQ(arch.manipulation().current_name(), "Hold");
+  EXPECT_NEAR(t - t_last, HandTrajectoryManager::kStreamWindow, 0.0015) << "Hold once the stream has stopped";
 }
 
 TEST(HandReach, RetargetingMidReachDoesNotJump) {

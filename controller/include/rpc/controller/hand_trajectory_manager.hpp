@@ -55,7 +55,7 @@ class HandTrajectoryManager {
     ori_curve_.evaluate(t, q, w, dw);
     Eigen::Vector3d v1 = Eigen::Vector3d::Zero(), w1 = Eigen::Vector3d::Zero();
     const double dt = t - t_last_;
-    if (dt > 1e-6 && dt <= kStreamWindow) {
+    if (continues_stream(t)) {
       v1 = (p1 - p_last_) / dt;
       w1 = rpc::interp::quat_log(q1 * q_last_.conjugate()) / dt;
     }
@@ -68,6 +68,13 @@ class HandTrajectoryManager {
   }
   /// Targets closer together than this form a stream (s).
   static constexpr double kStreamWindow = 0.1;
+  /// Robot time of the last retarget() (-1e9 before the first).
+  double last_target_time() const { return t_last_; }
+  /// A target at t continues a stream: the previous one came at most kStreamWindow before.
+  bool continues_stream(double t) const {
+    const double dt = t - t_last_;
+    return dt > 1e-6 && dt <= kStreamWindow;
+  }
   /// The curve's position at t (reference frame).
   Eigen::Vector3d position_at(double t) const { return pos_curve_.position(t); }
   /// Sets the tasks' desired values; X_WT: current torso pose (ignored for a

@@ -2,7 +2,12 @@
 //   Hold  — every hand holds its last target (in its reference frame);
 //           accepts Reach.
 //   Reach — hand trajectories planned by reach_to() run; back to Hold when
-//           all are done; accepts Reach again (re-targeting).
+//           all are done; accepts Reach again (re-targeting) and Teleop.
+//   Teleop — the paper's teleoperation state: a stream of targets (each within
+//           HandTrajectoryManager::kStreamWindow of the previous one, e.g. 50 Hz from a
+//           tracking device), every one retargeted from the current reference; it stays
+//           between targets and goes back to Hold when the last curve is done and no target
+//           has come for kStreamWindow (a target after a longer gap is a Reach).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -19,7 +24,7 @@ class HandHoldState : public State {
   void first_visit(double now) override;
   void one_step(double now) override;
   bool end_of_state(double) const override { return false; }
-  bool accepts_interrupt(const std::string& target) const override { return target == "Reach"; }
+  bool accepts_interrupt(const std::string& target) const override { return target == "Reach" || target == "Teleop"; }
 
  private:
   ControlArchitecture& arch_;
@@ -33,15 +38,30 @@ class HandReachState : public State {
   void one_step(double now) override;
   bool end_of_state(double now) const override;
   const std::string& next_state() const override { return next_; }
-  bool accepts_interrupt(const std::string& target) const override { return target == "Reach"; }
+  bool accepts_interrupt(const std::string& target) const override { return target == "Reach" || target == "Teleop"; }
 
  private:
   ControlArchitecture& arch_;
   std::string next_ = "Hold";
 };
 
-/// Plans hand `index` from its current target to (p, q) in its reference frame
-/// over `duration` and requests Reach. Returns false with a reason when refused.
+class HandTeleopState : public State {
+ public:
+  explicit HandTeleopState(ControlArchitecture& arch);
+  void first_visit(double) override {}
+  void one_step(double now) override;
+  bool end_of_state(double now) const override;
+  const std::string& next_state() const override { return next_; }
+  bool accepts_interrupt(const std::string& target) const override { return target == "Reach" || target == "Teleop"; }
+
+ private:
+  ControlArchitecture& arch_;
+  std::string next_ = "Hold";
+};
+
+/// Plans hand `index` from its current reference to (p, q) in its reference frame over
+/// `duration` and requests Reach, or Teleop when the target continues a stream. Returns false
+/// with a reason when refused.
 bool reach_to(ControlArchitecture& arch, int index, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
               double duration, double now, const char** reason);
 
