@@ -193,7 +193,7 @@ void ControlArchitecture::build_states() {
   }
   manipulation_.add(std::make_unique<HandHoldState>(*this));
   manipulation_.add(std::make_unique<HandReachState>(*this));
-  manipulation_.add(std::make_unique<HandTeleopState>(*this));
+  manipulation_.add(std::make_unique<HandReachState>(*this, /*stream=*/true));  // Teleop
   manipulation_.set_initial("Hold");
 }
 

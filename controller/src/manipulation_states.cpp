@@ -71,28 +71,17 @@ void HandHoldState::one_step(double now) {
   update_hands(arch_, now);
 }
 
-HandReachState::HandReachState(ControlArchitecture& arch) : State("Reach"), arch_(arch) {}
+HandReachState::HandReachState(ControlArchitecture& arch, bool stream)
+    : State(stream ? "Teleop" : "Reach"), arch_(arch), stream_(stream) {}
 
 void HandReachState::one_step(double now) {
   update_hands(arch_, now);
 }
 
-HandTeleopState::HandTeleopState(ControlArchitecture& arch) : State("Teleop"), arch_(arch) {}
-
-void HandTeleopState::one_step(double now) {
-  update_hands(arch_, now);
-}
-
-bool HandTeleopState::end_of_state(double now) const {
-  for (const auto& h : const_cast<ControlArchitecture&>(arch_).hands()) {
-    if (!h->done(now) || now - h->last_target_time() <= HandTrajectoryManager::kStreamWindow) return false;
-  }
-  return true;
-}
-
 bool HandReachState::end_of_state(double now) const {
   for (const auto& h : const_cast<ControlArchitecture&>(arch_).hands()) {
     if (!h->done(now)) return false;
+    if (stream_ && now - h->last_target_time() <= HandTrajectoryManager::kStreamWindow) return false;
   }
   return true;
 }

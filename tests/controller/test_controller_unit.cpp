@@ -152,6 +152,12 @@ TEST(ControllerConfig, ErrorsNameFileAndKey) {
 // Streaming teleop: a new hand target in the middle of a reach continues the reference from where
 // it is (position and velocity), it does not jump back to the previous reach's start or ahead to
 // its end; the new target is reached at the end of the new duration.
+// The humanoid standing still for 1.2 s from t (Balance, the hands holding); t advances.
+void stand(ControlArchitecture& arch, Eigen::VectorXd& q, Eigen::VectorXd& v, double& t) {
+  standing_state(arch, q, v);
+  for (int k = 0; k < 1200; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+}
+
 // A 50 Hz stream of targets on a line at 0.1 m/s, each to be reached in one period: the reference
 // moves at the stream's speed (the end velocity of each retarget is the stream's), so no tick moves
 // it more than one tick's motion at that speed. Stopping at every target (min-jerk to rest) peaks
@@ -159,9 +165,8 @@ TEST(ControllerConfig, ErrorsNameFileAndKey) {
 TEST(HandReach, AStreamOfTargetsMovesAtTheStreamsSpeed) {
   ControlArchitecture arch(humanoid_config("ihwbc"));
   Eigen::VectorXd q, v;
-  standing_state(arch, q, v);
   double t = 0.0;
-  for (int k = 0; k < 1200; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  ASSERT_NO_FATAL_FAILURE(stand(arch, q, v, t));
   HandTrajectoryManager& h = *arch.hands()[0];
   Eigen::Vector3d p0;
   Eigen::Quaterniond q0;
@@ -193,9 +198,8 @@ TEST(HandReach, AStreamOfTargetsMovesAtTheStreamsSpeed) {
 TEST(HandReach, AStreamRunsInTeleopAndEndsInHold) {
   ControlArchitecture arch(humanoid_config("ihwbc"));
   Eigen::VectorXd q, v;
-  standing_state(arch, q, v);
   double t = 0.0;
-  for (int k = 0; k < 1200; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  ASSERT_NO_FATAL_FAILURE(stand(arch, q, v, t));
   Eigen::Vector3d p0;
   Eigen::Quaterniond q0;
   hand_pose(arch, 0, p0, q0);
@@ -227,9 +231,8 @@ TEST(HandReach, AStreamRunsInTeleopAndEndsInHold) {
 TEST(HandReach, RetargetingMidReachDoesNotJump) {
   ControlArchitecture arch(humanoid_config("ihwbc"));
   Eigen::VectorXd q, v;
-  standing_state(arch, q, v);
   double t = 0.0;
-  for (int k = 0; k < 1200; ++k, t += 0.001) ASSERT_TRUE(arch.update(t, q, v));
+  ASSERT_NO_FATAL_FAILURE(stand(arch, q, v, t));
   ASSERT_EQ(arch.manipulation().current_name(), "Hold");
   ASSERT_FALSE(arch.hands().empty());
   HandTrajectoryManager& h = *arch.hands()[0];

@@ -31,9 +31,10 @@ class HandHoldState : public State {
   bool initialized_ = false;
 };
 
+/// Reach, or with `stream` Teleop (see above): the same hand update, different ends.
 class HandReachState : public State {
  public:
-  explicit HandReachState(ControlArchitecture& arch);
+  explicit HandReachState(ControlArchitecture& arch, bool stream = false);
   void first_visit(double) override {}
   void one_step(double now) override;
   bool end_of_state(double now) const override;
@@ -42,20 +43,7 @@ class HandReachState : public State {
 
  private:
   ControlArchitecture& arch_;
-  std::string next_ = "Hold";
-};
-
-class HandTeleopState : public State {
- public:
-  explicit HandTeleopState(ControlArchitecture& arch);
-  void first_visit(double) override {}
-  void one_step(double now) override;
-  bool end_of_state(double now) const override;
-  const std::string& next_state() const override { return next_; }
-  bool accepts_interrupt(const std::string& target) const override { return target == "Reach" || target == "Teleop"; }
-
- private:
-  ControlArchitecture& arch_;
+  bool stream_;
   std::string next_ = "Hold";
 };
 
