@@ -187,7 +187,7 @@ class WalkingMujocoKf : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingOde : public ::testing::TestWithParam<LaunchMode> {};
 class WalkingMujocoInProcess : public ::testing::TestWithParam<LaunchMode> {};  // (launch_mode.hpp)
 class WalkingMujocoKfInProcess : public ::testing::TestWithParam<LaunchMode> {};
-class WalkingTerrainKfInProcess : public ::testing::TestWithParam<std::string> {};  // the engine
+class WalkingTerrainKfInProcess : public ::testing::TestWithParam<std::string> {};  // [wbic_]engine
 class WalkVelocityKf : public ::testing::TestWithParam<LaunchMode> {};
 class WalkVelocityKfInProcess : public ::testing::TestWithParam<LaunchMode> {};
 
@@ -446,14 +446,17 @@ TEST_P(WalkVelocityKfInProcess, VelocityChangedEveryTwoSecondsAndALateralPush) {
 // soles must differ in height as the ground under them does, to 1.5 cm (the estimate's frame drifts
 // in z, so differences: a walker planning on flat ground would be 5.2 cm off on the ramp's ends).
 // Soles within half a foot of a step's edge are left out (the ground under them is two heights).
-// On the ramps, the slopes the requests carry are the ramp's 5 deg to 1.5 deg.
+// On the ramps, the slopes the requests carry are the ramp's 5 deg to 1.5 deg. IHWBC in both
+// engines, WBIC in MuJoCo.
 TEST_P(WalkingTerrainKfInProcess, UpAndDownTheRampAndOverTheStep) {
-  const std::string engine = GetParam();
+  const std::string launch = "walk_terrain_" + GetParam() + "_kf";  // [wbic_]<engine>
+  const std::string engine = GetParam().substr(GetParam().rfind('_') + 1);
   const auto cfg_file = std::string(RPC_SOURCE_DIR) + "/tests/walking/config/humanoid_" + engine + "_terrain.yaml";
   const auto c = rpc::config::Config::load(cfg_file);
   const rpc::sim::SimConfig scene = rpc::sim::load_sim_config(c, rpc::robot::load_robot_of(c));
   ASSERT_FALSE(scene.terrain.empty());
-  const WalkLog r = run_walk_launch("walk_terrain_" + engine + "_kf", engine == "mujoco" ? 85 : 86, 300.0, LaunchMode::kInProcess);
+  const WalkLog r = run_walk_launch(launch, GetParam() == "mujoco" ? 85 : GetParam() == "ode" ? 86 : 87, 300.0,
+                                    LaunchMode::kInProcess);
   expect_continuous_walk(r);
   ASSERT_FALSE(r.truth.empty());
   const double x_end = r.truth.back().base_pos[0];
@@ -491,7 +494,7 @@ TEST_P(WalkingTerrainKfInProcess, UpAndDownTheRampAndOverTheStep) {
   }
   std::printf("[terrain] %s: reached x %.3f m; %d requests compared, worst sole height difference error %.4f m; "
               "%d carried a slope (%d on a ramp, worst %.2f deg off 5 deg)\n",
-              engine.c_str(), x_end, compared, worst, sloped, slope_checked, worst_slope * 180.0 / M_PI);
+              GetParam().c_str(), x_end, compared, worst, sloped, slope_checked, worst_slope * 180.0 / M_PI);
   EXPECT_GE(compared, 20);
   EXPECT_LT(worst, 0.015);
   EXPECT_GE(slope_checked, 3) << "the up ramp's slope at least";
@@ -523,6 +526,6 @@ INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKfInProcess, kInProcessOnly, mode_n
 INSTANTIATE_TEST_SUITE_P(Modes, WalkVelocityKfInProcess, kInProcessOnly, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoKf, kBothModes, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingOde, kInProcessOnly, mode_name);
-INSTANTIATE_TEST_SUITE_P(Engines, WalkingTerrainKfInProcess, ::testing::Values("mujoco", "ode"),
+INSTANTIATE_TEST_SUITE_P(Engines, WalkingTerrainKfInProcess, ::testing::Values("mujoco", "ode", "wbic_mujoco"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 INSTANTIATE_TEST_SUITE_P(Modes, WalkingMujocoInProcess, kInProcessOnly, mode_name);  // (launch_mode.hpp)
