@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "e2e_log.hpp"
+#include "../common/launch_log.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/model/model.hpp"
 #include "rpc/config/config.hpp"

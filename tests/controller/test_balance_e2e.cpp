@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "e2e_log.hpp"
+#include "../common/launch_log.hpp"
 
 namespace {
 
@@ -20,7 +20,7 @@ const std::string kLaunchDir = std::string(RPC_SOURCE_DIR) + "/tests/controller/
 Eigen::Vector3d vec(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 // Largest |GT CoM - commanded CoM| over status samples with t in [t0, t1).
-double max_com_error(const rpc::test::RunLog& r, double t0, double t1, int* samples) {
+double max_com_error(const rpc::test::LaunchLog& r, double t0, double t1, int* samples) {
   // Ground truth indexed by seq for pairing with the controller's status.
   double worst = 0.0;
   *samples = 0;
@@ -36,7 +36,7 @@ double max_com_error(const rpc::test::RunLog& r, double t0, double t1, int* samp
   return worst;
 }
 
-std::string state_at(const rpc::test::RunLog& r, double t) {
+std::string state_at(const rpc::test::LaunchLog& r, double t) {
   for (const auto& s : r.status) {
     if (rpc::test::seconds(s.utime) >= t) return s.locomotion_state;
   }

@@ -1,72 +1,20 @@
-// End-to-end helpers for the MPC locomotion tests: run a launch of tests/mpc_e2e/launch through
-// the real supervisor with lcm-logger, read the log back (lcm::LogFile) and measure the base.
+// End-to-end helpers for the MPC locomotion tests: run a launch of tests/mpc_e2e/launch
+// (rpc::test::run_launch, tests/common/launch_log.hpp) and measure the base.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <lcm/lcm-cpp.hpp>
 #include <string>
-#include <vector>
 
-#include "../common/launch_mode.hpp"
-#include "../runtime/test_helpers.hpp"
-#include "rpc/controller_status_t.hpp"
-#include "rpc/ground_truth_t.hpp"
-#include "rpc/mpc_plan_t.hpp"
-#include "rpc/process_status_t.hpp"
+#include "../common/launch_log.hpp"
 
 namespace rpc::test {
 
-struct MpcLog {
-  int exit_status = -1;
-  std::vector<rpc::ground_truth_t> truth;
-  std::vector<rpc::controller_status_t> status;
-  std::vector<rpc::mpc_plan_t> plans;
-  std::vector<rpc::process_status_t> process;
-  bool exited_ok() const { return WIFEXITED(exit_status) && WEXITSTATUS(exit_status) == 0; }
-};
-
-template <class Msg>
-void decode_into(const lcm::LogEvent* ev, std::vector<Msg>& out) {
-  Msg m;
-  if (m.decode(ev->data, 0, ev->datalen) == ev->datalen) out.push_back(std::move(m));
-}
+using MpcLog = LaunchLog;
 
 inline MpcLog run_mpc_launch(const std::string& launch, int salt, double timeout_s,
                              LaunchMode mode = LaunchMode::kMultiProcess) {
-  MpcLog r;
-  const std::string log = testing::TempDir() + "/mpc_" + launch + "_" + std::to_string(::getpid()) + ".lcm";
-  std::vector<std::string> argv{bin("rpc_supervisor"), "up", launch, "--launch-dir",
-                                std::string(RPC_SOURCE_DIR) + "/tests/mpc_e2e/launch", "--lcm",
-                                unique_udpm_url(salt), "--log", log};
-  add_mode_args(argv, mode);
-  const pid_t pid = spawn(argv);
-  r.exit_status = wait_for(pid, timeout_s);
-  if (r.exit_status == -1) kill_and_reap(pid);
-  lcm::LogFile file(log, "r");
-  if (!file.good()) return r;
-  while (const lcm::LogEvent* ev = file.readNextEvent()) {
-    if (ev->channel == "GROUND_TRUTH")
-      decode_into(ev, r.truth);
-    else if (ev->channel == "CONTROLLER_STATUS")
-      decode_into(ev, r.status);
-    else if (ev->channel == "MPC_PLAN")
-      decode_into(ev, r.plans);
-    else if (ev->channel == "PROCESS_STATUS")
-      decode_into(ev, r.process);
-  }
-  if (!std::getenv("RPC_TEST_KEEP_LOGS")) std::remove(log.c_str());
-  return r;
-}
-
-inline double seconds(int64_t utime) { return static_cast<double>(utime) * 1e-6; }
-
-inline double yaw_of(const double* q) {
-  const Eigen::Quaterniond Q(q[0], q[1], q[2], q[3]);
-  const Eigen::Vector3d x = Q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
+  return run_launch(std::string(RPC_SOURCE_DIR) + "/tests/mpc_e2e/launch", launch, salt, timeout_s, mode);
 }
 
 /// Mean heading-frame CoM velocity (x, y) and mean yaw rate over [t0, t1] (ground truth).

@@ -34,10 +34,10 @@ void expect_ran(const MpcLog& r, double duration) {
   ASSERT_FALSE(r.truth.empty());
   ASSERT_GT(seconds(r.truth.back().utime), duration - 0.1)
       << "the lcm-logger log ends early (an overloaded machine: the logger fell behind)";
-  ASSERT_FALSE(r.plans.empty()) << "no MPC_PLAN";
+  ASSERT_FALSE(r.mpc_plans.empty()) << "no MPC_PLAN";
   int failed = 0;
-  for (const auto& p : r.plans) failed += p.status != 0;
-  EXPECT_EQ(failed, 0) << "MPC solves that failed out of " << r.plans.size();
+  for (const auto& p : r.mpc_plans) failed += p.status != 0;
+  EXPECT_EQ(failed, 0) << "MPC solves that failed out of " << r.mpc_plans.size();
   bool trotted = false;
   for (const auto& s : r.status) trotted = trotted || s.locomotion_state == "MPCLocomotion";
   EXPECT_TRUE(trotted) << "never in MPCLocomotion";
@@ -82,7 +82,7 @@ Eigen::Vector3d status_velocity(const MpcLog& r, double t0, double t1) {
 
 void report_timing(const MpcLog& r, const char* what) {
   std::vector<double> build, solve, total;
-  for (const auto& p : r.plans) {
+  for (const auto& p : r.mpc_plans) {
     const double t = seconds(p.utime);
     if (t < kMeasureFrom || t > kMeasureTo) continue;
     build.push_back(p.build_time_us);
