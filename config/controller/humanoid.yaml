@@ -49,3 +49,29 @@ walking:                   # DCM walking (controller/include/rpc/controller/walk
   weight_ramp: 0.05                 # foot task weights ramp over 50 ms at lift-off and touchdown
   max_velocity: [0.25, 0.1, 0.35]   # walk-velocity limits: vx, vy [m/s], yaw rate [rad/s]
   velocity_ramp: [0.3, 0.2, 0.6]    # walk-velocity change per second (applied per footstep)
+mpc:                       # convex-MPC walking (operator mpc-start / mpc-velocity / mpc-stop;
+                           # format: controller/include/rpc/controller/mpc_locomotion_config.hpp)
+  feet:                    # gait order: left, right; footholds beside the CoM (heading frame)
+    - {contact: l_foot, pos_task: l_foot_pos, ori_task: l_foot_ori, foothold: [0.0, 0.08]}
+    - {contact: r_foot, pos_task: r_foot_pos, ori_task: r_foot_ori, foothold: [0.0, -0.08]}
+  horizon: 12
+  dt: 0.05                 # [s] MPC rate 20 Hz, run inside the controller tick
+  gait: biped_walk         # double support, left swing, double support, right swing
+  gait_period: 1.0         # 2 (t_ss + t_ds): t_ss 0.4 s
+  double_support: 0.1
+  height: 0.0              # 0: the robot file's com_height
+  start_delay: 0.3
+  state_weight: [20, 20, 20, 10, 10, 50, 1, 1, 1, 2, 2, 2]   # rpy, CoM, omega, v
+  terminal_weight_scale: 1.0
+  input_weight: 1.0e-5
+  ihwbc: {lambda_rf: 1.0e-3}   # the sole wrenches follow the MPC's
+  body_reference: mpc      # CoM task along the MPC's prediction (the lateral sway is planned)
+  force_ramp: 0.05
+  swing: {apex_height: 0.05, liftoff_speed: 0.0, touchdown_speed: 0.1, search_speed: 0.2,
+          max_search_depth: 0.04, touchdown_depth: 0.005, touchdown_height: 0.005}
+  foot_placement: {k_velocity: 0.0, k_capture: 0.2, k_centrifugal: 0.5, max_reach: 0.15}
+  contact_events: {early_min_progress: 0.5, late_timeout: 0.1}
+  velocity: {max: [0.4, 0.2, 0.6], accel: [0.3, 0.2, 0.6]}
+  position_error_max: 0.05
+  yaw_error_max: 0.2
+  stop: {speed: 0.05, settle_time: 0.5}

@@ -17,10 +17,14 @@ namespace {
 
 rpc::mpc::GaitTable make_gait(const MpcLocomotionConfig& cfg) {
   if (cfg.gait == "stand") return rpc::mpc::GaitTable::stand(static_cast<int>(cfg.feet.size()), cfg.gait_period);
+  if (cfg.gait == "biped_walk") {
+    return rpc::mpc::GaitTable::biped_walk(cfg.gait_period / 2.0 - cfg.double_support, cfg.double_support);
+  }
   return rpc::mpc::GaitTable::quadruped(cfg.gait, cfg.gait_period);
 }
 
-// Gait boundaries (lift-offs) of the periodic gaits: every period / 2 (trot, bound), / 4 (walk).
+// Gait boundaries (lift-offs) of the periodic gaits: every period / 2 (trot, bound), / 4 (walk);
+// biped_walk: every period / 2, the start of a double support.
 int64_t boundary_us(const MpcLocomotionConfig& cfg) {
   const double div = cfg.gait == "walk" ? 4.0 : 2.0;
   return std::max<int64_t>(1000, std::llround(cfg.gait_period / div * 1e6));
@@ -56,6 +60,15 @@ MpcCoordinator::MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionCon
     }
     t->set_enabled(false);
     swing_task_.push_back(t);
+    rpc::wbc::Task* o = nullptr;
+    if (!f.ori_task.empty()) {
+      o = arch.tci().find_task(f.ori_task);
+      if (o == nullptr || o->dim() != 3 || o->pos_dim() != 4) {
+        throw ConfigError(where + ".feet." + f.contact + ".ori_task: '" + f.ori_task + "' is not a link_ori task");
+      }
+      o->set_enabled(false);
+    }
+    swing_ori_task_.push_back(o);
     rf_.push_back(std::make_unique<ReactionForceManager>(*arch.force_managers()[static_cast<std::size_t>(i)],
                                                          cfg.force_ramp));
   }
@@ -87,8 +100,14 @@ MpcCoordinator::MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionCon
     s.half_length = k.half_length;
     s.half_width = k.half_width;
     lc.mpc.contacts.push_back(s);
+    const MpcFootSpec& fs = cfg.feet[static_cast<std::size_t>(c)];
     const Eigen::Vector3d p = robot.frame_pose(frame_index_[static_cast<std::size_t>(c)]).p;
-    lc.hip_H.emplace_back(p.x() - com.x(), p.y() - com.y(), 0.0);
+    if (fs.has_foothold) {
+      lc.hip_H.emplace_back(fs.foothold.x(), fs.foothold.y(), 0.0);
+    } else {
+      lc.hip_H.emplace_back(p.x() - com.x(), p.y() - com.y(), 0.0);
+    }
+    surface_.push_back(s.type == rpc::mpc::ContactType::Surface ? 1 : 0);
   }
   lc.height = height_;
   lc.foot_placement = cfg.foot_placement;
@@ -107,7 +126,10 @@ MpcCoordinator::MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionCon
   scheduled_.assign(static_cast<std::size_t>(nc_), 1);
   ground_z_.assign(static_cast<std::size_t>(nc_), 0.0);
   foot_pos_.setZero(3, nc_);
-  force_.setZero(3, nc_);
+  foot_yaw_.setZero(nc_);
+  force_.setZero(6, nc_);
+  ori0_.assign(static_cast<std::size_t>(nc_), Eigen::Quaterniond::Identity());
+  ori1_.assign(static_cast<std::size_t>(nc_), Eigen::Quaterniond::Identity());
 }
 
 // ---- operator ------------------------------------------------------------------------------
@@ -168,12 +190,14 @@ void MpcCoordinator::start(double t) {
     ground_z_[cu] = foot_pos_(2, c);
     z += foot_pos_(2, c);
     swing_task_[cu]->set_enabled(false);
+    if (swing_ori_task_[cu] != nullptr) swing_ori_task_[cu]->set_enabled(false);
     rf_[cu]->release(t, 1e-6);
   }
   ground_ = z / nc_;
   force_.setZero();
   for (int c = 0; c < nc_; ++c) force_(2, c) = -loco_->config().mpc.mass * loco_->config().mpc.gravity.z() / nc_;
   arch_.wbc_solver().set_wbic_weights(cfg_.w_floating, cfg_.w_rf);
+  if (cfg_.lambda_rf > 0.0) arch_.wbc_solver().set_ihwbc_lambda_rf(cfg_.lambda_rf);
   const int64_t t_us = std::llround(t * 1e6);
   next_mpc_us_ = t_us;  // the first MPC update now
   const int64_t b = boundary_us(cfg_);
@@ -192,9 +216,11 @@ void MpcCoordinator::finish(double t) {
   const double ramp = arch_.config().contact_ramp_duration;
   for (int c = 0; c < nc_; ++c) {
     swing_task_[static_cast<std::size_t>(c)]->set_enabled(false);
+    if (swing_ori_task_[static_cast<std::size_t>(c)] != nullptr) swing_ori_task_[static_cast<std::size_t>(c)]->set_enabled(false);
     rf_[static_cast<std::size_t>(c)]->release(t, ramp);
   }
   arch_.wbc_solver().set_wbic_weights(arch_.config().wbic.w_floating, arch_.config().wbic.w_rf);
+  if (cfg_.lambda_rf > 0.0) arch_.wbc_solver().set_ihwbc_lambda_rf(arch_.config().ihwbc.lambda_rf);
   FloatingBaseManager* fb = arch_.floating_base();
   Eigen::Vector3d to = arch_.support_center();
   to.z() += height_;
@@ -225,7 +251,11 @@ void MpcCoordinator::measure() {
   in_.x0.segment<3>(rpc::mpc::kPos) = robot.com();
   in_.x0.segment<3>(rpc::mpc::kOmega) = w_W;
   in_.x0.segment<3>(rpc::mpc::kVel) = robot.com_velocity();
-  for (int c = 0; c < nc_; ++c) foot_pos_.col(c) = robot.frame_pose(frame_index_[static_cast<std::size_t>(c)]).p;
+  for (int c = 0; c < nc_; ++c) {
+    const auto& X = robot.frame_pose(frame_index_[static_cast<std::size_t>(c)]);
+    foot_pos_.col(c) = X.p;
+    foot_yaw_(c) = surface_[static_cast<std::size_t>(c)] ? rpc::mpc::rpy_from_rotation(X.R).z() : yaw_;
+  }
   const Eigen::Vector3d v_H = rpc::mpc::rotation_z(yaw_).transpose() * robot.com_velocity();
   measured_ = Eigen::Vector3d(v_H.x(), v_H.y(), w_W.z());
 }
@@ -234,7 +264,7 @@ void MpcCoordinator::run_mpc(double t) {
   in_.time = t;
   in_.foot_pos = foot_pos_;
   for (int c = 0; c < nc_; ++c) {
-    in_.foot_yaw(c) = yaw_;
+    in_.foot_yaw(c) = foot_yaw_(c);
     in_.measured_contact[static_cast<std::size_t>(c)] = contact_[static_cast<std::size_t>(c)];
   }
   in_.command = rpc::mpc::VelocityCommand{command_.x(), command_.y(), command_.z()};
@@ -243,7 +273,7 @@ void MpcCoordinator::run_mpc(double t) {
   solve_us_ = loco_->mpc().last_solve_us();
   ++updates_;
   if (s.ok()) {
-    for (int c = 0; c < nc_; ++c) force_.col(c) = s.wrench_at(0, c).head<3>();
+    for (int c = 0; c < nc_; ++c) force_.col(c) = s.wrench_at(0, c);
   } else {
     ++failures_;  // the previous forces stay
   }
@@ -255,6 +285,7 @@ void MpcCoordinator::run_mpc(double t) {
     Eigen::Vector3d target = loco_->foot_target(c);
     target.z() = ground_z_[cu] - cfg_.touchdown_depth;
     swing_[cu].retarget(t, target);
+    ori1_[cu] = sole_target(swing_[cu].t1() - t);
   }
 }
 
@@ -271,6 +302,11 @@ void MpcCoordinator::update_feet(double t) {
           contact_[cu] = 0;
           rf_[cu]->lift_off(t);
           swing_task_[cu]->set_enabled(true);
+          if (swing_ori_task_[cu] != nullptr) {
+            ori0_[cu] = Eigen::Quaterniond(arch_.robot().frame_pose(frame_index_[cu]).R);
+            ori1_[cu] = sole_target(swing_[cu].t1() - t);
+            swing_ori_task_[cu]->set_enabled(true);
+          }
         }
       }
     } else {
@@ -283,12 +319,14 @@ void MpcCoordinator::update_feet(double t) {
         contact_[cu] = 1;
         rf_[cu]->touch_down(t);
         swing_task_[cu]->set_enabled(false);
+        if (swing_ori_task_[cu] != nullptr) swing_ori_task_[cu]->set_enabled(false);
       } else {
         Eigen::Vector3d p, v, a;
         sw.evaluate(t, p, v, a);
         swing_task_[cu]->set_desired_pos(p);
         swing_task_[cu]->set_desired_vel(v);
         swing_task_[cu]->set_desired_acc(a);
+        if (swing_ori_task_[cu] != nullptr) update_sole(c, t);
       }
     }
     scheduled_[cu] = sched ? 1 : 0;
@@ -296,7 +334,37 @@ void MpcCoordinator::update_feet(double t) {
   }
 }
 
-void MpcCoordinator::update_body(double /*t*/, double dt) {
+Eigen::Quaterniond MpcCoordinator::sole_target(double dt_touchdown) const {
+  const double yaw = yaw_des_ + command_.z() * std::max(dt_touchdown, 0.0);
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+}
+
+// Sole orientation: slerp from the lift-off orientation to the touchdown one (level, yaw
+// of the heading at touchdown), min-jerk in time; world angular velocity / acceleration.
+void MpcCoordinator::update_sole(int c, double t) {
+  const auto cu = static_cast<std::size_t>(c);
+  const rpc::mpc::SwingTrajectory& sw = swing_[cu];
+  const double T = std::max(sw.t1() - sw.t0(), 1e-3);
+  const double x = std::clamp((t - sw.t0()) / T, 0.0, 1.0);
+  const double s = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+  const double ds = 30.0 * x * x * (1.0 - x) * (1.0 - x) / T;
+  const double dds = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (T * T);
+  Eigen::Quaterniond q1 = ori1_[cu];
+  if (ori0_[cu].dot(q1) < 0.0) q1.coeffs() = -q1.coeffs();
+  const Eigen::AngleAxisd d(q1 * ori0_[cu].conjugate());  // world-frame rotation q0 -> q1
+  const Eigen::Vector3d axis_angle = d.angle() * d.axis();
+  const Eigen::Quaterniond q = ori0_[cu].slerp(s, q1);
+  rpc::wbc::Task& task = *swing_ori_task_[cu];
+  task.set_desired_pos(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()));
+  task.set_desired_vel(axis_angle * ds);
+  task.set_desired_acc(axis_angle * dds);
+}
+
+void MpcCoordinator::update_body(double t, double dt) {
+  if (cfg_.body_from_mpc) {
+    update_body_from_mpc(t, dt);
+    return;
+  }
   // heading: integrated command, kept within yaw_error_max of the measured heading
   yaw_des_ += command_.z() * dt;
   const double e = std::clamp(std::remainder(yaw_des_ - yaw_, 2.0 * M_PI), -cfg_.yaw_error_max, cfg_.yaw_error_max);
@@ -319,6 +387,30 @@ void MpcCoordinator::update_body(double /*t*/, double dt) {
   p_des_.z() = ground_ + height_;
   FloatingBaseManager* fb = arch_.floating_base();
   fb->set_com(p_des_, v_des, Eigen::Vector3d::Zero());
+  fb->set_ori(Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ())),
+              Eigen::Vector3d(0.0, 0.0, command_.z()), Eigen::Vector3d::Zero());
+}
+
+// The CoM and heading targets from the MPC's prediction (states after step 0 and 1 of the last
+// plan, interpolated at t), so the CoM task does not fight the sway the MPC plans.
+void MpcCoordinator::update_body_from_mpc(double t, double dt) {
+  const rpc::mpc::MpcSolution& s = loco_->solution();
+  if (!s.ok() || s.states.cols() < 3) {
+    p_des_ = in_.x0.segment<3>(rpc::mpc::kPos);
+  } else {
+    const double h = loco_->config().mpc.dt;
+    const double a = std::clamp((t - t_plan_) / h, 0.0, 2.0);
+    const int k = a < 1.0 ? 0 : 1;
+    const double w = a - k;
+    const auto x0 = s.states.col(k), x1 = s.states.col(k + 1);
+    p_des_ = (1.0 - w) * x0.segment<3>(rpc::mpc::kPos) + w * x1.segment<3>(rpc::mpc::kPos);
+    v_des_ = (1.0 - w) * x0.segment<3>(rpc::mpc::kVel) + w * x1.segment<3>(rpc::mpc::kVel);
+  }
+  yaw_des_ += command_.z() * dt;
+  const double e = std::clamp(std::remainder(yaw_des_ - yaw_, 2.0 * M_PI), -cfg_.yaw_error_max, cfg_.yaw_error_max);
+  yaw_des_ = yaw_ + e;
+  FloatingBaseManager* fb = arch_.floating_base();
+  fb->set_com(p_des_, v_des_, Eigen::Vector3d::Zero());
   fb->set_ori(Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ())),
               Eigen::Vector3d(0.0, 0.0, command_.z()), Eigen::Vector3d::Zero());
 }

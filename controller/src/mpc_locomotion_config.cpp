@@ -37,9 +37,10 @@ void load_mpc_locomotion_config(const Config& m, const rpc::robot::RobotDescript
                                 MpcLocomotionConfig& cfg) {
   m.check_keys({"feet", "horizon", "dt", "gait", "gait_period", "height", "start_delay", "state_weight",
                 "terminal_weight_scale", "input_weight", "wbic", "force_ramp", "swing", "foot_placement",
-                "contact_events", "velocity", "position_error_max", "yaw_error_max", "stop"});
+                "contact_events", "velocity", "position_error_max", "yaw_error_max", "stop", "double_support",
+                "body_reference", "ihwbc"});
   for (const Config& f : m.list("feet")) {
-    f.check_keys({"contact", "pos_task"});
+    f.check_keys({"contact", "pos_task", "ori_task", "foothold"});
     MpcFootSpec s;
     s.contact = f.get<std::string>("contact");
     s.state_index = robot.foot_index(s.contact);
@@ -48,6 +49,11 @@ void load_mpc_locomotion_config(const Config& m, const rpc::robot::RobotDescript
       if (o.contact == s.contact) f.fail("contact", "'" + s.contact + "' listed twice");
     }
     s.pos_task = f.get<std::string>("pos_task");
+    s.ori_task = f.get_or<std::string>("ori_task", "");
+    if (f.has("foothold")) {
+      s.has_foothold = true;
+      s.foothold = f.get_eigen("foothold", 2);
+    }
     cfg.feet.push_back(s);
   }
   if (cfg.feet.empty()) throw ConfigError(m.where("feet", "needs at least one foot"));
@@ -56,13 +62,29 @@ void load_mpc_locomotion_config(const Config& m, const rpc::robot::RobotDescript
   cfg.dt = positive(m, "dt", cfg.dt);
   if (cfg.dt < 0.005 || cfg.dt > 0.1) throw ConfigError(m.where("dt", "must be in [0.005, 0.1] s"));
   cfg.gait = m.get_or<std::string>("gait", cfg.gait);
-  if (cfg.gait != "stand" && cfg.gait != "trot" && cfg.gait != "walk" && cfg.gait != "bound") {
-    throw ConfigError(m.where("gait", "unknown gait '" + cfg.gait + "' (stand, trot, walk, bound)"));
+  if (cfg.gait != "stand" && cfg.gait != "trot" && cfg.gait != "walk" && cfg.gait != "bound" &&
+      cfg.gait != "biped_walk") {
+    throw ConfigError(m.where("gait", "unknown gait '" + cfg.gait + "' (stand, trot, walk, bound, biped_walk)"));
   }
-  if (cfg.gait != "stand" && cfg.feet.size() != 4) {
+  if (cfg.gait == "biped_walk" && cfg.feet.size() != 2) {
+    throw ConfigError(m.where("feet", "the gait 'biped_walk' needs 2 feet (left, right)"));
+  }
+  if (cfg.gait != "stand" && cfg.gait != "biped_walk" && cfg.feet.size() != 4) {
     throw ConfigError(m.where("feet", "the quadruped gait '" + cfg.gait + "' needs 4 feet (fl, fr, hl, hr)"));
   }
   cfg.gait_period = positive(m, "gait_period", cfg.gait_period);
+  cfg.double_support = non_negative(m, "double_support", cfg.double_support);
+  if (cfg.gait == "biped_walk" && !(cfg.gait_period > 2.0 * cfg.double_support)) {
+    throw ConfigError(m.where("double_support", "must be < gait_period / 2 (gait_period = 2 (t_ss + t_ds))"));
+  }
+  const std::string body = m.get_or<std::string>("body_reference", "command");
+  if (body != "command" && body != "mpc") throw ConfigError(m.where("body_reference", "must be command or mpc"));
+  cfg.body_from_mpc = body == "mpc";
+  if (m.has("ihwbc")) {
+    const Config w = m.child("ihwbc");
+    w.check_keys({"lambda_rf"});
+    cfg.lambda_rf = non_negative(w, "lambda_rf", cfg.lambda_rf);
+  }
   cfg.height = non_negative(m, "height", cfg.height);
   cfg.start_delay = non_negative(m, "start_delay", cfg.start_delay);
   if (m.has("state_weight")) {

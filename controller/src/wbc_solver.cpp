@@ -31,6 +31,15 @@ class WbcAdapter : public WbcSolver {
       return false;
     }
   }
+  bool set_ihwbc_lambda_rf(double lambda_rf) override {
+    if constexpr (std::is_same_v<Wbc, rpc::wbc::Ihwbc>) {
+      w_.set_lambda_rf(lambda_rf);
+      return true;
+    } else {
+      (void)lambda_rf;
+      return false;
+    }
+  }
 
  private:
   Wbc w_;

@@ -174,7 +174,44 @@ void push(const char* launch, int salt, const char* what, LaunchMode mode) {
   expect_stood(r, 12.0);
 }
 
+// Humanoid (IHWBC, 6-D sole wrenches, biped_walk): 0.3 m/s forward, measured over [5, 11] s,
+// then [0.2, 0, 0.4] from 11 s to 15 s (a 90 deg left turn), mpc-stop, Balance.
+class MpcHumanoid : public ::testing::TestWithParam<LaunchMode> {};
+
+void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mode) {
+  const MpcLog r = run_mpc_launch(launch, salt, 1200.0, mode);
+  expect_ran(r, 18.0);
+  const MeanVelocity f = mean_velocity(r, 5.0, 11.0);
+  const MeanVelocity t = mean_velocity(r, 12.0, 15.0);
+  const MeanVelocity all = mean_velocity(r, 11.0, 17.0);
+  const double turn_deg = all.yaw_rate * 6.0 * 180.0 / M_PI;
+  double x0 = 0.0, x1 = 0.0;
+  for (const auto& g : r.truth) {
+    if (seconds(g.utime) <= 3.0) x0 = g.base_pos[0];
+    if (seconds(g.utime) <= 11.0) x1 = g.base_pos[0];
+  }
+  std::printf("[mpc] %s humanoid forward 0.3 m/s: mean vx %.3f m/s, vy %.3f m/s, yaw rate %.3f rad/s, "
+              "x 3 -> 11 s %.3f m, min base z %.3f m, max tilt %.3f rad\n",
+              what, f.vx, f.vy, f.yaw_rate, x1 - x0, f.min_base_z, f.max_tilt);
+  std::printf("[mpc] %s humanoid turn [0.2, 0, 0.4]: mean yaw rate %.3f rad/s, vx %.3f m/s over [12, 15] s; "
+              "heading change 11 -> 17 s %.1f deg, max tilt %.3f rad\n",
+              what, t.yaw_rate, t.vx, turn_deg, all.max_tilt);
+  EXPECT_NEAR(f.vx, 0.3, 0.045);
+  EXPECT_NEAR(f.vy, 0.0, 0.05);
+  EXPECT_NEAR(t.yaw_rate, 0.4, 0.06);
+  EXPECT_NEAR(turn_deg, 90.0, 13.5);
+  expect_stood(r, 15.0);
+}
+
 }  // namespace
+
+TEST_P(MpcHumanoid, MuJoCoWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
+  humanoid_walk("humanoid_walk_mujoco_kf", 931, "MuJoCo", GetParam());
+}
+TEST_P(MpcHumanoid, OdeWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
+  humanoid_walk("humanoid_walk_ode_kf", 932, "ODE", GetParam());
+}
+INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoid, kInProcessOnly, mode_name);
 
 TEST_P(MpcTrotMujoco, ForwardHalfAMetrePerSecondThenStop) {
   forward("trot_forward_mujoco_kf", 921, "MuJoCo", GetParam());

@@ -96,6 +96,9 @@ class MpcCoordinator {
   void run_mpc(double t);
   void update_feet(double t);
   void update_body(double t, double dt);
+  void update_body_from_mpc(double t, double dt);
+  Eigen::Quaterniond sole_target(double dt_touchdown) const;
+  void update_sole(int c, double t);
   void ramp_command(double dt);
 
   ControlArchitecture& arch_;
@@ -108,15 +111,19 @@ class MpcCoordinator {
   std::vector<int> contact_index_;   // MPC foot -> controller contact
   std::vector<int> frame_index_;     // MPC foot -> tracked frame
   std::vector<rpc::wbc::Task*> swing_task_;
+  std::vector<rpc::wbc::Task*> swing_ori_task_;  // null for point feet
+  std::vector<std::uint8_t> surface_;
+  std::vector<Eigen::Quaterniond> ori0_, ori1_;  // sole at lift-off, at touchdown
   std::vector<std::unique_ptr<ReactionForceManager>> rf_;
   std::vector<rpc::mpc::SwingTrajectory> swing_;
   std::vector<std::uint8_t> contact_, measured_contact_, scheduled_;
   std::vector<double> ground_z_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> foot_pos_;
-  Eigen::Matrix<double, 3, Eigen::Dynamic> force_;  // MPC force of every foot, first step of the last good plan
+  Eigen::VectorXd foot_yaw_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> force_;  // MPC wrench of every foot, first step of the last good plan
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero(), command_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d measured_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_des_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_des_ = Eigen::Vector3d::Zero(), v_des_ = Eigen::Vector3d::Zero();
   double yaw_des_ = 0.0, yaw_ = 0.0, ground_ = 0.0;
   bool running_ = false, stopping_ = false, standing_gait_ = true;
   int64_t next_mpc_us_ = 0, gait_start_us_ = 0, dt_us_ = 30000;

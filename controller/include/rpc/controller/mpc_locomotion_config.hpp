@@ -5,16 +5,24 @@
 //   mpc:
 //     feet:                          # MPC contacts in the gait table's order (quadruped: fl, fr, hl, hr)
 //       - {contact: fl_foot, pos_task: fl_foot_pos}   # a contact of `contacts:` and its swing task
+//                                    # (surface feet: also ori_task, a link_ori task: flat sole,
+//                                    #  yaw to the heading at touchdown) and foothold: [x, y],
+//                                    # the nominal foothold in the heading frame relative to the
+//                                    # CoM [m] (default: the foot in the nominal standing posture)
 //     horizon: 10                    # N steps
 //     dt: 0.03                       # [s] MPC step = MPC rate (the MPC runs every dt of robot time)
-//     gait: trot                     # stand | trot | walk | bound
-//     gait_period: 0.3               # [s]
+//     gait: trot                     # stand | trot | walk | bound (4 feet) | biped_walk (2 feet)
+//     gait_period: 0.3               # [s] (biped_walk: 2 (t_ss + t_ds))
+//     double_support: 0.1            # [s] biped_walk only: t_ds
+//     body_reference: command        # command: the CoM / heading targets integrate the command;
+//                                    # mpc: they follow the MPC's predicted CoM and heading
 //     height: 0.0                    # [m] CoM above the feet; 0 = the robot file's com_height
 //     start_delay: 0.1               # [s] standing MPC before the first lift-off
 //     state_weight: [12 values]      # Q: [rpy, CoM, omega, v]
 //     terminal_weight_scale: 1.0
 //     input_weight: 1.0e-5           # R [1/N^2]
 //     wbic: {w_floating: 0.1, w_rf: 1.0}    # reaction-force QP weights while the MPC runs
+//     ihwbc: {lambda_rf: 1.0e-3}     # IHWBC's weight of F - F_mpc while the MPC runs (0: unchanged)
 //     force_ramp: 0.01               # [s] max-normal-force ramp after touchdown / before lift-off
 //     swing: {apex_height: 0.06, liftoff_speed: 0, touchdown_speed: 0.2, search_speed: 0.3,
 //             max_search_depth: 0.04, touchdown_depth: 0.01, touchdown_height: 0.002}
@@ -49,6 +57,9 @@ namespace rpc::controller {
 struct MpcFootSpec {
   std::string contact;   ///< foot name (= the controller contact's name)
   std::string pos_task;  ///< its swing task (link_pos)
+  std::string ori_task;  ///< its swing orientation task (link_ori), or empty
+  bool has_foothold = false;
+  Eigen::Vector2d foothold = Eigen::Vector2d::Zero();  ///< nominal foothold (heading frame, from the CoM)
   int state_index = -1;  ///< index of the foot in STATE.foot_contact (robot file order)
 };
 
@@ -58,6 +69,9 @@ struct MpcLocomotionConfig {
   double dt = 0.03;
   std::string gait = "trot";
   double gait_period = 0.3;
+  double double_support = 0.1;  ///< biped_walk: t_ds [s]
+  bool body_from_mpc = false;   ///< body_reference: mpc
+  double lambda_rf = 0.0;       ///< IHWBC lambda_rf while the MPC runs (0: unchanged)
   double height = 0.0;
   double start_delay = 0.1;
   rpc::mpc::Vector12d state_weight = (rpc::mpc::Vector12d() << 2.5, 2.5, 10, 2, 2, 50, 0.1, 0.1, 0.3, 2, 2, 1).finished();

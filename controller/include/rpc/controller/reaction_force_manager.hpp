@@ -37,8 +37,9 @@ class ReactionForceManager {
     t_touchdown_ = t;
     ramping_down_ = false;
   }
-  /// In stance: `f` = the MPC's force; `time_to_liftoff` (infinity: none scheduled).
-  void update(double t, const Eigen::Vector3d& f, double time_to_liftoff) {
+  /// In stance: `f` = the MPC's wrench [f; m] (world; point contacts use f); `time_to_liftoff`
+  /// (infinity: none scheduled).
+  void update(double t, const Eigen::Matrix<double, 6, 1>& f, double time_to_liftoff) {
     if (!force_.contact().active()) return;
     if (time_to_liftoff < ramp_ && !ramping_down_) {
       force_.ramp(t, std::max(time_to_liftoff, 1e-6), force_.contact().max_normal_force(), 0.0);
@@ -52,7 +53,7 @@ class ReactionForceManager {
     const double down = std::clamp(time_to_liftoff / ramp_, 0.0, 1.0);
     const double s = std::min(up, down);
     desired_.setZero();
-    desired_.head<3>() = s * f;
+    desired_ = s * f.head(desired_.size());
     force_.contact().set_desired_force(desired_);
   }
   /// Back to balancing: active, full load, no desired force.

@@ -25,6 +25,9 @@ class WbcSolver {
   /// WBIC: the reaction-force QP weights (w_floating, w_rf); false (nothing changes) for IHWBC.
   /// Allocation-free.
   virtual bool set_wbic_weights(double /*w_floating*/, double /*w_rf*/) { return false; }
+  /// IHWBC: the weight lambda_rf of ||F_r - F_r_des||^2; false (nothing changes) for WBIC.
+  /// Allocation-free.
+  virtual bool set_ihwbc_lambda_rf(double /*lambda_rf*/) { return false; }
 };
 
 /// "ihwbc" or "wbic"; the container must be complete.
