@@ -355,9 +355,11 @@ void MpcCoordinator::update_sole(int c, double t) {
   const Eigen::Vector3d axis_angle = d.angle() * d.axis();
   const Eigen::Quaterniond q = ori0_[cu].slerp(s, q1);
   rpc::wbc::Task& task = *swing_ori_task_[cu];
-  task.set_desired_pos(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()));
-  task.set_desired_vel(axis_angle * ds);
-  task.set_desired_acc(axis_angle * dds);
+  const Eigen::Vector4d q_wxyz(q.w(), q.x(), q.y(), q.z());
+  const Eigen::Vector3d w = axis_angle * ds, dw = axis_angle * dds;  // (an expression into a Ref allocates)
+  task.set_desired_pos(q_wxyz);
+  task.set_desired_vel(w);
+  task.set_desired_acc(dw);
 }
 
 void MpcCoordinator::update_body(double t, double dt) {

@@ -1,4 +1,4 @@
-// MPCLocomotion in process (quadruped, config/controller/quadruped.yaml): mpc-start from
+// MPCLocomotion in process (quadruped, config/controller/quadruped.yaml; the humanoid below): mpc-start from
 // Balance only, mpc-velocity / increments clamped to the limits, the gait starts (feet swing,
 // MPC updates at the configured rate), mpc-stop sets the feet down and returns to Balance, and
 // no MPC tick allocates (transitions, MPC solves, lift-offs and touchdowns included). The robot
@@ -99,12 +99,65 @@ TEST(MpcLocomotion, StartVelocityStopAndNoAllocation) {
   EXPECT_EQ(allocations, 0u);
 }
 
-TEST(MpcLocomotion, HumanoidHasNoMpcSection) {
+// The humanoid (IHWBC, surface feet, biped_walk): held still with the soles on the ground,
+// mpc-start, 0.3 m/s, a foot swings with its position and orientation tasks, the sole wrenches
+// reach the contacts as desired wrenches (6-D), mpc-stop back to Balance, nothing allocates.
+TEST(MpcLocomotion, HumanoidWalksWithSoleWrenchesAndNoAllocation) {
   ControlArchitecture arch(load_controller_config(kRoot + "/config/controller/humanoid.yaml"));
+  ASSERT_NE(arch.mpc(), nullptr);
   InterruptHandler ih(arch);
+  const auto& model = arch.robot().model();
+  Eigen::VectorXd q = rpc::model::neutral_configuration(model);
+  for (const auto& [name, value] : arch.config().nominal_posture) {
+    q[model.joints()[static_cast<std::size_t>(model.joint_index(name))].idx_q] = value;
+  }
+  rpc::model::Data d(model);
+  rpc::model::forward_kinematics(model, d, q);
+  q[2] = -d.X_WF[static_cast<std::size_t>(model.frame_index("l_foot_contact"))].p.z();
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv());
   const char* reason = "";
-  EXPECT_FALSE(ih.handle("mpc-start", 0.0, &reason));
-  EXPECT_STREQ(reason, "this robot's controller config has no mpc section");
+  double t = 0.0;
+  for (int k = 0; k < 1300; ++k, t += 0.001) arch.update(t, q, v);
+  ASSERT_EQ(arch.locomotion().current_name(), "Balance");
+  ASSERT_TRUE(ih.handle("mpc-start", t, &reason)) << reason;
+  std::size_t allocations = 0;
+  auto run = [&](int ticks) {
+    for (int k = 0; k < ticks; ++k, t += 0.001) {
+      rpc::test::AllocGuard guard;
+      arch.update(t, q, v);
+      allocations += guard.count();
+      if (guard.count() != 0) ADD_FAILURE() << "allocation at t = " << t << " in " << arch.locomotion().current_name();
+    }
+  };
+  run(10);
+  EXPECT_EQ(arch.locomotion().current_name(), "MPCLocomotion");
+  const double vel[3] = {0.3, 0.0, 0.0};
+  EXPECT_TRUE(ih.handle("mpc-velocity", vel, 3, t, &reason)) << reason;
+  bool swung = false, ori_on = false;
+  double max_moment = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    run(1);
+    for (int c = 0; c < 2; ++c) {
+      const auto& f = arch.mpc()->config().feet[static_cast<std::size_t>(c)];
+      if (!arch.mpc()->foot_in_contact(c)) {
+        swung = true;
+        ori_on = ori_on || arch.tci().task(f.ori_task).enabled();
+      }
+      const auto& F = arch.tci().contacts()[static_cast<std::size_t>(c)]->desired_force();
+      ASSERT_EQ(F.size(), 6);
+      max_moment = std::max(max_moment, F.tail<3>().cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_TRUE(swung) << "biped_walk lifted a foot";
+  EXPECT_TRUE(ori_on) << "the swing sole's orientation task";
+  EXPECT_GT(max_moment, 0.0) << "the MPC's sole moments reach the contacts";
+  EXPECT_EQ(arch.mpc()->mpc_failures(), 0);
+  EXPECT_TRUE(ih.handle("mpc-stop", t, &reason));
+  for (int k = 0; k < 4000 && arch.locomotion().current_name() != "Balance"; ++k) run(1);
+  EXPECT_EQ(arch.locomotion().current_name(), "Balance");
+  for (int c = 0; c < 2; ++c) EXPECT_TRUE(arch.tci().contacts()[static_cast<std::size_t>(c)]->active());
+  run(100);
+  EXPECT_EQ(allocations, 0u) << "MPC ticks, transitions included";
 }
 
 TEST(MpcLocomotion, ConfigErrorsNameFileAndKey) {
