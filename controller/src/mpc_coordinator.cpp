@@ -362,15 +362,27 @@ void MpcCoordinator::update_sole(int c, double t) {
   task.set_desired_acc(dw);
 }
 
+// Heading: the integrated yaw-rate command, kept within yaw_error_max of the measured heading.
+void MpcCoordinator::advance_heading(double dt) {
+  yaw_des_ += command_.z() * dt;
+  const double e = std::clamp(std::remainder(yaw_des_ - yaw_, 2.0 * M_PI), -cfg_.yaw_error_max, cfg_.yaw_error_max);
+  yaw_des_ = yaw_ + e;
+}
+
+// The CoM task at p_des_ with velocity v, the torso level at the heading with the commanded yaw rate.
+void MpcCoordinator::set_body_targets(const Eigen::Vector3d& v) {
+  FloatingBaseManager* fb = arch_.floating_base();
+  fb->set_com(p_des_, v, Eigen::Vector3d::Zero());
+  fb->set_ori(Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ())),
+              Eigen::Vector3d(0.0, 0.0, command_.z()), Eigen::Vector3d::Zero());
+}
+
 void MpcCoordinator::update_body(double t, double dt) {
   if (cfg_.body_from_mpc) {
     update_body_from_mpc(t, dt);
     return;
   }
-  // heading: integrated command, kept within yaw_error_max of the measured heading
-  yaw_des_ += command_.z() * dt;
-  const double e = std::clamp(std::remainder(yaw_des_ - yaw_, 2.0 * M_PI), -cfg_.yaw_error_max, cfg_.yaw_error_max);
-  yaw_des_ = yaw_ + e;
+  advance_heading(dt);
   const Eigen::Matrix3d Rz = rpc::mpc::rotation_z(yaw_des_);
   Eigen::Vector3d v_des = Rz * Eigen::Vector3d(command_.x(), command_.y(), 0.0);
   const Eigen::Vector3d com = in_.x0.segment<3>(rpc::mpc::kPos);
@@ -387,10 +399,7 @@ void MpcCoordinator::update_body(double t, double dt) {
   }
   if (k > 0) ground_ = z / k;
   p_des_.z() = ground_ + height_;
-  FloatingBaseManager* fb = arch_.floating_base();
-  fb->set_com(p_des_, v_des, Eigen::Vector3d::Zero());
-  fb->set_ori(Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ())),
-              Eigen::Vector3d(0.0, 0.0, command_.z()), Eigen::Vector3d::Zero());
+  set_body_targets(v_des);
 }
 
 // The CoM and heading targets from the MPC's prediction (states after step 0 and 1 of the last
@@ -408,13 +417,8 @@ void MpcCoordinator::update_body_from_mpc(double t, double dt) {
     p_des_ = (1.0 - w) * x0.segment<3>(rpc::mpc::kPos) + w * x1.segment<3>(rpc::mpc::kPos);
     v_des_ = (1.0 - w) * x0.segment<3>(rpc::mpc::kVel) + w * x1.segment<3>(rpc::mpc::kVel);
   }
-  yaw_des_ += command_.z() * dt;
-  const double e = std::clamp(std::remainder(yaw_des_ - yaw_, 2.0 * M_PI), -cfg_.yaw_error_max, cfg_.yaw_error_max);
-  yaw_des_ = yaw_ + e;
-  FloatingBaseManager* fb = arch_.floating_base();
-  fb->set_com(p_des_, v_des_, Eigen::Vector3d::Zero());
-  fb->set_ori(Eigen::Quaterniond(Eigen::AngleAxisd(yaw_des_, Eigen::Vector3d::UnitZ())),
-              Eigen::Vector3d(0.0, 0.0, command_.z()), Eigen::Vector3d::Zero());
+  advance_heading(dt);
+  set_body_targets(v_des_);
 }
 
 void MpcCoordinator::step(double t) {

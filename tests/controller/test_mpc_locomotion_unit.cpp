@@ -31,6 +31,18 @@ void standing_quadruped(const ControlArchitecture& arch, Eigen::VectorXd& q, Eig
 }
 }  // namespace
 
+// `ticks` controller ticks from t (advanced by 1 ms each), adding their allocations to
+// `allocations`; a tick that allocates is a failure naming its time and state.
+void run_ticks(ControlArchitecture& arch, const Eigen::VectorXd& q, const Eigen::VectorXd& v, double& t, int ticks,
+               std::size_t& allocations) {
+  for (int k = 0; k < ticks; ++k, t += 0.001) {
+    rpc::test::AllocGuard guard;
+    arch.update(t, q, v);
+    allocations += guard.count();
+    if (guard.count() != 0) ADD_FAILURE() << "allocation at t = " << t << " in " << arch.locomotion().current_name();
+  }
+}
+
 TEST(MpcLocomotion, StartVelocityStopAndNoAllocation) {
   ControlArchitecture arch(load_controller_config(kRoot + "/config/controller/quadruped.yaml"));
   ASSERT_NE(arch.mpc(), nullptr);
@@ -49,14 +61,7 @@ TEST(MpcLocomotion, StartVelocityStopAndNoAllocation) {
   EXPECT_FALSE(ih.handle("mpc-velocity", vel, 3, t, &reason));
   ASSERT_TRUE(ih.handle("mpc-start", t, &reason)) << reason;
   std::size_t allocations = 0;
-  auto run = [&](int ticks) {
-    for (int k = 0; k < ticks; ++k, t += 0.001) {
-      rpc::test::AllocGuard guard;
-      arch.update(t, q, v);
-      allocations += guard.count();
-      if (guard.count() != 0) ADD_FAILURE() << "allocation at t = " << t << " in " << arch.locomotion().current_name();
-    }
-  };
+  auto run = [&](int ticks) { run_ticks(arch, q, v, t, ticks, allocations); };
   run(10);
   EXPECT_EQ(arch.locomotion().current_name(), "MPCLocomotion");
   EXPECT_TRUE(ih.handle("mpc-velocity", vel, 3, t, &reason)) << reason;
@@ -121,14 +126,7 @@ TEST(MpcLocomotion, HumanoidWalksWithSoleWrenchesAndNoAllocation) {
   ASSERT_EQ(arch.locomotion().current_name(), "Balance");
   ASSERT_TRUE(ih.handle("mpc-start", t, &reason)) << reason;
   std::size_t allocations = 0;
-  auto run = [&](int ticks) {
-    for (int k = 0; k < ticks; ++k, t += 0.001) {
-      rpc::test::AllocGuard guard;
-      arch.update(t, q, v);
-      allocations += guard.count();
-      if (guard.count() != 0) ADD_FAILURE() << "allocation at t = " << t << " in " << arch.locomotion().current_name();
-    }
-  };
+  auto run = [&](int ticks) { run_ticks(arch, q, v, t, ticks, allocations); };
   run(10);
   EXPECT_EQ(arch.locomotion().current_name(), "MPCLocomotion");
   const double vel[3] = {0.3, 0.0, 0.0};

@@ -40,14 +40,24 @@ Factory factory_of(const std::string& exec) {
 // and the CPUs of that process (the servo path's placement); none when the launch sets none. It
 // spins between ticks when a process of the launch spins (`wait: spin`: the one thread is the
 // whole servo path), on the CPUs of the highest-priority process, which must have some.
-rpc::runtime::WaitMode apply_launch_realtime(const LaunchFile& launch) {
-  const ProcessSpec* top = nullptr;
-  const ProcessSpec* spinner = nullptr;
+struct ServoPlacement {
+  const ProcessSpec* top = nullptr;      ///< the highest real-time priority (its CPUs)
+  const ProcessSpec* spinner = nullptr;  ///< the first process with wait: spin
+};
+
+ServoPlacement servo_placement(const LaunchFile& launch) {
+  ServoPlacement s;
   for (const auto& p : launch.processes) {
-    if (p.rt_priority > 0 && (top == nullptr || p.rt_priority > top->rt_priority)) top = &p;
-    if (p.rt_wait == rpc::runtime::WaitMode::kSpin && spinner == nullptr) spinner = &p;
+    if (p.rt_priority > 0 && (s.top == nullptr || p.rt_priority > s.top->rt_priority)) s.top = &p;
+    if (p.rt_wait == rpc::runtime::WaitMode::kSpin && s.spinner == nullptr) s.spinner = &p;
   }
-  if (top == nullptr && spinner != nullptr) top = spinner;
+  return s;
+}
+
+rpc::runtime::WaitMode apply_launch_realtime(const LaunchFile& launch) {
+  const ServoPlacement s = servo_placement(launch);
+  const ProcessSpec* top = s.top != nullptr ? s.top : s.spinner;
+  const ProcessSpec* spinner = s.spinner;
   if (top == nullptr) return rpc::runtime::WaitMode::kSleep;
   rpc::runtime::ProcessArgs args;
   if (top->rt_priority > 0) args.extra["rt-priority"] = std::to_string(top->rt_priority);
@@ -68,13 +78,9 @@ bool in_process_capable(const LaunchFile& launch, std::string* why) {
       return false;
     }
   }
-  // (the placement apply_launch_realtime takes)
-  const ProcessSpec* top = nullptr;
-  const ProcessSpec* spinner = nullptr;
-  for (const auto& p : launch.processes) {
-    if (p.rt_priority > 0 && (top == nullptr || p.rt_priority > top->rt_priority)) top = &p;
-    if (p.rt_wait == rpc::runtime::WaitMode::kSpin && spinner == nullptr) spinner = &p;
-  }
+  const ServoPlacement placement = servo_placement(launch);  // what apply_launch_realtime takes
+  const ProcessSpec* top = placement.top;
+  const ProcessSpec* spinner = placement.spinner;
   if (spinner != nullptr && top != nullptr && top->cpus != spinner->cpus) {
     if (why != nullptr) {
       *why = launch.path + ": process '" + spinner->name + "': realtime.wait: spin: in process the one thread spins on "

@@ -4,7 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <sched.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -179,6 +183,35 @@ void resolve_binaries(LaunchFile& launch, const std::string& bin_dir, const std:
                                "); build first: ./rpc setup");
     }
   }
+}
+
+// A launch that spins (`realtime: {wait: spin}`) owns those CPUs: the supervisor keeps to the
+// others, and with it everything it starts without cpus of its own (the logger) and, in process,
+// the threads that are not the servo thread (the mirror's sender, the log writer).
+void keep_off_spinning_cpus(const LaunchFile& launch) {
+  const char* off = std::getenv("RPC_NO_REALTIME");
+  if (off != nullptr && std::strcmp(off, "1") == 0) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof(set), &set) != 0) return;
+  std::string spun;
+  for (const auto& p : launch.processes) {
+    if (p.rt_wait != rpc::runtime::WaitMode::kSpin) continue;
+    for (int c : parse_cpu_list(p.cpus)) CPU_CLR(c, &set);
+    spun += (spun.empty() ? "" : ", ") + p.name + " on cpus " + p.cpus;
+  }
+  if (spun.empty()) return;
+  if (CPU_COUNT(&set) == 0) {
+    std::printf("supervisor: %s spin on every CPU this process may use; the other processes share them\n", spun.c_str());
+    return;
+  }
+  if (::sched_setaffinity(0, sizeof(set), &set) != 0) return;
+  std::string rest;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &set)) rest += (rest.empty() ? "" : ",") + std::to_string(c);
+  }
+  std::printf("supervisor: %s spin%s; the supervisor and the processes without cpus keep to cpus %s\n", spun.c_str(),
+              spun.find(", ") == std::string::npos ? "s" : "", rest.c_str());
 }
 
 }  // namespace rpc::supervisor

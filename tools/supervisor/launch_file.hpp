@@ -78,6 +78,10 @@ struct LaunchFile {
 /// "1" or "0,1" -> {0, 1} (the `cpus` of a launch file); empty for anything else.
 std::set<int> parse_cpu_list(const std::string& list);
 
+/// A launch that spins (`realtime: {wait: spin}`) owns those CPUs: this process (the supervisor)
+/// moves off them, and with it what it starts without cpus of its own (RPC_NO_REALTIME=1: no-op).
+void keep_off_spinning_cpus(const LaunchFile& launch);
+
 /// Names of the launch files (without .yaml) in `dir`, sorted.
 std::vector<std::string> list_launches(const std::string& dir);
 

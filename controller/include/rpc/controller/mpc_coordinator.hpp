@@ -97,6 +97,8 @@ class MpcCoordinator {
   void update_feet(double t);
   void update_body(double t, double dt);
   void update_body_from_mpc(double t, double dt);
+  void advance_heading(double dt);
+  void set_body_targets(const Eigen::Vector3d& v);
   Eigen::Quaterniond sole_target(double dt_touchdown) const;
   void update_sole(int c, double t);
   void ramp_command(double dt);
