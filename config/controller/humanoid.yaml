@@ -25,6 +25,9 @@ manipulation:
   hands:
     - {name: r_hand, pos_task: r_hand_pos, ori_task: r_hand_ori, reference: torso, duration: 2.0,
        ki: 2000.0, ki_max_acc: 15.0}  # integral action: holds a payload (kp 400, kd 80: ki < 32000)
+  postures:                # operator posture-<name>: joint-space arms (the hands' tasks off)
+    arms_out: {duration: 0.6, joints: {l_shoulder_roll: 1.5, r_shoulder_roll: -1.5}}
+    arms_down: {duration: 0.6, joints: {l_shoulder_roll: 0.15, r_shoulder_roll: -0.15}}
 ihwbc:
   lambda_qddot: 1.0e-6
   lambda_rf: 1.0e-6

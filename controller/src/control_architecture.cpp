@@ -126,6 +126,23 @@ void ControlArchitecture::build_tasks() {
       nominal_task_[it - act_joints.begin()] = value;
       if (name == cfg_.gripper_joint) gripper_index_ = static_cast<int>(it - act_joints.begin());
     }
+    for (const PostureSpec& ps : cfg_.postures) {  // joint names -> joint-task indices
+      Posture r{ps.name, ps.duration, {}, {}};
+      for (const auto& [name, value] : ps.joints) {
+        int j = -1;
+        try {
+          j = model.joint_index(name);
+        } catch (const std::runtime_error&) {
+        }
+        auto it = std::find(act_joints.begin(), act_joints.end(), j);
+        if (it == act_joints.end()) {
+          throw ConfigError(cfg_.file + ": manipulation.postures." + ps.name + ".joints." + name + ": not an actuated joint");
+        }
+        r.index.push_back(static_cast<int>(it - act_joints.begin()));
+        r.value.push_back(value);
+      }
+      postures_.push_back(std::move(r));
+    }
     if (!cfg_.gripper_joint.empty() && gripper_index_ < 0) {
       const int j = model.joint_index(cfg_.gripper_joint);
       auto it = std::find(act_joints.begin(), act_joints.end(), j);
@@ -194,6 +211,7 @@ void ControlArchitecture::build_states() {
   manipulation_.add(std::make_unique<HandHoldState>(*this));
   manipulation_.add(std::make_unique<HandReachState>(*this));
   manipulation_.add(std::make_unique<HandReachState>(*this, /*stream=*/true));  // Teleop
+  manipulation_.add(std::make_unique<PostureState>(*this));
   manipulation_.set_initial("Hold");
 }
 
@@ -248,6 +266,23 @@ bool ControlArchitecture::set_gripper(bool closed, double t) {
   if (gripper_index_ < 0 || posture_ == nullptr) return false;
   const double from = joint_task_->desired_pos()[gripper_index_];
   posture_->set_target(t, 0.5, gripper_index_, from, closed ? cfg_.gripper_closed : cfg_.gripper_open);
+  return true;
+}
+
+bool ControlArchitecture::request_posture(const std::string& command, std::size_t name_at, double t,
+                                          const char** reason) {
+  const Posture* p = nullptr;
+  for (const Posture& k : postures_) {
+    if (command.size() == name_at + k.name.size() && command.compare(name_at, std::string::npos, k.name) == 0) p = &k;
+  }
+  if (p == nullptr || posture_ == nullptr) {
+    *reason = "no such posture (manipulation.postures of the controller config)";
+    return false;
+  }
+  if (!manipulation_.request("Posture", reason)) return false;
+  for (std::size_t i = 0; i < p->index.size(); ++i) {
+    posture_->set_target(t, p->duration, p->index[i], posture_->position(p->index[i], t), p->value[i]);
+  }
   return true;
 }
 

@@ -1,5 +1,7 @@
 #include "rpc/controller/controller_config.hpp"
 
+#include <algorithm>
+
 #include "rpc/config/config.hpp"
 #include "rpc/robot/robot_description.hpp"
 
@@ -64,7 +66,7 @@ void load_locomotion(const Config& l, ControllerConfig& cfg) {
 }
 
 void load_manipulation(const Config& m, ControllerConfig& cfg) {
-  m.check_keys({"hands", "gripper_joint", "gripper_open", "gripper_closed"});
+  m.check_keys({"hands", "gripper_joint", "gripper_open", "gripper_closed", "postures"});
   if (m.has("hands")) {
     for (const Config& h : m.list("hands")) {
       h.check_keys({"name", "pos_task", "ori_task", "reference", "duration", "ki", "ki_max_acc"});
@@ -82,6 +84,26 @@ void load_manipulation(const Config& m, ControllerConfig& cfg) {
       if (!(s.ki >= 0.0)) throw ConfigError(h.where("ki", "must be >= 0"));
       if (!(s.ki_max_acc > 0.0)) throw ConfigError(h.where("ki_max_acc", "must be > 0"));
       cfg.hands.push_back(s);
+    }
+  }
+  if (m.has("postures")) {
+    const Config ps = m.child("postures");
+    for (const std::string& name : ps.keys()) {
+      const Config p = ps.child(name);
+      p.check_keys({"duration", "joints"});
+      PostureSpec s;
+      s.name = name;
+      s.duration = p.get<double>("duration");
+      if (!(s.duration > 0.0)) throw ConfigError(p.where("duration", "must be > 0"));
+      s.joints = p.get_map<double>("joints");
+      if (s.joints.empty()) throw ConfigError(p.where("joints", "no joints"));
+      for (const auto& j : s.joints) {
+        if (!cfg.model) break;
+        const auto& joints = cfg.model->joints();
+        const bool known = std::any_of(joints.begin(), joints.end(), [&](const auto& mj) { return mj.name == j.first; });
+        if (!known) throw ConfigError(p.child("joints").where(j.first, "not a joint of " + cfg.urdf));
+      }
+      cfg.postures.push_back(s);
     }
   }
   cfg.gripper_joint = m.get_or<std::string>("gripper_joint", "");

@@ -23,6 +23,7 @@ bool InterruptHandler::handle(const std::string& c, const double* values, int n,
     }
     return true;
   }
+  if (c.rfind("posture-", 0) == 0) return arch_.request_posture(c, 8, now, reason);
   if (c == "release-fixture" || c == "estop" || c == "estop-release") {
     *reason = "handled by the bridge";
     return true;

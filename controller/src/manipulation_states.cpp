@@ -71,6 +71,26 @@ void HandHoldState::one_step(double now) {
   update_hands(arch_, now);
 }
 
+PostureState::PostureState(ControlArchitecture& arch) : State("Posture"), arch_(arch) {}
+
+void PostureState::first_visit(double) {
+  for (auto& h : arch_.hands()) h->set_enabled(false);
+}
+
+// The hands' references follow the hands, so a hand target leaves from where the hand is.
+void PostureState::one_step(double now) {
+  for (int i = 0; i < static_cast<int>(arch_.hands().size()); ++i) {
+    Eigen::Vector3d p;
+    Eigen::Quaterniond q;
+    hand_pose(arch_, i, p, q);
+    arch_.hands()[static_cast<std::size_t>(i)]->plan(now, 1e-3, p, q, p, q);
+  }
+}
+
+void PostureState::last_visit(double) {
+  for (auto& h : arch_.hands()) h->set_enabled(true);
+}
+
 HandReachState::HandReachState(ControlArchitecture& arch, bool stream)
     : State(stream ? "Teleop" : "Reach"), arch_(arch), stream_(stream) {}
 

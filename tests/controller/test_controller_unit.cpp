@@ -147,7 +147,12 @@ TEST(ControllerConfig, ErrorsNameFileAndKey) {
   expect_error("robot: nobody\nwbc: ihwbc\ntasks: []\njoint_gains: {kp: 1, kd: 1}\n", path + ": robot: no robot file");
   expect_error(base + "wbc: ihwbc\ntasks: []\nlocomotion: {sway_amplitude: [1, 2]}\n",
                path + ": locomotion.sway_amplitude: expected 3 values");
+  expect_error(base + "wbc: ihwbc\ntasks: []\nmanipulation: {postures: {up: {duration: 0.5, joints: {l_elbo: 1}}}}\n",
+               path + ": manipulation.postures.up.joints.l_elbo: not a joint of");
+  expect_error(base + "wbc: ihwbc\ntasks: []\nmanipulation: {postures: {up: {duration: 0, joints: {l_elbow: 1}}}}\n",
+               path + ": manipulation.postures.up.duration: must be > 0");
 }
+
 
 // Streaming teleop: a new hand target in the middle of a reach continues the reference from where
 // it is (position and velocity), it does not jump back to the previous reach's start or ahead to
@@ -257,4 +262,66 @@ TEST(HandReach, RetargetingMidReachDoesNotJump) {
   const Eigen::Vector3d target_ref = p0 + Eigen::Vector3d(0.0, -0.10, 0.05);
   EXPECT_LT((h.target_pos() - target_ref).norm(), 1e-9);
   EXPECT_LT((h.position_at(t) - target_ref).norm(), 1e-9) << "the new target is reached";
+}
+
+// posture-<name>: the named joints' targets move there (min-jerk), the hands' tasks are off in
+// Posture; a hand target leaves Posture from where the hand is; unknown names are refused.
+TEST(Posture, ArmsMoveInJointSpaceAndAHandTargetLeavesFromWhereTheHandIs) {
+  ControlArchitecture arch(humanoid_config("ihwbc"));
+  Eigen::VectorXd q, v;
+  double t = 0.0;
+  ASSERT_NO_FATAL_FAILURE(stand(arch, q, v, t));
+  ASSERT_EQ(arch.manipulation().current_name(), "Hold");
+  const auto& model = arch.robot().model();
+  int l_roll = -1, r_roll = -1;
+  for (std::size_t a = 0; a < arch.actuated_joints().size(); ++a) {
+    const std::string& n = model.joints()[static_cast<std::size_t>(arch.actuated_joints()[a])].name;
+    if (n == "l_shoulder_roll") l_roll = static_cast<int>(a);
+    if (n == "r_shoulder_roll") r_roll = static_cast<int>(a);
+  }
+  ASSERT_GE(l_roll, 0);
+  ASSERT_GE(r_roll, 0);
+  InterruptHandler h(arch);
+  const char* reason = "";
+  EXPECT_FALSE(h.handle("posture-arms_sideways", t, &reason));
+  EXPECT_STREQ(reason, "no such posture (manipulation.postures of the controller config)");
+  EXPECT_FALSE(h.handle("posture-", t, &reason));
+  EXPECT_FALSE(h.handle("posture-arms_outx", t, &reason));
+  rpc::wbc::Task& joint = *arch.joint_task();
+  const double l0 = joint.desired_pos()[l_roll];
+  std::size_t allocations = 0;
+  const std::string command = "posture-arms_out";  // (as the OPERATOR message holds it)
+  {
+    rpc::test::AllocGuard guard;
+    EXPECT_TRUE(h.handle(command, t, &reason)) << reason;
+    allocations += guard.count();
+  }
+  const double t0 = t;
+  for (int k = 0; k < 300; ++k) {  // half way: a min-jerk curve is at its midpoint
+    rpc::test::AllocGuard guard;
+    arch.update(t += 0.001, q, v);
+    allocations += guard.count();
+  }
+  EXPECT_EQ(arch.manipulation().current_name(), "Posture");
+  EXPECT_NEAR(joint.desired_pos()[l_roll], 0.5 * (l0 + 1.5), 0.01);
+  for (const auto& hand : arch.hands()) {
+    EXPECT_FALSE(hand->pos_task().enabled()) << "the hands' tasks are off in Posture";
+  }
+  while (t < t0 + 0.7) arch.update(t += 0.001, q, v);
+  EXPECT_NEAR(joint.desired_pos()[l_roll], 1.5, 1e-9);
+  EXPECT_NEAR(joint.desired_pos()[r_roll], -1.5, 1e-9);
+  EXPECT_NEAR(joint.desired_vel()[l_roll], 0.0, 1e-9);
+  EXPECT_EQ(allocations, 0u);
+  // A hand target: Reach, the hands' tasks on, the reference starting at the hand's pose now.
+  Eigen::Vector3d p0;
+  Eigen::Quaterniond q0;
+  hand_pose(arch, 0, p0, q0);
+  ASSERT_TRUE(reach_to(arch, 0, p0 + Eigen::Vector3d(0.0, 0.0, 0.05), q0, 1.0, t, &reason)) << reason;
+  arch.update(t += 0.001, q, v);
+  EXPECT_EQ(arch.manipulation().current_name(), "Reach");
+  HandTrajectoryManager& hand = *arch.hands()[0];
+  EXPECT_TRUE(hand.pos_task().enabled());
+  const Eigen::Vector3d hand_now = arch.robot().frame_pose(arch.robot().tracked_index(arch.hand_frame(0))).p;
+  EXPECT_LT((hand.pos_task().desired_pos() - hand_now).norm(), 1e-4) << "the reach starts where the hand is";
+  EXPECT_NEAR(joint.desired_pos()[l_roll], 1.5, 1e-9) << "the posture's joints keep their targets";
 }

@@ -104,6 +104,12 @@ class ControlArchitecture {
   double last_solve_us() const { return last_solve_us_; }
   /// Gripper command: joint-task target of the gripper joint (false: none).
   bool set_gripper(bool closed, double t);
+  /// Operator `posture-<name>`: the posture named by command[name_at..] (manipulation.postures)
+  /// from the current joint-task targets (min-jerk over its duration), manipulation Posture
+  /// (the hands' tasks off). False with a reason for an unknown name. Does not allocate.
+  bool request_posture(const std::string& command, std::size_t name_at, double t, const char** reason);
+  /// Model joint index of every actuated joint, in the joint task's order.
+  const std::vector<int>& actuated_joints() const { return act_to_joint_; }
 
  private:
   void build_tasks();
@@ -129,6 +135,13 @@ class ControlArchitecture {
   int torso_frame_ = -1;
   std::vector<int> contact_frames_;
   int gripper_index_ = -1;  ///< index in the joint task
+  struct Posture {
+    std::string name;
+    double duration;
+    std::vector<int> index;  ///< in the joint task
+    std::vector<double> value;
+  };
+  std::vector<Posture> postures_;
   Eigen::VectorXd q_, v_, nominal_task_;
   Eigen::VectorXd q_des_, qd_des_, kp_, kd_, tau_ff_, kp_cfg_, kd_cfg_;
   std::vector<int> act_to_joint_;  ///< actuated index -> model joint index

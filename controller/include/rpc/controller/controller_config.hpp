@@ -23,6 +23,10 @@
 //     gripper_joint: finger_joint     # optional; gripper-open/close move it (joint task)
 //     gripper_open: 0.04
 //     gripper_closed: 0.0
+//     postures:                       # optional; operator `posture-<name>` (manipulation Posture):
+//       arms_out: {duration: 0.6, joints: {l_shoulder_roll: 1.5, r_shoulder_roll: -1.5}}
+//                                     # these joints' targets move there (min-jerk, duration [s]),
+//                                     # the hands' tasks are off until the next hand target
 //   ihwbc: {lambda_qddot: 1e-6, lambda_rf: 1e-6, w_contact: 1e3, torque_limits: false,
 //           integrator: {vel_cutoff_hz: 2, pos_cutoff_hz: 1, max_pos_err: 0.2}}
 //   wbic: {w_floating: 1.0, w_rf: 1e-6}
@@ -66,6 +70,12 @@ struct HandSpec {
   double ki_max_acc = 10.0;  ///< anti-windup: |ki I| <= this per axis [m/s^2]
 };
 
+struct PostureSpec {
+  std::string name;
+  double duration = 1.0;
+  std::vector<std::pair<std::string, double>> joints;  ///< actuated joint -> target [rad or m]
+};
+
 struct ControllerConfig {
   std::string file, robot, urdf, wbc = "ihwbc", torso_frame;
   std::shared_ptr<const rpc::model::Model> model;  ///< the robot file's (else loaded from urdf)
@@ -87,6 +97,7 @@ struct ControllerConfig {
   std::vector<HandSpec> hands;
   std::string gripper_joint;
   double gripper_open = 0.0, gripper_closed = 0.0;
+  std::vector<PostureSpec> postures;
   WalkingConfig walking;  ///< `walking:` (walking_config.hpp); empty feet: no walking
   MpcLocomotionConfig mpc;  ///< `mpc:` (mpc_locomotion_config.hpp); empty feet: no MPC locomotion
   rpc::wbc::IhwbcConfig ihwbc;

@@ -33,6 +33,13 @@ class HandTrajectoryManager {
   }
   const Eigen::Vector3d& integral() const { return integral_; }
 
+  /// Both tasks on or off (the manipulation Posture state turns them off); the integral restarts.
+  void set_enabled(bool on) {
+    pos_.set_enabled(on);
+    ori_.set_enabled(on);
+    integral_.setZero();
+  }
+
   /// From (p0, q0) to (p1, q1), both in the reference frame (world or torso).
   void plan(double t0, double duration, const Eigen::Vector3d& p0, const Eigen::Quaterniond& q0,
             const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1) {

@@ -3,6 +3,7 @@
 // controller echoes in CONTROLLER_STATUS with the command id:
 //   sway -> locomotion Swaying;  balance -> locomotion Balance;
 //   gripper-open / gripper-close -> the gripper joint target;
+//   posture-<name> -> manipulation Posture, the joints of manipulation.postures.<name> move there;
 //   release-fixture, estop, estop-release -> accepted, acted on by the bridges;
 //   walk-forward, walk-backward, strafe-left, strafe-right, turn-left, turn-right,
 //   step-in-place -> WalkingCoordinator::request (accepted in Balance only: the

@@ -33,6 +33,8 @@ class JointPostureManager {
     task_.set_desired_vel(v_);
     task_.set_desired_acc(a_);
   }
+  /// Target position of joint `index` at time t (past or future).
+  double position(int index, double t) const { return curves_[static_cast<std::size_t>(index)].evaluate(t).pos; }
   /// Sets one joint's final value (e.g. the gripper) from now on.
   void set_target(double t0, double duration, int index, double from, double to) {
     curves_[static_cast<std::size_t>(index)] = rpc::interp::MinJerkCurve(t0, t0 + duration, from, 0.0, 0.0, to, 0.0, 0.0);

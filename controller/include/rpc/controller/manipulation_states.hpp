@@ -8,6 +8,12 @@
 //           tracking device), every one retargeted from the current reference; it stays
 //           between targets and goes back to Hold when the last curve is done and no target
 //           has come for kStreamWindow (a target after a longer gap is a Reach).
+//   Posture — operator `posture-<name>` (manipulation.postures): the named joints' targets of
+//           the joint task move to the posture (min-jerk, ControlArchitecture::request_posture)
+//           and the hands' tasks are off, so the arms follow the joint task; it stays until a
+//           hand target (Reach / Teleop, from the hand's current pose: the hands' references
+//           follow the hands while in Posture) or another posture.
+//   Hold, Reach and Teleop accept Posture.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -24,11 +30,28 @@ class HandHoldState : public State {
   void first_visit(double now) override;
   void one_step(double now) override;
   bool end_of_state(double) const override { return false; }
-  bool accepts_interrupt(const std::string& target) const override { return target == "Reach" || target == "Teleop"; }
+  bool accepts_interrupt(const std::string& target) const override {
+    return target == "Reach" || target == "Teleop" || target == "Posture";
+  }
 
  private:
   ControlArchitecture& arch_;
   bool initialized_ = false;
+};
+
+class PostureState : public State {
+ public:
+  explicit PostureState(ControlArchitecture& arch);
+  void first_visit(double now) override;
+  void one_step(double now) override;
+  bool end_of_state(double) const override { return false; }
+  void last_visit(double now) override;
+  bool accepts_interrupt(const std::string& target) const override {
+    return target == "Reach" || target == "Teleop" || target == "Posture";
+  }
+
+ private:
+  ControlArchitecture& arch_;
 };
 
 /// Reach, or with `stream` Teleop (see above): the same hand update, different ends.
@@ -39,7 +62,9 @@ class HandReachState : public State {
   void one_step(double now) override;
   bool end_of_state(double now) const override;
   const std::string& next_state() const override { return next_; }
-  bool accepts_interrupt(const std::string& target) const override { return target == "Reach" || target == "Teleop"; }
+  bool accepts_interrupt(const std::string& target) const override {
+    return target == "Reach" || target == "Teleop" || target == "Posture";
+  }
 
  private:
   ControlArchitecture& arch_;
