@@ -65,6 +65,15 @@ ParseResult CommandParser::parse_args(const std::vector<std::string>& args) cons
   if (tokens[0] == "set") return parse_gains(tokens);
   if (tokens[0] == "hand") return parse_hand(tokens);
   if (tokens[0] == "mpc-velocity" || tokens[0] == "walk-velocity") return parse_velocity(tokens);
+  if (tokens[0] == "posture") {
+    if (tokens.size() != 2) return refuse("posture: usage: posture <name> (manipulation.postures of the controller)");
+    if (!valid_task_name(tokens[1])) return refuse("posture: name '" + tokens[1] + "' must be letters, digits or _");
+    ParseResult r;
+    r.ok = true;
+    r.request.channel = Channel::kOperator;
+    r.request.command = "posture-" + tokens[1];
+    return r;
+  }
   const CommandSpec* spec = table_.find(tokens[0]);
   if (spec == nullptr)
     return refuse("unknown command '" + tokens[0] + "' (see the help, or rpc_send --list)");

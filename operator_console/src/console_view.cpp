@@ -221,7 +221,7 @@ void ConsoleView::help(Frame& f, int width) const {
   f.add(
       "  [:] command line: set <task>.<kp|kd|weight> <v...> [ramp <s>] | <command name> | quit   "
       "[Esc] cancel");
-  f.add("      hand <frame> <world|torso> <x y z> [<roll pitch yaw>] [<duration s>]   mpc|walk-velocity <vx vy yaw_rate>");
+  f.add("      hand <frame> <world|torso> <x y z> [<roll pitch yaw>] [<duration s>]   mpc|walk-velocity <vx vy yaw_rate>   posture <name>");
   f.add("  [Ctrl-E] e-stop from any mode (also on the command line)   [Ctrl-C] or :quit exits");
 }
 

@@ -229,6 +229,14 @@ TEST_F(Parser, HandAndMpcVelocityLines) {
   EXPECT_NE(why("hand ee world 0 0 0 1 2").find("5 numbers"), std::string::npos);
   EXPECT_NE(why("hand ee world 0 0 nan").find("not a finite number"), std::string::npos);
   EXPECT_NE(why("hand ee world 0 0 0 -1").find("outside [0, 60]"), std::string::npos);
+  r = parse("posture arms_out");
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.request.channel, Channel::kOperator);
+  EXPECT_EQ(r.request.command, "posture-arms_out");
+  EXPECT_TRUE(r.request.values.empty());
+  EXPECT_NE(why("posture").find("usage: posture <name>"), std::string::npos);
+  EXPECT_NE(why("posture arms out").find("usage"), std::string::npos);
+  EXPECT_NE(why("posture arms-out").find("letters, digits or _"), std::string::npos);
   r = parse("mpc-velocity 0.5 0 -0.2");
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.request.channel, Channel::kOperator);

@@ -17,6 +17,9 @@
 //   walk-velocity <vx> <vy> <yaw_rate>
 //       continuous DCM walking: starts from Balance or changes the velocity while walking
 //       (OPERATOR walk-velocity; clamped to walking.max_velocity; walk-stop ends it)
+//   posture <name>
+//       OPERATOR posture-<name>: the controller's manipulation.postures.<name> (name: [A-Za-z0-9_]+;
+//       the controller refuses a name it does not have)
 // Refusals (ok = false, nothing to publish): empty line, unknown command,
 // arguments after a table command, missing/malformed target, empty or invalid
 // task name, task not configured, unknown field, no values, non-numeric or
