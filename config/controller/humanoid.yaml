@@ -69,6 +69,8 @@ mpc:                       # convex-MPC walking (operator mpc-start / mpc-veloci
   input_weight: 1.0e-5
   ihwbc: {lambda_rf: 1.0e-3}   # the sole wrenches follow the MPC's
   body_reference: mpc      # CoM task along the MPC's prediction (the lateral sway is planned)
+  angular_velocity: average  # x0's omega = I_g^-1 k_G: the swinging legs turn the pelvis (docs/mpc.md)
+  inertia: nominal         # predicted: VI-MPC (controller --mpc-inertia)
   force_ramp: 0.05
   swing: {apex_height: 0.05, liftoff_speed: 0.0, touchdown_speed: 0.1, search_speed: 0.2,
           max_search_depth: 0.04, touchdown_depth: 0.005, touchdown_height: 0.005}

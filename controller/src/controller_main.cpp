@@ -5,6 +5,6 @@
 int main(int argc, char** argv) {
   return rpc::node::run_process(
       argc, argv,
-      {"controller", "controller --config config/controller/<robot>.yaml [--input state|ground_truth] [--wbc ihwbc|wbic]",
+      {"controller", "controller --config config/controller/<robot>.yaml [--input state|ground_truth] [--wbc ihwbc|wbic] [--mpc-inertia nominal|predicted]",
        &rpc::controller::ControllerNode::make});
 }

@@ -95,6 +95,11 @@ std::unique_ptr<rpc::node::Node> ControllerNode::make(rpc::node::NodeContext& ct
     cfg.wbc = ctx.args.get("wbc");
     if (cfg.wbc != "ihwbc" && cfg.wbc != "wbic") throw std::invalid_argument("--wbc: expected ihwbc or wbic");
   }
+  if (ctx.args.has("mpc-inertia")) {  // --mpc-inertia nominal|predicted overrides mpc.inertia
+    const std::string i = ctx.args.get("mpc-inertia");
+    if (i != "nominal" && i != "predicted") throw std::invalid_argument("--mpc-inertia: expected nominal or predicted");
+    cfg.mpc.predicted_inertia = i == "predicted";
+  }
   const std::string input = ctx.args.get("input", "state");
   if (input != "state" && input != "ground_truth") throw std::invalid_argument("--input: expected state or ground_truth");
   return std::make_unique<ControllerNode>(ctx, cfg, input == "state" ? Input::kState : Input::kGroundTruth);

@@ -120,6 +120,13 @@ MpcCoordinator::MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionCon
   } catch (const std::invalid_argument& e) {
     throw ConfigError(where + ": " + e.what());
   }
+  if (cfg.predicted_inertia) {
+    predictor_ = std::make_unique<rpc::mpc::InertiaPredictor>(model);
+    loco_->use_inertia_predictor(predictor_.get());
+    joint_plan_.setZero(predictor_->num_joints(), cfg.horizon + 1);
+    in_.joint_plan = &joint_plan_;
+    for (const int j : arch.actuated_joints()) plan_row_.push_back(model.joints()[static_cast<std::size_t>(j)].idx_q - 7);
+  }
   swing_.assign(static_cast<std::size_t>(nc_), rpc::mpc::SwingTrajectory(cfg.swing));
   contact_.assign(static_cast<std::size_t>(nc_), 1);
   measured_contact_.assign(static_cast<std::size_t>(nc_), 0);
@@ -250,6 +257,11 @@ void MpcCoordinator::measure() {
   in_.x0.segment<3>(rpc::mpc::kTheta) = rpy;
   in_.x0.segment<3>(rpc::mpc::kPos) = robot.com();
   in_.x0.segment<3>(rpc::mpc::kOmega) = w_W;
+  if (cfg_.average_omega) {  // the single body's omega: the average angular velocity I_g^-1 k_G
+    const Eigen::Matrix3d I = robot.centroidal_inertia().bottomRightCorner<3, 3>();
+    const Eigen::Vector3d k = robot.centroidal_momentum().tail<3>();
+    in_.x0.segment<3>(rpc::mpc::kOmega) = I.ldlt().solve(k);
+  }
   in_.x0.segment<3>(rpc::mpc::kVel) = robot.com_velocity();
   for (int c = 0; c < nc_; ++c) {
     const auto& X = robot.frame_pose(frame_index_[static_cast<std::size_t>(c)]);
@@ -260,8 +272,24 @@ void MpcCoordinator::measure() {
   measured_ = Eigen::Vector3d(v_H.x(), v_H.y(), w_W.z());
 }
 
+// VI-MPC: the measured joints plus the joint task's planned displacement over the horizon.
+void MpcCoordinator::predict_joints(double t) {
+  const int nj = static_cast<int>(joint_plan_.rows());
+  const JointPostureManager* posture = arch_.posture();
+  for (int k = 0; k < joint_plan_.cols(); ++k) {
+    joint_plan_.col(k) = arch_.q().tail(nj);
+    if (posture == nullptr) continue;
+    const double tk = t + k * cfg_.dt;
+    for (std::size_t a = 0; a < plan_row_.size(); ++a) {
+      const int i = static_cast<int>(a);
+      joint_plan_(plan_row_[a], k) += posture->position(i, tk) - posture->position(i, t);
+    }
+  }
+}
+
 void MpcCoordinator::run_mpc(double t) {
   in_.time = t;
+  if (predictor_ != nullptr) predict_joints(t);
   in_.foot_pos = foot_pos_;
   for (int c = 0; c < nc_; ++c) {
     in_.foot_yaw(c) = foot_yaw_(c);

@@ -38,7 +38,7 @@ void load_mpc_locomotion_config(const Config& m, const rpc::robot::RobotDescript
   m.check_keys({"feet", "horizon", "dt", "gait", "gait_period", "height", "start_delay", "state_weight",
                 "terminal_weight_scale", "input_weight", "wbic", "force_ramp", "swing", "foot_placement",
                 "contact_events", "velocity", "position_error_max", "yaw_error_max", "stop", "double_support",
-                "body_reference", "ihwbc"});
+                "body_reference", "ihwbc", "inertia", "angular_velocity"});
   for (const Config& f : m.list("feet")) {
     f.check_keys({"contact", "pos_task", "ori_task", "foothold"});
     MpcFootSpec s;
@@ -80,6 +80,12 @@ void load_mpc_locomotion_config(const Config& m, const rpc::robot::RobotDescript
   const std::string body = m.get_or<std::string>("body_reference", "command");
   if (body != "command" && body != "mpc") throw ConfigError(m.where("body_reference", "must be command or mpc"));
   cfg.body_from_mpc = body == "mpc";
+  const std::string inertia = m.get_or<std::string>("inertia", "nominal");
+  if (inertia != "nominal" && inertia != "predicted") throw ConfigError(m.where("inertia", "must be nominal or predicted"));
+  cfg.predicted_inertia = inertia == "predicted";
+  const std::string omega = m.get_or<std::string>("angular_velocity", "base");
+  if (omega != "base" && omega != "average") throw ConfigError(m.where("angular_velocity", "must be base or average"));
+  cfg.average_omega = omega == "average";
   if (m.has("ihwbc")) {
     const Config w = m.child("ihwbc");
     w.check_keys({"lambda_rf"});

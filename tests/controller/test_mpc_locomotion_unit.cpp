@@ -104,6 +104,21 @@ TEST(MpcLocomotion, StartVelocityStopAndNoAllocation) {
   EXPECT_EQ(allocations, 0u);
 }
 
+// The humanoid held still with its soles on the ground, through StandUp into Balance.
+void balance_humanoid(ControlArchitecture& arch, Eigen::VectorXd& q, Eigen::VectorXd& v, double& t) {
+  const auto& model = arch.robot().model();
+  q = rpc::model::neutral_configuration(model);
+  for (const auto& [name, value] : arch.config().nominal_posture) {
+    q[model.joints()[static_cast<std::size_t>(model.joint_index(name))].idx_q] = value;
+  }
+  rpc::model::Data d(model);
+  rpc::model::forward_kinematics(model, d, q);
+  q[2] = -d.X_WF[static_cast<std::size_t>(model.frame_index("l_foot_contact"))].p.z();
+  v = Eigen::VectorXd::Zero(model.nv());
+  for (int k = 0; k < 1300; ++k, t += 0.001) arch.update(t, q, v);
+  ASSERT_EQ(arch.locomotion().current_name(), "Balance");
+}
+
 // The humanoid (IHWBC, surface feet, biped_walk): held still with the soles on the ground,
 // mpc-start, 0.3 m/s, a foot swings with its position and orientation tasks, the sole wrenches
 // reach the contacts as desired wrenches (6-D), mpc-stop back to Balance, nothing allocates.
@@ -111,19 +126,10 @@ TEST(MpcLocomotion, HumanoidWalksWithSoleWrenchesAndNoAllocation) {
   ControlArchitecture arch(load_controller_config(kRoot + "/config/controller/humanoid.yaml"));
   ASSERT_NE(arch.mpc(), nullptr);
   InterruptHandler ih(arch);
-  const auto& model = arch.robot().model();
-  Eigen::VectorXd q = rpc::model::neutral_configuration(model);
-  for (const auto& [name, value] : arch.config().nominal_posture) {
-    q[model.joints()[static_cast<std::size_t>(model.joint_index(name))].idx_q] = value;
-  }
-  rpc::model::Data d(model);
-  rpc::model::forward_kinematics(model, d, q);
-  q[2] = -d.X_WF[static_cast<std::size_t>(model.frame_index("l_foot_contact"))].p.z();
-  const Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv());
-  const char* reason = "";
+  Eigen::VectorXd q, v;
   double t = 0.0;
-  for (int k = 0; k < 1300; ++k, t += 0.001) arch.update(t, q, v);
-  ASSERT_EQ(arch.locomotion().current_name(), "Balance");
+  ASSERT_NO_FATAL_FAILURE(balance_humanoid(arch, q, v, t));
+  const char* reason = "";
   ASSERT_TRUE(ih.handle("mpc-start", t, &reason)) << reason;
   std::size_t allocations = 0;
   auto run = [&](int ticks) { run_ticks(arch, q, v, t, ticks, allocations); };
@@ -158,6 +164,40 @@ TEST(MpcLocomotion, HumanoidWalksWithSoleWrenchesAndNoAllocation) {
   EXPECT_EQ(allocations, 0u) << "MPC ticks, transitions included";
 }
 
+// VI-MPC (mpc.inertia predicted): during posture-arms_out the MPC's inertia grows along the
+// horizon by the joint task's planned arm motion (the robot is held still, so the measured arms
+// stay down: step 0 is the inertia now); once the posture's curve has ended every step's inertia
+// is today's again; nothing allocates.
+TEST(MpcLocomotion, ViMpcPredictsTheInertiaOfThePlannedArmMotion) {
+  ControllerConfig cfg = load_controller_config(kRoot + "/config/controller/humanoid.yaml");
+  cfg.mpc.predicted_inertia = true;
+  ControlArchitecture arch(cfg);
+  InterruptHandler ih(arch);
+  Eigen::VectorXd q, v;
+  double t = 0.0;
+  ASSERT_NO_FATAL_FAILURE(balance_humanoid(arch, q, v, t));
+  const char* reason = "";
+  ASSERT_TRUE(ih.handle("mpc-start", t, &reason)) << reason;
+  std::size_t allocations = 0;
+  run_ticks(arch, q, v, t, 100, allocations);
+  const auto& inertia = arch.mpc()->mpc().problem().inertia;
+  const double izz_now = inertia.front()(2, 2);
+  EXPECT_NEAR(inertia.back()(2, 2), izz_now, 1e-9) << "no planned motion: the same inertia over the horizon";
+  const std::string out = "posture-arms_out";
+  ASSERT_TRUE(ih.handle(out, t, &reason)) << reason;
+  run_ticks(arch, q, v, t, 120, allocations);  // 0.12 s into the 0.6 s curve, past an MPC update
+  const double izz_end = inertia.back()(2, 2);   // 0.6 s ahead: the arms out
+  std::printf("VI-MPC inertia I_zz: now %.3f kg m^2, predicted at the horizon's end %.3f kg m^2\n", izz_now,
+              izz_end);
+  EXPECT_NEAR(inertia.front()(2, 2), izz_now, 1e-6) << "step 0: the measured joints";
+  EXPECT_GT(izz_end, izz_now + 0.3) << "shoulder roll 0.15 -> 1.5 rad roughly doubles I_zz";
+  for (std::size_t k = 1; k < inertia.size(); ++k) EXPECT_GE(inertia[k](2, 2), inertia[k - 1](2, 2) - 1e-9) << k;
+  run_ticks(arch, q, v, t, 600, allocations);  // the curve has ended
+  EXPECT_NEAR(inertia.back()(2, 2), izz_now, 1e-6) << "nothing planned any more";
+  EXPECT_EQ(arch.mpc()->mpc_failures(), 0);
+  EXPECT_EQ(allocations, 0u);
+}
+
 TEST(MpcLocomotion, ConfigErrorsNameFileAndKey) {
   const std::string path = testing::TempDir() + "/bad_mpc_controller.yaml";
   auto expect_error = [&](const std::string& mpc, const std::string& needle) {
@@ -185,6 +225,8 @@ TEST(MpcLocomotion, ConfigErrorsNameFileAndKey) {
   expect_error(feet + "  gait: gallop\n", path + ": mpc.gait: unknown gait 'gallop'");
   expect_error(feet + "  velocity: {max: [1, 0, 1]}\n", path + ": mpc.velocity.max: every value must be > 0");
   expect_error(feet + "  swing: {apex: 0.1}\n", path + ": mpc.swing.apex: unknown key");
+  expect_error(feet + "  inertia: learned\n", path + ": mpc.inertia: must be nominal or predicted");
+  expect_error(feet + "  angular_velocity: body\n", path + ": mpc.angular_velocity: must be base or average");
   expect_error("mpc:\n  feet:\n    - {contact: paw, pos_task: fl}\n", path + ": mpc.feet[0].contact: 'paw' is not a foot");
   expect_error("mpc:\n  gait: stand\n  feet:\n    - {contact: fl_foot, pos_task: joint}\n", path + ": mpc.feet: pos_task 'joint'");
   expect_error("mpc:\n  feet:\n    - {contact: fl_foot, pos_task: fl}\n", path + ": mpc.feet: the quadruped gait 'trot' needs 4 feet");

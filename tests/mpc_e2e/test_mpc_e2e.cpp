@@ -15,6 +15,8 @@
 #include <cmath>
 
 #include "mpc_log.hpp"
+#include "rpc/model/robot_system.hpp"
+#include "rpc/robot/robot_description.hpp"
 
 using namespace rpc::test;
 
@@ -197,10 +199,86 @@ void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mo
               "heading change 11 -> 17 s %.1f deg, max tilt %.3f rad\n",
               what, t.yaw_rate, t.vx, turn_deg, all.max_tilt);
   EXPECT_NEAR(f.vx, 0.3, 0.045);
-  EXPECT_NEAR(f.vy, 0.0, 0.1) << "lateral drift (MuJoCo with the KF: 0.08 m/s, seen and not corrected; this only guards a runaway)";
+  EXPECT_NEAR(f.vy, 0.0, 0.03) << "lateral drift (10 % of the forward command; 0.08 m/s in MuJoCo with the base's "
+                                  "angular velocity as the MPC's, mpc.angular_velocity base)";
   EXPECT_NEAR(t.yaw_rate, 0.4, 0.06);
   EXPECT_NEAR(turn_deg, 90.0, 13.5);
   expect_stood(r, 15.0);
+}
+
+// VI-MPC against fixed inertia in closed loop (issue 15): walk 0.3 m/s, turn 0.5 rad/s, both arms
+// swinging out and back (posture-arms_out / -arms_down: shoulder roll 0.15 <-> 1.5 rad in 0.6 s,
+// I_zz about doubles), tests/mpc_e2e/scripts/humanoid_arms_turn.yaml. Errors of the truth over
+// [5.5, 11] s against the command.
+struct ArmsTurnErrors {
+  double avg_yaw_rate = 0.0;  // RMS error of the whole body's average yaw rate, (I_g^-1 k_G)_z
+  double yaw_rate = 0.0, roll = 0.0, pitch = 0.0, height = 0.0, velocity = 0.0;  // RMS
+  double mean_yaw_rate = 0.0, mean_vx = 0.0, mean_vy = 0.0, max_tilt = 0.0;
+  int failed = 0;
+};
+
+ArmsTurnErrors arms_turn(const char* launch, int salt) {
+  constexpr double kFrom = 5.5, kTo = 11.0, kVx = 0.3, kYawRate = 0.5;
+  const MpcLog r = run_mpc_launch(launch, salt, 600.0, LaunchMode::kInProcess);
+  ArmsTurnErrors e;
+  expect_ran(r, 14.0);
+  if (::testing::Test::HasFatalFailure()) return e;
+  double z_mean = 0.0;
+  int n = 0;
+  for (const auto& g : r.truth) {
+    const double t = seconds(g.utime);
+    if (t < kFrom || t > kTo) continue;
+    z_mean += g.com_pos[2];
+    ++n;
+  }
+  z_mean /= std::max(n, 1);
+  // The whole body's average angular velocity from the true base state and the measured joints.
+  const rpc::robot::RobotDescription robot = rpc::robot::load_robot("humanoid");
+  rpc::model::RobotSystem rs{rpc::model::Model(*robot.model)};
+  Eigen::VectorXd q(rs.model().nq()), v(rs.model().nv());
+  std::size_t k = 0;
+  for (const auto& g : r.truth) {
+    const double t = seconds(g.utime);
+    if (t < kFrom || t > kTo) continue;
+    while (k < r.sensors.size() && r.sensors[k].seq < g.seq) ++k;
+    if (k == r.sensors.size() || r.sensors[k].seq != g.seq) {
+      ADD_FAILURE() << "no SENSORS of seq " << g.seq;
+      return e;
+    }
+    const Eigen::Quaterniond Q(g.base_quat[0], g.base_quat[1], g.base_quat[2], g.base_quat[3]);
+    const int nj = r.sensors[k].num_joints;
+    q << Eigen::Vector3d(g.base_pos[0], g.base_pos[1], g.base_pos[2]), Q.w(), Q.x(), Q.y(), Q.z(),
+        Eigen::Map<const Eigen::VectorXd>(r.sensors[k].q.data(), nj);
+    v << Eigen::Vector3d(g.base_lin_vel[0], g.base_lin_vel[1], g.base_lin_vel[2]),
+        Q.conjugate() * Eigen::Vector3d(g.base_ang_vel[0], g.base_ang_vel[1], g.base_ang_vel[2]),
+        Eigen::Map<const Eigen::VectorXd>(r.sensors[k].qd.data(), nj);
+    rs.update(q, v);
+    const Eigen::Vector3d w_avg =
+        rs.centroidal_inertia().bottomRightCorner<3, 3>().ldlt().solve(rs.centroidal_momentum().tail<3>());
+    e.avg_yaw_rate += std::pow(w_avg.z() - kYawRate, 2);
+    const double yaw = yaw_of(g.base_quat);
+    // roll / pitch of the base in its heading frame
+    const Eigen::Matrix3d R_H = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()) * Q.toRotationMatrix();
+    const double roll = std::atan2(R_H(2, 1), R_H(2, 2)), pitch = -std::asin(std::clamp(R_H(2, 0), -1.0, 1.0));
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const double vx = c * g.com_vel[0] + s * g.com_vel[1], vy = -s * g.com_vel[0] + c * g.com_vel[1];
+    e.yaw_rate += std::pow(g.base_ang_vel[2] - kYawRate, 2);
+    e.roll += roll * roll;
+    e.pitch += pitch * pitch;
+    e.height += std::pow(g.com_pos[2] - z_mean, 2);
+    e.velocity += std::pow(vx - kVx, 2) + vy * vy;
+    e.mean_yaw_rate += g.base_ang_vel[2];
+    e.mean_vx += vx;
+    e.mean_vy += vy;
+  }
+  for (double* x : {&e.avg_yaw_rate, &e.yaw_rate, &e.roll, &e.pitch, &e.height, &e.velocity}) {
+    *x = std::sqrt(*x / std::max(n, 1));
+  }
+  for (double* x : {&e.mean_yaw_rate, &e.mean_vx, &e.mean_vy}) *x /= std::max(n, 1);
+  e.max_tilt = mean_velocity(r, kFrom, kTo).max_tilt;
+  for (const auto& p : r.mpc_plans) e.failed += p.status != 0;
+  expect_stood(r, 11.5);
+  return e;
 }
 
 }  // namespace
@@ -211,7 +289,37 @@ TEST_P(MpcHumanoid, MuJoCoWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
 TEST_P(MpcHumanoid, OdeWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
   humanoid_walk("humanoid_walk_ode_kf", 932, "ODE", GetParam());
 }
-INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoid, kInProcessOnly, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoid, kBothModes, mode_name);
+
+void vi_against_fixed_inertia(const std::string& engine, const char* what, int salt) {
+  const ArmsTurnErrors nominal = arms_turn(("humanoid_arms_turn_" + engine + "_nominal").c_str(), salt);
+  const ArmsTurnErrors vi = arms_turn(("humanoid_arms_turn_" + engine + "_predicted").c_str(), salt + 1);
+  std::printf("[mpc] VI-MPC closed loop (%s, KF), RMS over [5.5, 11] s: | inertia | average yaw-rate error "
+              "[rad/s] | base yaw-rate error [rad/s] | mean base yaw rate | roll [rad] | pitch [rad] | CoM height "
+              "[m] | velocity error [m/s] | mean vx, vy [m/s] | max tilt [rad] | failed solves |\n",
+              what);
+  const std::pair<const char*, const ArmsTurnErrors*> rows[] = {{"nominal", &nominal}, {"predicted (VI-MPC)", &vi}};
+  for (const auto& [name, e] : rows) {
+    std::printf("[mpc] | %s | %.4f | %.4f | %.3f | %.4f | %.4f | %.4f | %.4f | %.3f, %.3f | %.3f | %d |\n", name,
+                e->avg_yaw_rate, e->yaw_rate, e->mean_yaw_rate, e->roll, e->pitch, e->height, e->velocity,
+                e->mean_vx, e->mean_vy, e->max_tilt, e->failed);
+  }
+  for (const auto& [name, e] : rows) {
+    EXPECT_EQ(e->failed, 0) << name;
+    EXPECT_NEAR(e->mean_yaw_rate, 0.5, 0.075) << name << ": the turn (15 %)";
+    EXPECT_NEAR(e->mean_vx, 0.3, 0.045) << name << ": forward (15 %)";
+    EXPECT_NEAR(e->mean_vy, 0.0, 0.1) << name;
+    EXPECT_LT(e->max_tilt, 0.1) << name;
+  }
+  // The VI-MPC's claim: the whole body's turn (its average angular velocity, what the single
+  // rigid body models) and its velocity are tracked at least as well when the MPC knows the
+  // arms' inertia ahead.
+  EXPECT_LE(vi.avg_yaw_rate, nominal.avg_yaw_rate);
+  EXPECT_LE(vi.velocity, nominal.velocity);
+}
+
+TEST(ViMpcClosedLoop, MuJoCoArmsSwingingWhileTurning) { vi_against_fixed_inertia("mujoco", "MuJoCo", 931); }
+TEST(ViMpcClosedLoop, OdeArmsSwingingWhileTurning) { vi_against_fixed_inertia("ode", "ODE", 933); }
 
 TEST_P(MpcTrotMujoco, ForwardHalfAMetrePerSecondThenStop) {
   forward("trot_forward_mujoco_kf", 921, "MuJoCo", GetParam());

@@ -1,6 +1,7 @@
 // ControllerNode: STATE -> ControlArchitecture tick -> JOINT_COMMAND, event-driven.
 //
 //   --config config/controller/<robot>.yaml [--input state|ground_truth] [--wbc ihwbc|wbic]
+//   [--mpc-inertia nominal|predicted]   (overrides wbc: and mpc.inertia of the file)
 //
 // Every STATE (or, with --input ground_truth, every SENSORS + GROUND_TRUTH pair of the same seq,
 // assembled into a preallocated RobotState) runs one tick and publishes JOINT_COMMAND with the

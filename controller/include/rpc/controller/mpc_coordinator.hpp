@@ -11,7 +11,12 @@
 //  3. the MPC (rpc::mpc::LocomotionMpc) runs when robot time reaches the next multiple of dt
 //     (so gait boundaries and MPC steps coincide), from the measured state: base rpy, CoM,
 //     world angular velocity, CoM velocity, feet by forward kinematics, and the contacts as
-//     this coordinator sees them (estimator contact + touchdown detection below);
+//     this coordinator sees them (estimator contact + touchdown detection below); with
+//     mpc.angular_velocity average, x0's angular velocity is the whole body's average one,
+//     I_g^-1 k_G, instead of the base's. mpc.inertia predicted (VI-MPC): the inertia of step k
+//     is the model's at the predicted joints q_k = q + (the joint task's target at t + k dt -
+//     its target at t) (the operator's postures, the gripper; the swing legs are not
+//     predicted: no inverse kinematics);
 //  4. feet: a scheduled lift-off starts a SwingTrajectory from the measured foot to the MPC's
 //     Raibert target (touchdown_depth below it), retargeted at every MPC update; the swing
 //     foot's link_pos task tracks it and its contact is inactive. Touchdown once the swing is
@@ -38,6 +43,7 @@
 #include "rpc/controller/mpc_locomotion_config.hpp"
 #include "rpc/controller/reaction_force_manager.hpp"
 #include "rpc/mpc/gait_table.hpp"
+#include "rpc/mpc/inertia_predictor.hpp"
 #include "rpc/mpc/locomotion_mpc.hpp"
 #include "rpc/mpc/swing_trajectory.hpp"
 #include "rpc/wbc/task.hpp"
@@ -93,6 +99,7 @@ class MpcCoordinator {
 
  private:
   void measure();
+  void predict_joints(double t);
   void run_mpc(double t);
   void update_feet(double t);
   void update_body(double t, double dt);
@@ -110,6 +117,9 @@ class MpcCoordinator {
   rpc::mpc::GaitTable stand_, gait_;
   std::unique_ptr<rpc::mpc::LocomotionMpc> loco_;
   rpc::mpc::LocomotionInput in_;
+  std::unique_ptr<rpc::mpc::InertiaPredictor> predictor_;  // VI-MPC (mpc.inertia: predicted)
+  Eigen::MatrixXd joint_plan_;                             // predicted joints, column k at t + k dt
+  std::vector<int> plan_row_;                              // joint-task index -> joint_plan_ row
   std::vector<int> contact_index_;   // MPC foot -> controller contact
   std::vector<int> frame_index_;     // MPC foot -> tracked frame
   std::vector<rpc::wbc::Task*> swing_task_;

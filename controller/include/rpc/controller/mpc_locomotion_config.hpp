@@ -16,6 +16,13 @@
 //     double_support: 0.1            # [s] biped_walk only: t_ds
 //     body_reference: command        # command: the CoM / heading targets integrate the command;
 //                                    # mpc: they follow the MPC's predicted CoM and heading
+//     inertia: nominal               # nominal: the composite inertia of the standing posture
+//                                    # (fixed-inertia MPC); predicted: VI-MPC, the inertia of every
+//                                    # step at the predicted joints (measured + the joint task's
+//                                    # planned motion) (controller --mpc-inertia overrides it)
+//     angular_velocity: base         # x0's omega: base (the base link's, Di Carlo) or average
+//                                    # (the whole body's, I_g^-1 k_G: the single body's omega
+//                                    # when the limbs carry angular momentum)
 //     height: 0.0                    # [m] CoM above the feet; 0 = the robot file's com_height
 //     start_delay: 0.1               # [s] standing MPC before the first lift-off
 //     state_weight: [12 values]      # Q: [rpy, CoM, omega, v]
@@ -71,6 +78,8 @@ struct MpcLocomotionConfig {
   double gait_period = 0.3;
   double double_support = 0.1;  ///< biped_walk: t_ds [s]
   bool body_from_mpc = false;   ///< body_reference: mpc
+  bool predicted_inertia = false;  ///< inertia: predicted (VI-MPC)
+  bool average_omega = false;      ///< angular_velocity: average (I_g^-1 k_G)
   double lambda_rf = 0.0;       ///< IHWBC lambda_rf while the MPC runs (0: unchanged)
   double height = 0.0;
   double start_delay = 0.1;

@@ -1,0 +1,6 @@
+description: "humanoid, mujoco, KF estimator, IHWBC + convex MPC, inertia nominal: walk 0.3 m/s, turn 0.5 rad/s, arms swinging out and back (tests/mpc_e2e/scripts/humanoid_arms_turn.yaml)"
+processes:
+  - {name: sim_bridge, exec: sim_bridge, args: [--config, config/sim/humanoid_mujoco.yaml]}
+  - {name: estimator, exec: estimator, args: [--config, config/estimator/humanoid.yaml, --mode, kf]}
+  - {name: controller, exec: controller, args: [--config, config/controller/humanoid.yaml, --mpc-inertia, nominal]}
+  - {name: scenario, exec: rpc_scenario, args: [--script, tests/mpc_e2e/scripts/humanoid_arms_turn.yaml], role: scenario}
