@@ -99,7 +99,7 @@ void report_timing(const MpcLog& r, const char* what) {
     mx = std::max(mx, ps.compute_max_us);
   }
   std::printf(
-      "[mpc] %s MPC (%zu updates while trotting): build p50 %.1f us p99 %.1f us, solve p50 %.1f us p99 %.1f us, "
+      "[mpc] %s MPC (%zu updates while walking): build p50 %.1f us p99 %.1f us, solve p50 %.1f us p99 %.1f us, "
       "build+solve p50 %.1f us p99 %.1f us\n",
       what, total.size(), percentile(build, 0.5), percentile(build, 0.99), percentile(solve, 0.5),
       percentile(solve, 0.99), percentile(total, 0.5), percentile(total, 0.99));
@@ -109,7 +109,7 @@ void report_timing(const MpcLog& r, const char* what) {
     b50 = std::max(b50, ps.compute_p50_us);
     b99 = std::max(b99, ps.compute_p99_us);
   }
-  std::printf("[mpc] %s controller tick while trotting (worst PROCESS_STATUS window): p50 %.0f us, p99 %.0f us, "
+  std::printf("[mpc] %s controller tick while walking (worst PROCESS_STATUS window): p50 %.0f us, p99 %.0f us, "
               "max %.0f us; before mpc-start (stand-up, balance): p50 %.0f us, p99 %.0f us\n",
               what, p50, p99, mx, b50, b99);
 }
@@ -203,6 +203,7 @@ void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mo
                                   "angular velocity as the MPC's, mpc.angular_velocity base)";
   EXPECT_NEAR(t.yaw_rate, 0.4, 0.06);
   EXPECT_NEAR(turn_deg, 90.0, 13.5);
+  report_timing(r, what);
   expect_stood(r, 15.0);
 }
 
