@@ -7,6 +7,7 @@
 #include "rpc/config/config.hpp"
 #include "rpc/controller/control_architecture.hpp"
 #include "rpc/model/kinematics.hpp"
+#include "rpc/mpc/reference.hpp"
 #include "rpc/mpc/srbd.hpp"
 
 namespace rpc::controller {
@@ -126,6 +127,14 @@ MpcCoordinator::MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionCon
     joint_plan_.setZero(predictor_->num_joints(), cfg.horizon + 1);
     in_.joint_plan = &joint_plan_;
     for (const int j : arch.actuated_joints()) plan_row_.push_back(model.joints()[static_cast<std::size_t>(j)].idx_q - 7);
+    for (int c = 0; c < nc_; ++c) {
+      const ContactSpec& k = cc.contacts[static_cast<std::size_t>(contact_index_[static_cast<std::size_t>(c)])];
+      try {
+        leg_ik_.push_back(std::make_unique<rpc::model::LimbIk>(model, k.frame, cc.couplings, !surface_[static_cast<std::size_t>(c)]));
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(where + ".inertia: predicted: " + e.what());
+      }
+    }
   }
   swing_.assign(static_cast<std::size_t>(nc_), rpc::mpc::SwingTrajectory(cfg.swing));
   contact_.assign(static_cast<std::size_t>(nc_), 1);
@@ -272,17 +281,44 @@ void MpcCoordinator::measure() {
   measured_ = Eigen::Vector3d(v_H.x(), v_H.y(), w_W.z());
 }
 
-// VI-MPC: the measured joints plus the joint task's planned displacement over the horizon.
+// VI-MPC: the measured joints plus the joint task's planned displacement over the horizon; the
+// legs by inverse kinematics of every foot's plan relative to the base moved by the command.
 void MpcCoordinator::predict_joints(double t) {
   const int nj = static_cast<int>(joint_plan_.rows());
   const JointPostureManager* posture = arch_.posture();
+  const Eigen::VectorXd& q = arch_.q();
+  const Eigen::Vector3d p_base = q.head<3>();
+  const Eigen::Matrix3d R_base = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  const rpc::mpc::VelocityCommand cmd{command_.x(), command_.y(), command_.z()};
   for (int k = 0; k < joint_plan_.cols(); ++k) {
-    joint_plan_.col(k) = arch_.q().tail(nj);
-    if (posture == nullptr) continue;
-    const double tk = t + k * cfg_.dt;
-    for (std::size_t a = 0; a < plan_row_.size(); ++a) {
-      const int i = static_cast<int>(a);
-      joint_plan_(plan_row_[a], k) += posture->position(i, tk) - posture->position(i, t);
+    const double tau = k * cfg_.dt, tk = t + tau;
+    joint_plan_.col(k) = q.tail(nj);
+    if (posture != nullptr) {
+      for (std::size_t a = 0; a < plan_row_.size(); ++a) {
+        const int i = static_cast<int>(a);
+        joint_plan_(plan_row_[a], k) += posture->position(i, tk) - posture->position(i, t);
+      }
+    }
+    if (k == 0) continue;  // the measured legs
+    const Eigen::Matrix3d R_bk = rpc::mpc::rotation_z(command_.z() * tau) * R_base;
+    const Eigen::Vector3d p_bk = p_base + rpc::mpc::heading_displacement(cmd, yaw_, tau);
+    auto col = joint_plan_.col(k);
+    for (int c = 0; c < nc_; ++c) {  // warm start: the previous sample's legs
+      for (const int j : leg_ik_[static_cast<std::size_t>(c)]->joints()) {
+        const int r = arch_.robot().model().joints()[static_cast<std::size_t>(j)].idx_q - 7;
+        col[r] = joint_plan_(r, k - 1);
+      }
+    }
+    for (int c = 0; c < nc_; ++c) {
+      const auto cu = static_cast<std::size_t>(c);
+      Eigen::Vector3d p_W = foot_pos_.col(c);
+      Eigen::Matrix3d R_W = arch_.robot().frame_pose(frame_index_[cu]).R;
+      if (!contact_[cu] && swing_[cu].active()) {
+        Eigen::Vector3d v, a;
+        swing_[cu].evaluate(std::min(tk, swing_[cu].t1()), p_W, v, a);
+        if (surface_[cu]) R_W = sole_at(c, tk).toRotationMatrix();
+      }
+      leg_ik_[cu]->solve(col, R_bk.transpose() * R_W, R_bk.transpose() * (p_W - p_bk), 2);
     }
   }
 }
@@ -367,21 +403,30 @@ Eigen::Quaterniond MpcCoordinator::sole_target(double dt_touchdown) const {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
 }
 
-// Sole orientation: slerp from the lift-off orientation to the touchdown one (level, yaw
-// of the heading at touchdown), min-jerk in time; world angular velocity / acceleration.
-void MpcCoordinator::update_sole(int c, double t) {
+// Sole orientation at t: slerp from the lift-off orientation to the touchdown one (level, yaw of
+// the heading at touchdown), min-jerk in time; with ds / dds: the phase's rates.
+Eigen::Quaterniond MpcCoordinator::sole_at(int c, double t, double* ds, double* dds) const {
   const auto cu = static_cast<std::size_t>(c);
   const rpc::mpc::SwingTrajectory& sw = swing_[cu];
   const double T = std::max(sw.t1() - sw.t0(), 1e-3);
   const double x = std::clamp((t - sw.t0()) / T, 0.0, 1.0);
   const double s = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
-  const double ds = 30.0 * x * x * (1.0 - x) * (1.0 - x) / T;
-  const double dds = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (T * T);
+  if (ds != nullptr) *ds = 30.0 * x * x * (1.0 - x) * (1.0 - x) / T;
+  if (dds != nullptr) *dds = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (T * T);
+  Eigen::Quaterniond q1 = ori1_[cu];
+  if (ori0_[cu].dot(q1) < 0.0) q1.coeffs() = -q1.coeffs();
+  return ori0_[cu].slerp(s, q1);
+}
+
+// The swing sole's orientation task (world angular velocity / acceleration).
+void MpcCoordinator::update_sole(int c, double t) {
+  const auto cu = static_cast<std::size_t>(c);
+  double ds = 0.0, dds = 0.0;
+  const Eigen::Quaterniond q = sole_at(c, t, &ds, &dds);
   Eigen::Quaterniond q1 = ori1_[cu];
   if (ori0_[cu].dot(q1) < 0.0) q1.coeffs() = -q1.coeffs();
   const Eigen::AngleAxisd d(q1 * ori0_[cu].conjugate());  // world-frame rotation q0 -> q1
   const Eigen::Vector3d axis_angle = d.angle() * d.axis();
-  const Eigen::Quaterniond q = ori0_[cu].slerp(s, q1);
   rpc::wbc::Task& task = *swing_ori_task_[cu];
   const Eigen::Vector4d q_wxyz(q.w(), q.x(), q.y(), q.z());
   const Eigen::Vector3d w = axis_angle * ds, dw = axis_angle * dds;  // (an expression into a Ref allocates)

@@ -12,6 +12,7 @@
 #include "rpc/controller/control_architecture.hpp"
 #include "rpc/controller/interrupt_handler.hpp"
 #include "rpc/model/kinematics.hpp"
+#include "rpc/mpc/reference.hpp"
 
 using namespace rpc::controller;
 
@@ -111,6 +112,9 @@ void balance_humanoid(ControlArchitecture& arch, Eigen::VectorXd& q, Eigen::Vect
   for (const auto& [name, value] : arch.config().nominal_posture) {
     q[model.joints()[static_cast<std::size_t>(model.joint_index(name))].idx_q] = value;
   }
+  for (const char* p : {"l_knee_proximal", "r_knee_proximal"}) {  // the rolling knee's coupling
+    q[model.joints()[static_cast<std::size_t>(model.joint_index(p))].idx_q] = 0.35;
+  }
   rpc::model::Data d(model);
   rpc::model::forward_kinematics(model, d, q);
   q[2] = -d.X_WF[static_cast<std::size_t>(model.frame_index("l_foot_contact"))].p.z();
@@ -194,6 +198,43 @@ TEST(MpcLocomotion, ViMpcPredictsTheInertiaOfThePlannedArmMotion) {
   for (std::size_t k = 1; k < inertia.size(); ++k) EXPECT_GE(inertia[k](2, 2), inertia[k - 1](2, 2) - 1e-9) << k;
   run_ticks(arch, q, v, t, 600, allocations);  // the curve has ended
   EXPECT_NEAR(inertia.back()(2, 2), izz_now, 1e-6) << "nothing planned any more";
+  // Walking: the legs are predicted by inverse kinematics; a stance foot stays where it stands
+  // relative to the base moved by the command, and a swinging leg moves.
+  const double vel[3] = {0.3, 0.0, 0.0};
+  ASSERT_TRUE(ih.handle("mpc-velocity", vel, 3, t, &reason)) << reason;
+  const MpcCoordinator& mpc = *arch.mpc();
+  const auto& model = arch.robot().model();
+  const int nj = model.nq() - 7;
+  rpc::model::Data d(model);
+  bool checked = false;
+  double worst_stance = 0.0, swing_motion = 0.0;
+  for (int k = 0; k < 2000 && !checked; ++k) {
+    const int64_t updates = mpc.mpc_updates();
+    run_ticks(arch, q, v, t, 1, allocations);
+    if (mpc.mpc_updates() == updates || mpc.foot_in_contact(0) == mpc.foot_in_contact(1)) continue;
+    const Eigen::MatrixXd& plan = mpc.joint_plan();
+    const int N = static_cast<int>(plan.cols()) - 1;
+    const double tau = N * mpc.config().dt;
+    const rpc::mpc::VelocityCommand cmd{mpc.velocity_command().x(), mpc.velocity_command().y(),
+                                        mpc.velocity_command().z()};
+    Eigen::VectorXd q_N = q;  // the base moved by the command (yaw 0, held still: no yaw rate)
+    q_N.head<3>() += rpc::mpc::heading_displacement(cmd, 0.0, tau);
+    q_N.tail(nj) = plan.col(N);
+    rpc::model::forward_kinematics(model, d, q_N);
+    for (int c = 0; c < 2; ++c) {
+      const std::string& frame = arch.config().contacts[static_cast<std::size_t>(c)].frame;
+      const Eigen::Vector3d now = arch.robot().frame_pose(arch.robot().tracked_index(frame)).p;
+      const Eigen::Vector3d predicted = d.X_WF[static_cast<std::size_t>(model.frame_index(frame))].p;
+      if (mpc.foot_in_contact(c)) worst_stance = std::max(worst_stance, (predicted - now).norm());
+      else swing_motion = (plan.col(N) - plan.col(0)).norm();
+    }
+    checked = cmd.vx > 0.05;
+  }
+  ASSERT_TRUE(checked) << "a single-support MPC update while walking";
+  std::printf("VI-MPC legs: stance foot at the horizon's end %.2e m from where it stands; joints move %.3f rad\n",
+              worst_stance, swing_motion);
+  EXPECT_LT(worst_stance, 1e-3);
+  EXPECT_GT(swing_motion, 0.05) << "the legs' predicted joints change over the horizon";
   EXPECT_EQ(arch.mpc()->mpc_failures(), 0);
   EXPECT_EQ(allocations, 0u);
 }

@@ -18,6 +18,30 @@ void rotate_about_unit_axis(const Eigen::Matrix3d& R, int k, double c, double s,
   out.col(j) = c * R.col(j) - s * R.col(i);
 }
 
+/// Joint twist S qd and the bias Sdot qd + V x (S qd) term, world frame.
+void joint_velocity(const Body& body, const Matrix6Xd& S_W,
+                    const Eigen::Ref<const Eigen::VectorXd>& v, const Motion& V_parent, Motion& V_J,
+                    Motion& bias) {
+  if (body.nv == 1) {
+    V_J = Motion(S_W.col(body.idx_v).head<3>(), S_W.col(body.idx_v).tail<3>()) * v[body.idx_v];
+    bias = V_parent.cross(V_J);
+  } else if (body.nv == 6) {
+    // Free joint: translation columns are constant; d/dt of rotation columns
+    // applied to w_B gives (v_W x w_W, 0).
+    const Eigen::Vector3d v_W = v.segment<3>(body.idx_v);
+    const Eigen::Vector3d w_W = S_W.block<3, 3>(3, body.idx_v + 3) * v.segment<3>(body.idx_v + 3);
+    V_J = Motion(v_W + S_W.block<3, 3>(0, body.idx_v + 3) * v.segment<3>(body.idx_v + 3), w_W);
+    bias = Motion(v_W.cross(w_W), Eigen::Vector3d::Zero());
+  } else {
+    V_J = Motion();
+    bias = Motion();
+  }
+}
+
+}  // namespace
+
+namespace detail {
+
 /// X_WB and the world-frame motion subspace column(s) S (6 per dof) of body b,
 /// from the parent's pose X_WP (nullptr for the root) and q.
 void body_pose(const Body& body, const SE3* X_WP, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -93,29 +117,6 @@ void body_pose(const Body& body, const SE3* X_WP, const Eigen::Ref<const Eigen::
   }
 }
 
-/// Joint twist S qd and the bias Sdot qd + V x (S qd) term, world frame.
-void joint_velocity(const Body& body, const Matrix6Xd& S_W,
-                    const Eigen::Ref<const Eigen::VectorXd>& v, const Motion& V_parent, Motion& V_J,
-                    Motion& bias) {
-  if (body.nv == 1) {
-    V_J = Motion(S_W.col(body.idx_v).head<3>(), S_W.col(body.idx_v).tail<3>()) * v[body.idx_v];
-    bias = V_parent.cross(V_J);
-  } else if (body.nv == 6) {
-    // Free joint: translation columns are constant; d/dt of rotation columns
-    // applied to w_B gives (v_W x w_W, 0).
-    const Eigen::Vector3d v_W = v.segment<3>(body.idx_v);
-    const Eigen::Vector3d w_W = S_W.block<3, 3>(3, body.idx_v + 3) * v.segment<3>(body.idx_v + 3);
-    V_J = Motion(v_W + S_W.block<3, 3>(0, body.idx_v + 3) * v.segment<3>(body.idx_v + 3), w_W);
-    bias = Motion(v_W.cross(w_W), Eigen::Vector3d::Zero());
-  } else {
-    V_J = Motion();
-    bias = Motion();
-  }
-}
-
-}  // namespace
-
-namespace detail {
 
 void sin_cos(double x, double& s, double& c) {
   if (!(std::abs(x) < 1e5)) {  // large or NaN: the library's full range reduction

@@ -14,9 +14,11 @@
 //     this coordinator sees them (estimator contact + touchdown detection below); with
 //     mpc.angular_velocity average, x0's angular velocity is the whole body's average one,
 //     I_g^-1 k_G, instead of the base's. mpc.inertia predicted (VI-MPC): the inertia of step k
-//     is the model's at the predicted joints q_k = q + (the joint task's target at t + k dt -
-//     its target at t) (the operator's postures, the gripper; the swing legs are not
-//     predicted: no inverse kinematics);
+//     is the model's at the predicted joints: q + (the joint task's target at t + k dt - its
+//     target at t) (the operator's postures, the gripper), and the legs by inverse kinematics
+//     (rpc::model::LimbIk, two warm-started steps per sample) of every foot at t + k dt
+//     relative to the base moved by the velocity command: a swinging foot along its swing
+//     trajectory (and sole orientation), a stance foot where it stands;
 //  4. feet: a scheduled lift-off starts a SwingTrajectory from the measured foot to the MPC's
 //     Raibert target (touchdown_depth below it), retargeted at every MPC update; the swing
 //     foot's link_pos task tracks it and its contact is inactive. Touchdown once the swing is
@@ -42,6 +44,7 @@
 
 #include "rpc/controller/mpc_locomotion_config.hpp"
 #include "rpc/controller/reaction_force_manager.hpp"
+#include "rpc/model/limb_ik.hpp"
 #include "rpc/mpc/gait_table.hpp"
 #include "rpc/mpc/inertia_predictor.hpp"
 #include "rpc/mpc/locomotion_mpc.hpp"
@@ -96,6 +99,8 @@ class MpcCoordinator {
   int64_t mpc_failures() const { return failures_; }
   bool foot_in_contact(int c) const { return contact_[static_cast<std::size_t>(c)] != 0; }
   const MpcLocomotionConfig& config() const { return cfg_; }
+  /// VI-MPC: the predicted joints of the last MPC update (nq - 7 rows, column k at t + k dt).
+  const Eigen::MatrixXd& joint_plan() const { return joint_plan_; }
 
  private:
   void measure();
@@ -107,6 +112,7 @@ class MpcCoordinator {
   void advance_heading(double dt);
   void set_body_targets(const Eigen::Vector3d& v);
   Eigen::Quaterniond sole_target(double dt_touchdown) const;
+  Eigen::Quaterniond sole_at(int c, double t, double* ds = nullptr, double* dds = nullptr) const;
   void update_sole(int c, double t);
   void ramp_command(double dt);
 
@@ -120,6 +126,7 @@ class MpcCoordinator {
   std::unique_ptr<rpc::mpc::InertiaPredictor> predictor_;  // VI-MPC (mpc.inertia: predicted)
   Eigen::MatrixXd joint_plan_;                             // predicted joints, column k at t + k dt
   std::vector<int> plan_row_;                              // joint-task index -> joint_plan_ row
+  std::vector<std::unique_ptr<rpc::model::LimbIk>> leg_ik_;  // per foot (VI-MPC)
   std::vector<int> contact_index_;   // MPC foot -> controller contact
   std::vector<int> frame_index_;     // MPC foot -> tracked frame
   std::vector<rpc::wbc::Task*> swing_task_;

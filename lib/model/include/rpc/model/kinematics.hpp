@@ -67,6 +67,9 @@ void sin_cos(double x, double& s, double& c);
 /// non-null also twists and bias accelerations.
 void kinematics_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                      const Eigen::Ref<const Eigen::VectorXd>* v, bool frames_too = true);
+/// One body's pose X_WB from its parent's X_WP (nullptr for the root) and q, and its joint's
+/// world-frame motion subspace column(s) S (6 doubles per dof: [v at the world origin; w]).
+void body_pose(const Body& body, const SE3* X_WP, const Eigen::Ref<const Eigen::VectorXd>& q, SE3& X_WB, double* S);
 }  // namespace detail
 
 }  // namespace rpc::model

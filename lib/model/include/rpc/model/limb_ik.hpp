@@ -12,6 +12,8 @@
 // the given joints (warm start: the previous prediction), so along a smooth plan one or two
 // steps per sample are enough (tests/model: LimbIk.*).
 // position_only (a point foot, fewer than 6 joints): e and J are the 3 position rows.
+// Only the limb's bodies are posed (detail::body_pose along the chain, not the whole tree), so a
+// step costs a few hundred nanoseconds on a 7-joint leg.
 // Real-time: solve() does not allocate or throw; the constructor throws std::invalid_argument
 // (fixed base, unknown frame, a frame on the base, a coupling that leaves the limb).
 #pragma once
@@ -21,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "rpc/model/data.hpp"
+#include "rpc/model/spatial.hpp"
 #include "rpc/model/joint_coupling.hpp"
 #include "rpc/model/model.hpp"
 
@@ -47,12 +49,19 @@ class LimbIk {
  private:
   double error(Eigen::Ref<Eigen::VectorXd> e, const Eigen::Matrix3d& R_target, const Eigen::Vector3d& p_target);
 
+  void pose_chain();
+
   const Model& model_;
-  Data data_;
   int frame_ = -1;
   double lambda2_ = 1e-6;
   int rows_ = 6;
   std::vector<int> joints_;                    // independent limb joints (model joint index)
+  std::vector<int> chain_;                     // the limb's bodies, base side first
+  std::vector<int> column_of_chain_;           // chain position -> column in J (slaves: the master's)
+  std::vector<double> ratio_of_chain_;         // 1, or the slave's ratio
+  std::vector<SE3> X_;                         // chain body poses (base frame)
+  Eigen::Matrix<double, 6, Eigen::Dynamic> S_; // chain joints' motion subspaces (base frame, at its origin)
+  SE3 X_F_;                                    // the frame's pose
   struct Slave {
     int joint, master;                         // model joint indices
     int column;                                // the master's column in J
@@ -60,7 +69,7 @@ class LimbIk {
   };
   std::vector<Slave> slaves_;
   Eigen::VectorXd q_;                          // full configuration, base at the origin
-  Eigen::MatrixXd J_full_, J_, H_;
+  Eigen::MatrixXd J_, H_;
   Eigen::VectorXd e_, g_, dq_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 };
