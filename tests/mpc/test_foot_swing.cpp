@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "mpc_fixtures.hpp"
 #include "rpc/mpc/contact_event.hpp"
@@ -37,6 +38,104 @@ TEST(FootPlacement, RaibertTermsAndReachClamp) {
   p = raibert_foothold(c, hip, Eigen::Vector3d(5, 5, 0), Eigen::Vector3d::Zero(), 0.0, T, 0.0);
   EXPECT_NEAR((p - hip).head<2>().norm(), 0.2, 1e-12);
   EXPECT_NEAR((p - hip).x(), (p - hip).y(), 1e-12);  // direction kept
+}
+
+TEST(FootPlacement, CapturePointTermsAndReachClamp) {
+  FootPlacementConfig c;
+  c.rule = FootholdRule::kCapturePoint;
+  c.height = 0.69;
+  c.max_reach = 0.3;
+  const double w = std::sqrt(9.81 / 0.69), T = 0.5, E = std::exp(w * T);
+  const Eigen::Vector2d com(1.0, 2.0), offset(0.0, 0.08), v_des(0.3, 0.0);
+  // On command: the nominal offset beside the CoM, ahead by (1 / omega - T / (E - 1)) v_des.
+  Eigen::Vector3d p = capture_point_foothold(c, com, v_des, offset, v_des, T, 0.05);
+  EXPECT_LE((p - Eigen::Vector3d(1.0 + (1.0 / w - T / (E - 1.0)) * 0.3, 2.08, 0.05)).norm(), 1e-12);
+  EXPECT_NEAR(p.x() - 1.0, 0.3 * (0.2652 - 0.0895), 1e-4);  // the humanoid's numbers: 5.3 cm
+  // A lateral velocity error moves the foot by its capture-point offset (v - v_des) / omega.
+  p = capture_point_foothold(c, com, Eigen::Vector2d(0.3, -0.1), offset, v_des, T, 0.0);
+  EXPECT_NEAR(p.y(), 2.08 - 0.1 / w, 1e-12);
+  // Clamped to the reach around the nominal foothold, direction kept.
+  p = capture_point_foothold(c, com, Eigen::Vector2d(5.0, 5.0), offset, Eigen::Vector2d::Zero(), T, 0.0);
+  EXPECT_NEAR((p.head<2>() - com - offset).norm(), 0.3, 1e-12);
+  EXPECT_NEAR(p.x() - com.x(), p.y() - com.y() - offset.y(), 1e-12);
+}
+
+// On the linear inverted pendulum (CoP on the stance foot for a step T, closed form), the
+// capture-point rule is deadbeat: from any CoM velocity at the first touchdown, the first
+// foothold absorbs the error, every step is v_des T long and the footholds repeat every two
+// steps (mean velocity v_des, laterally 0).
+TEST(FootPlacement, CapturePointIsDeadbeatOnTheLinearInvertedPendulum) {
+  FootPlacementConfig c;
+  c.rule = FootholdRule::kCapturePoint;
+  c.height = 0.69;
+  c.max_reach = 10.0;  // no clamp
+  const double w = std::sqrt(9.81 / 0.69), T = 0.5;
+  const Eigen::Vector2d v_des(0.3, 0.0);
+  Eigen::Vector2d com(0.0, 0.0), vel(0.5, -0.2);  // faster than commanded, drifting right
+  std::vector<Eigen::Vector2d> feet;
+  for (int n = 0; n < 6; ++n) {
+    const Eigen::Vector2d offset(0.0, n % 2 == 0 ? 0.08 : -0.08);
+    const Eigen::Vector2d p = capture_point_foothold(c, com, vel, offset, v_des, T, 0.0).head<2>();
+    feet.push_back(p);
+    const Eigen::Vector2d d = com - p;
+    const double ch = std::cosh(w * T), sh = std::sinh(w * T);
+    const Eigen::Vector2d com1 = p + ch * d + (sh / w) * vel;
+    vel = (w * sh) * d + ch * vel;
+    com = com1;
+  }
+  // The first foothold takes the whole error: (v - v_des) / omega further than on command.
+  const double E = std::exp(w * T);
+  EXPECT_NEAR(feet[0].x(), 0.5 / w - T / (E - 1.0) * 0.3, 1e-12);
+  EXPECT_NEAR(feet[0].y(), 0.08 - 0.2 / w, 1e-12);
+  for (std::size_t n = 1; n < feet.size(); ++n) {
+    EXPECT_NEAR(feet[n].x() - feet[n - 1].x(), 0.3 * T, 1e-9) << "step " << n;
+    if (n >= 2) {
+      EXPECT_NEAR(feet[n].y(), feet[n - 2].y(), 1e-9) << "step " << n;
+    }
+  }
+}
+
+// LocomotionMpc with the capture-point rule: the swing foot's target is the capture-point
+// foothold of the CoM state the last plan predicts for its touchdown (biped, left swinging).
+TEST(FootPlacement, LocomotionMpcPlacesTheSwingFootOnThePlannedCapturePoint) {
+  const test::RobotFixture robot = test::humanoid();
+  LocomotionMpcConfig cfg = test::humanoid_locomotion_config(robot);
+  cfg.foot_placement.rule = FootholdRule::kCapturePoint;
+  const GaitTable gait = GaitTable::biped_walk(0.4, 0.1);  // left swings in [0.1, 0.5)
+  LocomotionMpc loco(cfg, gait);
+  loco.reset(0.0);
+  LocomotionInput in(2);
+  in.command = VelocityCommand{0.3, 0.0, 0.0};
+  const double dt = cfg.mpc.dt;
+  Eigen::MatrixXd states;
+  double t_plan = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    const double t = 0.1 + k * dt;
+    in.time = t;
+    in.x0.segment<3>(kPos) = robot.com + Eigen::Vector3d(0.3 * t, -0.01, 0.0);
+    in.x0.segment<3>(kVel) << 0.3, -0.05, 0.0;
+    for (int c = 0; c < 2; ++c) {
+      in.foot_pos.col(c) = robot.foot[static_cast<std::size_t>(c)];
+      in.foot_pos(2, c) = 0.0;
+      in.measured_contact[static_cast<std::size_t>(c)] = gait.in_stance(c, t) ? 1 : 0;
+    }
+    ASSERT_TRUE(loco.update(in).ok());
+    if (k > 0) {
+      const double t_td = loco.next_touchdown(0), a = (t_td - t_plan) / dt;
+      ASSERT_GT(a, 0.0);
+      ASSERT_LT(a, states.cols() - 1.0);
+      const int i = static_cast<int>(a);
+      const double f = a - i;
+      const Eigen::Vector2d com = (1 - f) * states.col(i).segment<2>(kPos) + f * states.col(i + 1).segment<2>(kPos);
+      const Eigen::Vector2d vel = (1 - f) * states.col(i).segment<2>(kVel) + f * states.col(i + 1).segment<2>(kVel);
+      const Eigen::Vector3d expected = capture_point_foothold(
+          cfg.foot_placement, com, vel, cfg.hip_H[0].head<2>(), Eigen::Vector2d(0.3, 0.0), 0.5 * gait.period(), 0.0);
+      EXPECT_LE((loco.foot_target(0) - expected).norm(), 1e-9) << "t " << t;
+      EXPECT_FALSE(loco.in_contact(0));
+    }
+    states = loco.solution().states;
+    t_plan = t;
+  }
 }
 
 TEST(SwingTrajectory, EndsApexAndVelocities) {

@@ -13,19 +13,22 @@
 namespace rpc::mpc {
 namespace {
 
-LocomotionMpcConfig locomotion_config(const test::RobotFixture& robot, bool humanoid) {
+LocomotionMpcConfig locomotion_config(const test::RobotFixture& robot, bool humanoid,
+                                      FootholdRule rule = FootholdRule::kRaibert) {
   LocomotionMpcConfig c;
   c.mpc = humanoid ? test::humanoid_mpc_config(robot) : test::quadruped_mpc_config(robot);
   c.height = robot.com.z();
   c.hip_H = robot.hip_B;
   c.foot_placement.height = robot.com.z();
+  c.foot_placement.rule = rule;
   return c;
 }
 
 // Ticks through a gait cycle with moving state and changing measured contacts (early and
 // late touchdowns included); returns the allocations counted inside the ticks.
-std::size_t allocations_of_ticks(const test::RobotFixture& robot, bool humanoid, bool vi) {
-  const LocomotionMpcConfig cfg = locomotion_config(robot, humanoid);
+std::size_t allocations_of_ticks(const test::RobotFixture& robot, bool humanoid, bool vi,
+                                 FootholdRule rule = FootholdRule::kRaibert) {
+  const LocomotionMpcConfig cfg = locomotion_config(robot, humanoid, rule);
   const GaitTable gait = humanoid ? GaitTable::biped_walk(0.3, 0.1) : GaitTable::trot(0.3);
   LocomotionMpc loco(cfg, gait);
   InertiaPredictor predictor(robot.rs->model());
@@ -76,6 +79,11 @@ TEST(MpcNoAlloc, QuadrupedTrotTicksDoNotAllocate) {
 TEST(MpcNoAlloc, HumanoidWrenchMpcTicksDoNotAllocate) {
   const test::RobotFixture robot = test::humanoid();
   EXPECT_EQ(allocations_of_ticks(robot, true, false), 0u);
+}
+
+TEST(MpcNoAlloc, HumanoidCapturePointFootholdTicksDoNotAllocate) {
+  const test::RobotFixture robot = test::humanoid();
+  EXPECT_EQ(allocations_of_ticks(robot, true, false, FootholdRule::kCapturePoint), 0u);
 }
 
 TEST(MpcNoAlloc, ViMpcTicksDoNotAllocate) {

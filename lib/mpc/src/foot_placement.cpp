@@ -1,5 +1,6 @@
 #include "rpc/mpc/foot_placement.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,18 @@ Eigen::Vector3d raibert_foothold(const FootPlacementConfig& config, const Eigen:
   const double r = offset.norm();
   if (r > config.max_reach) offset *= config.max_reach / r;
   return Eigen::Vector3d(hip_W.x() + offset.x(), hip_W.y() + offset.y(), ground_z);
+}
+
+Eigen::Vector3d capture_point_foothold(const FootPlacementConfig& config, const Eigen::Vector2d& com_td,
+                                       const Eigen::Vector2d& vel_td, const Eigen::Vector2d& offset_W,
+                                       const Eigen::Vector2d& v_des_W, double t_step, double ground_z) {
+  const double w = std::sqrt(config.gravity / config.height), T = std::max(t_step, 1e-3);
+  const double E = std::exp(w * T);
+  const Eigen::Vector2d hip = com_td + offset_W;
+  Eigen::Vector2d d = vel_td / w - (T / (E - 1.0)) * v_des_W;  // p - hip
+  const double r = d.norm();
+  if (r > config.max_reach) d *= config.max_reach / r;
+  return Eigen::Vector3d(hip.x() + d.x(), hip.y() + d.y(), ground_z);
 }
 
 }  // namespace rpc::mpc

@@ -1,5 +1,6 @@
 #include "rpc/mpc/locomotion_mpc.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,9 @@ void LocomotionMpcConfig::validate() const {
     throw std::invalid_argument("LocomotionMpcConfig.hip_H needs one entry per contact");
   }
   foot_placement.validate();
+  if (foot_placement.rule == FootholdRule::kCapturePoint && mpc.num_contacts() != 2) {
+    throw std::invalid_argument("LocomotionMpcConfig.foot_placement: the capture_point rule needs 2 feet (a biped)");
+  }
   contact_events.validate();
 }
 
@@ -54,6 +58,7 @@ void LocomotionMpc::reset(double t) {
     events_[c].reset(gait_.in_stance(static_cast<int>(c), t));
   }
   have_ground_ = false;
+  have_plan_ = false;
   mpc_.reset_warm_start();
 }
 
@@ -103,6 +108,9 @@ void LocomotionMpc::update_schedule(const LocomotionInput& in) {
 }
 
 Eigen::Vector3d LocomotionMpc::foothold(const LocomotionInput& in, int c, double t_td) const {
+  if (config_.foot_placement.rule == FootholdRule::kCapturePoint && gait_.swing_duration(c) > 0.0) {
+    return capture_point_target(in, c, t_td);
+  }
   const double tau = std::max(0.0, t_td - in.time), yaw0 = in.x0(kTheta + 2);
   const VelocityCommand& cmd = in.command;
   // The hip at touchdown moves with the measured velocity (turning at the commanded rate).
@@ -114,6 +122,33 @@ Eigen::Vector3d LocomotionMpc::foothold(const LocomotionInput& in, int c, double
   const Eigen::Vector3d v_des = rotation_z(yaw0) * Eigen::Vector3d(cmd.vx, cmd.vy, 0.0);
   return raibert_foothold(config_.foot_placement, hip, in.x0.segment<3>(kVel), v_des, cmd.yaw_rate,
                           gait_.stance_duration(c), foot_ground_[static_cast<std::size_t>(c)]);
+}
+
+// The CoM state at the touchdown t_td from the last plan (states at t_plan_ + k dt, linear in
+// between, moving on with the last predicted velocity beyond its horizon); without a good
+// plan, from the measured state moving on with the command.
+Eigen::Vector3d LocomotionMpc::capture_point_target(const LocomotionInput& in, int c, double t_td) const {
+  const double t = in.time, yaw0 = in.x0(kTheta + 2);
+  const MpcSolution& plan = mpc_.solution();
+  const int n = static_cast<int>(plan.states.cols());
+  Eigen::Vector2d com, vel;
+  if (have_plan_ && plan.ok() && n >= 2) {
+    const double h = problem_.dt();
+    const double a = std::clamp((t_td - t_plan_) / h, 0.0, static_cast<double>(n - 1));
+    const int k = std::min(static_cast<int>(a), n - 2);
+    const double w = a - k;
+    com = (1.0 - w) * plan.states.col(k).segment<2>(kPos) + w * plan.states.col(k + 1).segment<2>(kPos);
+    vel = (1.0 - w) * plan.states.col(k).segment<2>(kVel) + w * plan.states.col(k + 1).segment<2>(kVel);
+    com += std::max(0.0, t_td - (t_plan_ + (n - 1) * h)) * vel;
+  } else {
+    com = in.x0.segment<2>(kPos) + heading_displacement(in.command, yaw0, std::max(0.0, t_td - t)).head<2>();
+    vel = in.x0.segment<2>(kVel);
+  }
+  const Eigen::Matrix3d R = rotation_z(yaw0 + in.command.yaw_rate * (t_td - t));
+  const Eigen::Vector2d offset = (R * config_.hip_H[static_cast<std::size_t>(c)]).head<2>();
+  const Eigen::Vector2d v_des = (R * Eigen::Vector3d(in.command.vx, in.command.vy, 0.0)).head<2>();
+  return capture_point_foothold(config_.foot_placement, com, vel, offset, v_des, 0.5 * gait_.period(),
+                                foot_ground_[static_cast<std::size_t>(c)]);
 }
 
 void LocomotionMpc::update_contact_points(const LocomotionInput& in) {
@@ -168,7 +203,10 @@ const MpcSolution& LocomotionMpc::update(const LocomotionInput& in) {
   } else {
     problem_.input_ref.setZero();
   }
-  return mpc_.update(problem_);
+  const MpcSolution& solution = mpc_.update(problem_);
+  t_plan_ = in.time;
+  have_plan_ = true;
+  return solution;
 }
 
 }  // namespace rpc::mpc

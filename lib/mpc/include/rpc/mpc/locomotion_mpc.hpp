@@ -14,7 +14,11 @@
 //     hip predicted at t_td, hip = p + D(t_td - t) + Rz(yaw + yaw_rate_cmd (t_td - t)) hip_H
 //     (D: heading_displacement of the measured heading-frame velocity turning at the
 //     commanded rate), at the height of that foot's last contact (uneven ground shows up as
-//     early / late touchdowns, handled by the contact events);
+//     early / late touchdowns, handled by the contact events); with foot_placement.rule
+//     kCapturePoint (two feet) by capture_point_foothold() instead, the CoM state at t_td
+//     taken from the last plan (solution(), one update old; the measured state moving on
+//     with the command before the first plan or after a failed solve), step duration
+//     period / 2, nominal offset Rz(yaw + yaw_rate_cmd (t_td - t)) hip_H;
 //     surface contacts are yawed as measured (current stance) or as the reference at t_td;
 //  5. inertias: fixed (Di Carlo, config.mpc.body_inertia), or VI-MPC when an InertiaPredictor
 //     is attached and the input carries predicted joint positions;
@@ -102,6 +106,7 @@ class LocomotionMpc {
   void update_schedule(const LocomotionInput& in);
   void update_contact_points(const LocomotionInput& in);
   Eigen::Vector3d foothold(const LocomotionInput& in, int c, double t_td) const;
+  Eigen::Vector3d capture_point_target(const LocomotionInput& in, int c, double t_td) const;
   double current_stance_end(int c, double t) const;
 
   LocomotionMpcConfig config_;
@@ -114,6 +119,8 @@ class LocomotionMpc {
   std::vector<double> t_touchdown_;
   std::vector<double> foot_ground_;  // z of each foot's last contact
   double ground_z_ = 0.0;
+  double t_plan_ = 0.0;     // time of the last plan (solution())
+  bool have_plan_ = false;  // since reset()
   bool have_ground_ = false;
   bool variable_inertia_ = false;
 };
