@@ -115,7 +115,18 @@ void load_mpc_locomotion_config(const Config& m, const rpc::robot::RobotDescript
   }
   if (m.has("foot_placement")) {
     const Config p = m.child("foot_placement");
-    p.check_keys({"k_velocity", "k_capture", "k_centrifugal", "max_reach"});
+    p.check_keys({"rule", "k_velocity", "k_capture", "k_centrifugal", "max_reach"});
+    const std::string rule = p.get_or<std::string>("rule", "raibert");
+    if (rule == "raibert") {
+      cfg.foot_placement.rule = rpc::mpc::FootholdRule::kRaibert;
+    } else if (rule == "capture_point") {
+      if (cfg.gait != "biped_walk") {
+        throw ConfigError(p.where("rule", "capture_point needs the gait biped_walk (two alternating feet)"));
+      }
+      cfg.foot_placement.rule = rpc::mpc::FootholdRule::kCapturePoint;
+    } else {
+      throw ConfigError(p.where("rule", "unknown rule '" + rule + "' (raibert, capture_point)"));
+    }
     cfg.foot_placement.k_velocity = non_negative(p, "k_velocity", cfg.foot_placement.k_velocity);
     cfg.foot_placement.k_capture = non_negative(p, "k_capture", cfg.foot_placement.k_capture);
     cfg.foot_placement.k_centrifugal = non_negative(p, "k_centrifugal", cfg.foot_placement.k_centrifugal);

@@ -185,6 +185,9 @@ TEST(MpcLocomotion, ConfigErrorsNameFileAndKey) {
   expect_error(feet + "  gait: gallop\n", path + ": mpc.gait: unknown gait 'gallop'");
   expect_error(feet + "  velocity: {max: [1, 0, 1]}\n", path + ": mpc.velocity.max: every value must be > 0");
   expect_error(feet + "  swing: {apex: 0.1}\n", path + ": mpc.swing.apex: unknown key");
+  expect_error(feet + "  foot_placement: {rule: capture_point}\n",
+               path + ": mpc.foot_placement.rule: capture_point needs the gait biped_walk");
+  expect_error(feet + "  foot_placement: {rule: dcm}\n", path + ": mpc.foot_placement.rule: unknown rule 'dcm'");
   expect_error("mpc:\n  feet:\n    - {contact: paw, pos_task: fl}\n", path + ": mpc.feet[0].contact: 'paw' is not a foot");
   expect_error("mpc:\n  gait: stand\n  feet:\n    - {contact: fl_foot, pos_task: joint}\n", path + ": mpc.feet: pos_task 'joint'");
   expect_error("mpc:\n  feet:\n    - {contact: fl_foot, pos_task: fl}\n", path + ": mpc.feet: the quadruped gait 'trot' needs 4 feet");

@@ -13,7 +13,7 @@
 //     world angular velocity, CoM velocity, feet by forward kinematics, and the contacts as
 //     this coordinator sees them (estimator contact + touchdown detection below);
 //  4. feet: a scheduled lift-off starts a SwingTrajectory from the measured foot to the MPC's
-//     Raibert target (touchdown_depth below it), retargeted at every MPC update; the swing
+//     foothold target (touchdown_depth below it), retargeted at every MPC update; the swing
 //     foot's link_pos task tracks it and its contact is inactive. Touchdown once the swing is
 //     past contact_events.early_min_progress and STATE.foot_contact is set or the foot is
 //     within touchdown_height of its ground (early contact: the swing stops there); a foot

@@ -26,7 +26,12 @@
 //     force_ramp: 0.01               # [s] max-normal-force ramp after touchdown / before lift-off
 //     swing: {apex_height: 0.06, liftoff_speed: 0, touchdown_speed: 0.2, search_speed: 0.3,
 //             max_search_depth: 0.04, touchdown_depth: 0.01, touchdown_height: 0.002}
-//     foot_placement: {k_velocity: 0.03, k_capture: 0.0, k_centrifugal: 0.5, max_reach: 0.15}
+//     foot_placement: {rule: raibert, k_velocity: 0.03, k_capture: 0.0, k_centrifugal: 0.5, max_reach: 0.15}
+//                                    # rule: raibert (hip + v T_stance / 2 + gains, the k_ keys)
+//                                    # | capture_point (biped_walk only: the capture point of the
+//                                    # CoM state the last plan predicts at touchdown + the nominal
+//                                    # foothold - T / (e^(omega T) - 1) v_des, T = gait_period / 2;
+//                                    # the k_ keys unused); lib/mpc/include/rpc/mpc/foot_placement.hpp
 //     contact_events: {early_min_progress: 0.5, late_timeout: 0.1}
 //     velocity: {max: [1.0, 0.5, 1.0], accel: [1.0, 1.0, 2.0]}   # limits and ramps of the
 //                                    # operator's (vx m/s, vy m/s, yaw rate rad/s) [and per s]
