@@ -69,7 +69,9 @@ mpc:                       # convex-MPC walking (operator mpc-start / mpc-veloci
   force_ramp: 0.05
   swing: {apex_height: 0.05, liftoff_speed: 0.0, touchdown_speed: 0.1, search_speed: 0.2,
           max_search_depth: 0.04, touchdown_depth: 0.005, touchdown_height: 0.005}
-  foot_placement: {k_velocity: 0.0, k_capture: 0.2, k_centrifugal: 0.5, max_reach: 0.15}
+  foot_placement: {rule: capture_point, max_reach: 0.15}   # foot at the planned capture point at
+                           # touchdown + the foothold above (Raibert with k_capture 0.2 drifted
+                           # sideways at 0.08 m/s in MuJoCo: docs/mpc.md)
   contact_events: {early_min_progress: 0.5, late_timeout: 0.1}
   velocity: {max: [0.4, 0.2, 0.6], accel: [0.3, 0.2, 0.6]}
   position_error_max: 0.05

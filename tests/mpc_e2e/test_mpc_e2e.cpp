@@ -197,7 +197,8 @@ void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mo
               "heading change 11 -> 17 s %.1f deg, max tilt %.3f rad\n",
               what, t.yaw_rate, t.vx, turn_deg, all.max_tilt);
   EXPECT_NEAR(f.vx, 0.3, 0.045);
-  EXPECT_NEAR(f.vy, 0.0, 0.1) << "lateral drift (MuJoCo with the KF: 0.08 m/s, seen and not corrected; this only guards a runaway)";
+  EXPECT_NEAR(f.vy, 0.0, 0.03) << "lateral drift (capture-point footholds: -0.003 m/s in MuJoCo and ODE; the Raibert "
+                                  "footholds drifted at -0.081 m/s in MuJoCo)";
   EXPECT_NEAR(t.yaw_rate, 0.4, 0.06);
   EXPECT_NEAR(turn_deg, 90.0, 13.5);
   expect_stood(r, 15.0);
