@@ -268,6 +268,9 @@ TEST(MpcLocomotion, ConfigErrorsNameFileAndKey) {
   expect_error(feet + "  swing: {apex: 0.1}\n", path + ": mpc.swing.apex: unknown key");
   expect_error(feet + "  inertia: learned\n", path + ": mpc.inertia: must be nominal or predicted");
   expect_error(feet + "  angular_velocity: body\n", path + ": mpc.angular_velocity: must be base or average");
+  expect_error(feet + "  foot_placement: {rule: capture_point}\n",
+               path + ": mpc.foot_placement.rule: capture_point needs the gait biped_walk");
+  expect_error(feet + "  foot_placement: {rule: dcm}\n", path + ": mpc.foot_placement.rule: unknown rule 'dcm'");
   expect_error("mpc:\n  feet:\n    - {contact: paw, pos_task: fl}\n", path + ": mpc.feet[0].contact: 'paw' is not a foot");
   expect_error("mpc:\n  gait: stand\n  feet:\n    - {contact: fl_foot, pos_task: joint}\n", path + ": mpc.feet: pos_task 'joint'");
   expect_error("mpc:\n  feet:\n    - {contact: fl_foot, pos_task: fl}\n", path + ": mpc.feet: the quadruped gait 'trot' needs 4 feet");

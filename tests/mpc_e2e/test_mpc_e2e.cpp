@@ -199,8 +199,8 @@ void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mo
               "heading change 11 -> 17 s %.1f deg, max tilt %.3f rad\n",
               what, t.yaw_rate, t.vx, turn_deg, all.max_tilt);
   EXPECT_NEAR(f.vx, 0.3, 0.045);
-  EXPECT_NEAR(f.vy, 0.0, 0.03) << "lateral drift (10 % of the forward command; 0.08 m/s in MuJoCo with the base's "
-                                  "angular velocity as the MPC's, mpc.angular_velocity base)";
+  EXPECT_NEAR(f.vy, 0.0, 0.03) << "lateral drift (10 % of the forward command; -0.081 m/s in MuJoCo with the "
+                                  "Raibert footholds and the base's angular velocity: docs/mpc.md)";
   EXPECT_NEAR(t.yaw_rate, 0.4, 0.06);
   EXPECT_NEAR(turn_deg, 90.0, 13.5);
   report_timing(r, what);
