@@ -34,11 +34,13 @@ Eigen::Vector3d raibert_foothold(const FootPlacementConfig& config, const Eigen:
 
 Eigen::Vector3d capture_point_foothold(const FootPlacementConfig& config, const Eigen::Vector2d& com_td,
                                        const Eigen::Vector2d& vel_td, const Eigen::Vector2d& offset_W,
-                                       const Eigen::Vector2d& v_des_W, double t_step, double ground_z) {
+                                       const Eigen::Vector2d& v_des_W, double t_step, double ground_z,
+                                       double yaw_rate_des) {
   const double w = std::sqrt(config.gravity / config.height), T = std::max(t_step, 1e-3);
   const double E = std::exp(w * T);
   const Eigen::Vector2d hip = com_td + offset_W;
-  Eigen::Vector2d d = vel_td / w - (T / (E - 1.0)) * v_des_W;  // p - hip
+  const Eigen::Vector2d centripetal(v_des_W.y() * yaw_rate_des, -v_des_W.x() * yaw_rate_des);  // v_des x omega
+  Eigen::Vector2d d = vel_td / w - (T / (E - 1.0)) * v_des_W + centripetal / (w * w);  // p - hip
   const double r = d.norm();
   if (r > config.max_reach) d *= config.max_reach / r;
   return Eigen::Vector3d(hip.x() + d.x(), hip.y() + d.y(), ground_z);

@@ -146,9 +146,11 @@ Eigen::Vector3d LocomotionMpc::capture_point_target(const LocomotionInput& in, i
   }
   const Eigen::Matrix3d R = rotation_z(yaw0 + in.command.yaw_rate * (t_td - t));
   const Eigen::Vector2d offset = (R * config_.hip_H[static_cast<std::size_t>(c)]).head<2>();
-  const Eigen::Vector2d v_des = (R * Eigen::Vector3d(in.command.vx, in.command.vy, 0.0)).head<2>();
-  return capture_point_foothold(config_.foot_placement, com, vel, offset, v_des, 0.5 * gait_.period(),
-                                foot_ground_[static_cast<std::size_t>(c)]);
+  // The commanded velocity averaged over the coming step: the chord of the commanded arc / T.
+  const double T = 0.5 * gait_.period();
+  const Eigen::Vector2d v_des = heading_displacement(in.command, yaw0 + in.command.yaw_rate * (t_td - t), T).head<2>() / T;
+  return capture_point_foothold(config_.foot_placement, com, vel, offset, v_des, T,
+                                foot_ground_[static_cast<std::size_t>(c)], in.command.yaw_rate);
 }
 
 void LocomotionMpc::update_contact_points(const LocomotionInput& in) {

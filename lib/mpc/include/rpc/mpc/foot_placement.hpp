@@ -14,7 +14,7 @@
 // (divergent component of motion) xi = c + v / omega, omega = sqrt(g / h), of the CoM state
 // (c, v) predicted for the touchdown, plus the nominal offset, minus the step term of the
 // commanded velocity:
-//   p_xy = xi_td + offset - T / (E - 1) v_des,   E = exp(omega T)
+//   p_xy = xi_td + offset - T / (E - 1) v_des + (v_des x omega_des) / omega^2,   E = exp(omega T)
 //        = c_td + offset + (v_td - v_des) / omega + (1 / omega - T / (E - 1)) v_des
 //   then |p_xy - (c_td + offset)| is clamped to max_reach;  p_z = ground_z.
 // offset: the nominal foothold relative to the CoM, v_des: commanded velocity, both world at
@@ -53,6 +53,7 @@ Eigen::Vector3d raibert_foothold(const FootPlacementConfig& config, const Eigen:
 /// touchdown (world xy); offset_W, v_des_W: world xy at the touchdown heading; t_step > 0.
 Eigen::Vector3d capture_point_foothold(const FootPlacementConfig& config, const Eigen::Vector2d& com_td,
                                        const Eigen::Vector2d& vel_td, const Eigen::Vector2d& offset_W,
-                                       const Eigen::Vector2d& v_des_W, double t_step, double ground_z);
+                                       const Eigen::Vector2d& v_des_W, double t_step, double ground_z,
+                                       double yaw_rate_des = 0.0);
 
 }  // namespace rpc::mpc
