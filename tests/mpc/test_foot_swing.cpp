@@ -60,6 +60,21 @@ TEST(FootPlacement, CapturePointTermsAndReachClamp) {
   EXPECT_NEAR(p.x() - com.x(), p.y() - com.y() - offset.y(), 1e-12);
 }
 
+// Turning: the CoP offset that gives the commanded circular walk its centripetal acceleration,
+// c'' = omega^2 (c - p) = -(v x omega_des) on the LIPM, i.e. p outward by v omega_des / omega^2.
+TEST(FootPlacement, CapturePointTurningAddsTheCentripetalCopOffset) {
+  FootPlacementConfig c;
+  c.rule = FootholdRule::kCapturePoint;
+  c.height = 0.69;
+  const double w = std::sqrt(9.81 / 0.69), T = 0.5;
+  const Eigen::Vector2d com(0.0, 0.0), offset(0.0, 0.08), v_des(0.3, 0.0);
+  const Eigen::Vector3d straight = capture_point_foothold(c, com, v_des, offset, v_des, T, 0.0);
+  const Eigen::Vector3d left = capture_point_foothold(c, com, v_des, offset, v_des, T, 0.0, 0.5);
+  EXPECT_NEAR(left.x(), straight.x(), 1e-12);
+  EXPECT_NEAR(left.y() - straight.y(), -0.3 * 0.5 / (w * w), 1e-12) << "outward (right) in a left turn";
+  EXPECT_NEAR(left.y() - straight.y(), -0.0105, 1e-4);  // the humanoid's 0.3 m/s, 0.5 rad/s: 1 cm
+}
+
 // On the linear inverted pendulum (CoP on the stance foot for a step T, closed form), the
 // capture-point rule is deadbeat: from any CoM velocity at the first touchdown, the first
 // foothold absorbs the error, every step is v_des T long and the footholds repeat every two
