@@ -171,8 +171,9 @@ TEST(MpcLocomotion, HumanoidWalksWithSoleWrenchesAndNoAllocation) {
 // VI-MPC (mpc.inertia predicted): during posture-arms_out the MPC's inertia grows along the
 // horizon by the joint task's planned arm motion (the robot is held still, so the measured arms
 // stay down: step 0 is the inertia now); once the posture's curve has ended every step's inertia
-// is today's again; nothing allocates.
-TEST(MpcLocomotion, ViMpcPredictsTheInertiaOfThePlannedArmMotion) {
+// is today's again; walking, the legs' predicted joints (inverse kinematics of the feet's plans)
+// keep a stance foot where it stands; nothing allocates.
+TEST(MpcLocomotion, ViMpcPredictsTheInertiaOfThePlannedArmAndLegMotion) {
   ControllerConfig cfg = load_controller_config(kRoot + "/config/controller/humanoid.yaml");
   cfg.mpc.predicted_inertia = true;
   ControlArchitecture arch(cfg);
