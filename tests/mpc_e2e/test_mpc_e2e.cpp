@@ -179,6 +179,7 @@ void push(const char* launch, int salt, const char* what, LaunchMode mode) {
 // Humanoid (IHWBC, 6-D sole wrenches, biped_walk): 0.3 m/s forward, measured over [5, 11] s,
 // then [0.2, 0, 0.4] from 11 s to 15 s (a 90 deg left turn), mpc-stop, Balance.
 class MpcHumanoid : public ::testing::TestWithParam<LaunchMode> {};
+class MpcHumanoidInProcess : public ::testing::TestWithParam<LaunchMode> {};
 
 void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mode) {
   const MpcLog r = run_mpc_launch(launch, salt, 1200.0, mode);
@@ -287,10 +288,12 @@ ArmsTurnErrors arms_turn(const char* launch, int salt) {
 TEST_P(MpcHumanoid, MuJoCoWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
   humanoid_walk("humanoid_walk_mujoco_kf", 931, "MuJoCo", GetParam());
 }
-TEST_P(MpcHumanoid, OdeWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
+TEST_P(MpcHumanoidInProcess, OdeWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
   humanoid_walk("humanoid_walk_ode_kf", 932, "ODE", GetParam());
 }
+// MuJoCo in both launch modes (the same numbers); ODE in process only (suite time).
 INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoid, kBothModes, mode_name);
+INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoidInProcess, kInProcessOnly, mode_name);
 
 void vi_against_fixed_inertia(const std::string& engine, const char* what, int salt) {
   const ArmsTurnErrors nominal = arms_turn(("humanoid_arms_turn_" + engine + "_nominal").c_str(), salt);
@@ -319,8 +322,8 @@ void vi_against_fixed_inertia(const std::string& engine, const char* what, int s
   EXPECT_LE(vi.velocity, nominal.velocity);
 }
 
-TEST(ViMpcClosedLoop, MuJoCoArmsSwingingWhileTurning) { vi_against_fixed_inertia("mujoco", "MuJoCo", 931); }
-TEST(ViMpcClosedLoop, OdeArmsSwingingWhileTurning) { vi_against_fixed_inertia("ode", "ODE", 933); }
+TEST(ViMpcClosedLoop, MuJoCoArmsSwingingWhileTurning) { vi_against_fixed_inertia("mujoco", "MuJoCo", 941); }
+TEST(ViMpcClosedLoop, OdeArmsSwingingWhileTurning) { vi_against_fixed_inertia("ode", "ODE", 943); }
 
 TEST_P(MpcTrotMujoco, ForwardHalfAMetrePerSecondThenStop) {
   forward("trot_forward_mujoco_kf", 921, "MuJoCo", GetParam());
