@@ -8,6 +8,7 @@ add_library(rpc_controller STATIC
   src/manipulation_states.cpp
   src/mpc_coordinator.cpp
   src/mpc_locomotion_config.cpp
+  src/mpc_model.cpp
   src/mpc_locomotion_state.cpp
   src/state_machine.cpp
   src/swing_foot_manager.cpp
@@ -24,3 +25,15 @@ target_link_libraries(rpc_controller_node PUBLIC rpc_controller rpc_node rpc_cod
 
 add_executable(controller src/controller_main.cpp)
 target_link_libraries(controller PRIVATE rpc_controller_node)
+
+# MPC_REQUEST / MPC_PLAN codecs (controller and rpc_mpc).
+add_library(rpc_mpc_messages STATIC src/mpc_messages.cpp)
+target_link_libraries(rpc_mpc_messages PUBLIC rpc_controller rpc_lcmtypes)
+target_link_libraries(rpc_controller_node PUBLIC rpc_mpc_messages)
+
+# rpc_mpc: the convex MPC in its own process (mpc.process). (Target rpc_mpc is lib/mpc.)
+add_library(rpc_mpc_node STATIC src/mpc_node.cpp)
+target_link_libraries(rpc_mpc_node PUBLIC rpc_mpc_messages rpc_controller rpc_node)
+add_executable(rpc_mpc_process src/mpc_main.cpp)
+set_target_properties(rpc_mpc_process PROPERTIES OUTPUT_NAME rpc_mpc)
+target_link_libraries(rpc_mpc_process PRIVATE rpc_mpc_node)

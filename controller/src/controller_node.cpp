@@ -7,6 +7,7 @@
 #include "rpc/bus/typed.hpp"
 #include "rpc/codec/codec.hpp"
 #include "rpc/controller/manipulation_states.hpp"
+#include "rpc/controller/mpc_messages.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/runtime/clock.hpp"
 
@@ -47,16 +48,13 @@ ControllerNode::ControllerNode(rpc::node::NodeContext& ctx, const ControllerConf
     status_msg_.hand_pos.assign(nh, std::vector<double>(3, 0.0));
   }
   if (const MpcCoordinator* mpc = arch_.mpc()) {
-    const int N = mpc->config().horizon, nc = mpc->num_feet();
-    auto& p = mpc_plan_msg_;
-    p.horizon = N;
-    p.dt = mpc->config().dt;
-    p.num_contacts = static_cast<int8_t>(nc);
-    p.force.assign(static_cast<std::size_t>(N), std::vector<std::vector<double>>(static_cast<std::size_t>(nc), std::vector<double>(3, 0.0)));
-    p.contact.assign(static_cast<std::size_t>(N), std::vector<int8_t>(static_cast<std::size_t>(nc), 0));
-    p.com_pos.assign(static_cast<std::size_t>(N), std::vector<double>(3, 0.0));
-    p.base_rpy.assign(static_cast<std::size_t>(N), std::vector<double>(3, 0.0));
-    p.foot_target.assign(static_cast<std::size_t>(nc), std::vector<double>(3, 0.0));
+    size_mpc_plan(mpc_plan_msg_, mpc->config().horizon, mpc->config().dt, mpc->num_feet());
+    if (mpc->remote()) {
+      const int nj = mpc->config().predicted_inertia ? static_cast<int>(mpc->joint_plan().rows()) : 0;
+      size_mpc_request(mpc_request_msg_, mpc->num_feet(), nj, mpc->config().horizon + 1);
+      rpc::bus::subscribe<rpc::mpc_plan_t>(bus(), "MPC_PLAN", [this](const rpc::mpc_plan_t& m) { on_mpc_plan(m); },
+                                           rpc::bus::kOnePublisher);
+    }
   }
   if (input == Input::kGroundTruth) {
     rpc::bus::subscribe<rpc::sensors_t>(bus(), "SENSORS", [this](const rpc::sensors_t& m) { on_sensors(m); },
@@ -99,6 +97,12 @@ std::unique_ptr<rpc::node::Node> ControllerNode::make(rpc::node::NodeContext& ct
     const std::string i = ctx.args.get("mpc-inertia");
     if (i != "nominal" && i != "predicted") throw std::invalid_argument("--mpc-inertia: expected nominal or predicted");
     cfg.mpc.predicted_inertia = i == "predicted";
+  }
+  if (ctx.args.has("mpc-process")) {  // --mpc-process true|false overrides mpc.process.enabled
+    const std::string p = ctx.args.get("mpc-process");
+    if (p != "true" && p != "false") throw std::invalid_argument("--mpc-process: expected true or false");
+    if (p == "true" && !cfg.mpc.enabled()) throw std::invalid_argument("--mpc-process: " + cfg.file + " has no mpc: section");
+    cfg.mpc.process = p == "true";
   }
   const std::string input = ctx.args.get("input", "state");
   if (input != "state" && input != "ground_truth") throw std::invalid_argument("--input: expected state or ground_truth");
@@ -186,6 +190,13 @@ void ControllerNode::tick(const rpc::interface::RobotState& s) {
     parked_deadline_us_ = rpc::runtime::mono_us() + static_cast<int64_t>(arch_.config().walking.plan_timeout * 1e6);
     return;
   }
+  if (MpcCoordinator* mpc = arch_.mpc(); mpc != nullptr && mpc->request_due(now_)) {
+    publish_mpc_request(s);  // and wait for its MPC_PLAN (the walking plan's handshake)
+    parked_state_ = s;
+    parked_ = parked_mpc_ = true;
+    parked_deadline_us_ = rpc::runtime::mono_us() + static_cast<int64_t>(mpc->config().process_timeout * 1e6);
+    return;
+  }
   if (walk != nullptr && s.num_feet() >= 2) walk->set_measured_contacts(s.foot_contact[0] != 0, s.foot_contact[1] != 0);
   if (MpcCoordinator* mpc = arch_.mpc()) mpc->set_measured_contacts(s.foot_contact.data(), s.num_feet());
   if (!s.to_generalized(arch_.robot().model().floating_base(), q_, v_)) {
@@ -249,6 +260,23 @@ int64_t ControllerNode::wakeup_us() const {
 }
 
 void ControllerNode::run_parked_tick(int64_t now_mono_us) {
+  if (parked_mpc_) {
+    MpcCoordinator* mpc = arch_.mpc();
+    if (mpc->awaiting_plan() && now_mono_us < parked_deadline_us_) return;
+    if (mpc->awaiting_plan()) {
+      mpc->plan_missed();
+      status().stats().set_error("no MPC_PLAN in time: previous MPC forces kept");
+      log().warn("no MPC_PLAN for request %d within %.3f s (%d in a row, %lld in all)", mpc->request_id(),
+                 mpc->config().process_timeout, mpc->consecutive_misses() + 1, static_cast<long long>(mpc->plan_misses() + 1));
+    }
+    parked_ = parked_mpc_ = false;
+    tick(parked_state_);
+    if (mpc->process_lost() && mpc->consecutive_misses() == mpc->config().process_max_misses) {
+      status().stats().set_error("rpc_mpc lost: MPC locomotion stopping (feet down, Balance)");
+      log().error("%d MPC plans missed in a row: mpc-stop (feet down, Balance)", mpc->consecutive_misses());
+    }
+    return;
+  }
   WalkingCoordinator* walk = arch_.walking();
   if (walk->awaiting_plan() && now_mono_us < parked_deadline_us_) return;
   if (walk->awaiting_plan()) {
@@ -378,6 +406,26 @@ void ControllerNode::on_plan(const rpc::locomotion_plan_t& m) {
   log().info("plan %d: %d footsteps, %.2f s", m.request_id, static_cast<int>(m.num_footsteps), m.duration);
 }
 
+// ---- MPC in its own process -------------------------------------------------------------------
+void ControllerNode::publish_mpc_request(const rpc::interface::RobotState& s) {
+  request_to_msg(*arch_.mpc(), mpc_request_msg_);
+  mpc_request_msg_.utime = s.utime;
+  mpc_request_msg_.seq = s.seq;
+  rpc::bus::publish(bus(), "MPC_REQUEST", mpc_request_msg_);
+}
+
+void ControllerNode::on_mpc_plan(const rpc::mpc_plan_t& m) {
+  MpcCoordinator* mpc = arch_.mpc();
+  if (!parked_mpc_ || !mpc->awaiting_plan() || m.request_id != mpc->request_id()) return;  // late or not ours
+  if (const char* why = plan_from_msg(m, mpc->config().horizon, mpc->num_feet(), mpc->incoming())) {
+    reject_input(bus().stats().channel("MPC_PLAN"), why);
+    return;  // (the held tick times out)
+  }
+  mpc->plan_received();
+  parked_ = parked_mpc_ = false;
+  tick(parked_state_);  // the held tick, now
+}
+
 // ---- status -----------------------------------------------------------------------------------
 void ControllerNode::publish_controller_status(int64_t utime, int64_t seq) {
   auto& st = status_msg_;
@@ -457,32 +505,11 @@ void ControllerNode::publish_controller_status(int64_t utime, int64_t seq) {
 // ---- MPC_PLAN -----------------------------------------------------------------------------------
 void ControllerNode::publish_mpc_plan(const rpc::interface::RobotState& s) {
   const MpcCoordinator& mpc = *arch_.mpc();
-  const rpc::mpc::LocomotionMpc& loco = mpc.mpc();
-  const rpc::mpc::MpcSolution& sol = loco.solution();
-  const rpc::mpc::MpcProblem& pb = loco.problem();
-  auto& p = mpc_plan_msg_;
-  p.utime = s.utime;
-  p.seq = s.seq;
-  for (int k = 0; k < p.horizon; ++k) {
-    const auto ku = static_cast<std::size_t>(k);
-    for (int c = 0; c < p.num_contacts; ++c) {
-      const auto cu = static_cast<std::size_t>(c);
-      for (int a = 0; a < 3; ++a) p.force[ku][cu][static_cast<std::size_t>(a)] = sol.wrench_at(k, c)[a];
-      p.contact[ku][cu] = pb.contact(k, c) ? 1 : 0;
-    }
-    for (int a = 0; a < 3; ++a) {
-      p.com_pos[ku][static_cast<std::size_t>(a)] = sol.states(rpc::mpc::kPos + a, k + 1);
-      p.base_rpy[ku][static_cast<std::size_t>(a)] = sol.states(rpc::mpc::kTheta + a, k + 1);
-    }
-  }
-  for (int c = 0; c < p.num_contacts; ++c) {
-    for (int a = 0; a < 3; ++a) p.foot_target[static_cast<std::size_t>(c)][static_cast<std::size_t>(a)] = loco.foot_target(c)[a];
-  }
-  for (int a = 0; a < 3; ++a) p.velocity_command[a] = mpc.velocity_command()[a];
-  p.solve_time_us = mpc.last_solve_us();
-  p.build_time_us = mpc.last_build_us();
-  p.status = static_cast<int8_t>(sol.status);
-  rpc::bus::publish(bus(), "MPC_PLAN", p);
+  fill_mpc_plan(mpc.mpc(), mpc.velocity_command(), mpc_plan_msg_);
+  mpc_plan_msg_.utime = s.utime;
+  mpc_plan_msg_.seq = s.seq;
+  mpc_plan_msg_.request_id = 0;
+  rpc::bus::publish(bus(), "MPC_PLAN", mpc_plan_msg_);
 }
 
 }  // namespace rpc::controller

@@ -6,6 +6,7 @@
 
 #include "rpc/config/config.hpp"
 #include "rpc/controller/control_architecture.hpp"
+#include "rpc/controller/mpc_model.hpp"
 #include "rpc/model/kinematics.hpp"
 #include "rpc/mpc/reference.hpp"
 #include "rpc/mpc/srbd.hpp"
@@ -16,14 +17,6 @@ using rpc::config::ConfigError;
 
 namespace {
 
-rpc::mpc::GaitTable make_gait(const MpcLocomotionConfig& cfg) {
-  if (cfg.gait == "stand") return rpc::mpc::GaitTable::stand(static_cast<int>(cfg.feet.size()), cfg.gait_period);
-  if (cfg.gait == "biped_walk") {
-    return rpc::mpc::GaitTable::biped_walk(cfg.gait_period / 2.0 - cfg.double_support, cfg.double_support);
-  }
-  return rpc::mpc::GaitTable::quadruped(cfg.gait, cfg.gait_period);
-}
-
 // Gait boundaries (lift-offs) of the periodic gaits: every period / 2 (trot, bound), / 4 (walk);
 // biped_walk: every period / 2, the start of a double support.
 int64_t boundary_us(const MpcLocomotionConfig& cfg) {
@@ -33,28 +26,32 @@ int64_t boundary_us(const MpcLocomotionConfig& cfg) {
 
 }  // namespace
 
+MpcPlanView::MpcPlanView(int num_feet) {
+  wrench.setZero(6, num_feet);
+  foot_target.setZero(3, num_feet);
+}
+
 MpcCoordinator::MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionConfig& cfg)
     : arch_(arch),
       cfg_(cfg),
       nc_(static_cast<int>(cfg.feet.size())),
-      stand_(rpc::mpc::GaitTable::stand(static_cast<int>(cfg.feet.size()), cfg.gait_period)),
-      gait_(make_gait(cfg)),
-      in_(static_cast<int>(cfg.feet.size())) {
+      stand_(make_stand_gait(cfg)),
+      gait_(make_mpc_gait(cfg)),
+      in_(static_cast<int>(cfg.feet.size())),
+      plan_(static_cast<int>(cfg.feet.size())),
+      incoming_(static_cast<int>(cfg.feet.size())) {
   const ControllerConfig& cc = arch.config();
   const std::string where = cc.file + ": mpc";
-  height_ = cfg.height > 0.0 ? cfg.height : cc.com_height;
-  if (!(height_ > 0.0)) throw ConfigError(where + ".height: 0 and the robot file has no com_height");
   if (arch.floating_base() == nullptr) throw ConfigError(where + ": needs a com task (floating base)");
   dt_us_ = std::llround(cfg.dt * 1e6);
   rpc::model::RobotSystem& robot = arch.robot();
-  for (const MpcFootSpec& f : cfg.feet) {
-    int i = -1;
-    for (std::size_t k = 0; k < cc.contacts.size(); ++k) {
-      if (cc.contacts[k].name == f.contact) i = static_cast<int>(k);
-    }
-    if (i < 0) throw ConfigError(where + ".feet: '" + f.contact + "' is not among contacts:");
-    contact_index_.push_back(i);
-    frame_index_.push_back(robot.tracked_index(cc.contacts[static_cast<std::size_t>(i)].frame));
+  const MpcModel mm = make_mpc_model(cc, cfg, robot);
+  height_ = mm.height;
+  contact_index_ = mm.contact_index;
+  frame_index_ = mm.frame_index;
+  for (std::size_t c = 0; c < cfg.feet.size(); ++c) {
+    const MpcFootSpec& f = cfg.feet[c];
+    const int i = contact_index_[c];
     rpc::wbc::Task* t = arch.tci().find_task(f.pos_task);
     if (t == nullptr || t->dim() != 3) {
       throw ConfigError(where + ".feet." + f.contact + ".pos_task: '" + f.pos_task + "' is not a link_pos task");
@@ -72,52 +69,11 @@ MpcCoordinator::MpcCoordinator(ControlArchitecture& arch, const MpcLocomotionCon
     swing_ori_task_.push_back(o);
     rf_.push_back(std::make_unique<ReactionForceManager>(*arch.force_managers()[static_cast<std::size_t>(i)],
                                                          cfg.force_ramp));
+    surface_.push_back(mm.config.mpc.contacts[c].type == rpc::mpc::ContactType::Surface ? 1 : 0);
   }
-  // The single rigid body and the nominal footholds of the standing robot (nominal posture,
-  // base at the origin, level).
   const auto& model = robot.model();
-  Eigen::VectorXd q = rpc::model::neutral_configuration(model);
-  for (const auto& [name, value] : cc.nominal_posture) {
-    q[model.joints()[static_cast<std::size_t>(model.joint_index(name))].idx_q] = value;
-  }
-  robot.update(q, Eigen::VectorXd::Zero(model.nv()));
-  const Eigen::Vector3d com = robot.com();
-  rpc::mpc::LocomotionMpcConfig lc;
-  lc.mpc.horizon = cfg.horizon;
-  lc.mpc.dt = cfg.dt;
-  lc.mpc.mass = robot.data().mass;
-  lc.mpc.body_inertia = robot.centroidal_inertia().bottomRightCorner<3, 3>();
-  lc.mpc.gravity = Eigen::Vector3d(0.0, 0.0, -cc.gravity);
-  lc.mpc.state_weight = cfg.state_weight;
-  lc.mpc.terminal_weight_scale = cfg.terminal_weight_scale;
-  lc.mpc.input_weight.setConstant(cfg.input_weight);
-  for (int c = 0; c < nc_; ++c) {
-    const ContactSpec& k = cc.contacts[static_cast<std::size_t>(contact_index_[static_cast<std::size_t>(c)])];
-    rpc::mpc::ContactSpec s;
-    s.name = k.name;
-    s.type = k.type == "surface" ? rpc::mpc::ContactType::Surface : rpc::mpc::ContactType::Point;
-    s.mu = k.mu;
-    s.fz_max = k.max_fz;
-    s.half_length = k.half_length;
-    s.half_width = k.half_width;
-    lc.mpc.contacts.push_back(s);
-    const MpcFootSpec& fs = cfg.feet[static_cast<std::size_t>(c)];
-    const Eigen::Vector3d p = robot.frame_pose(frame_index_[static_cast<std::size_t>(c)]).p;
-    if (fs.has_foothold) {
-      lc.hip_H.emplace_back(fs.foothold.x(), fs.foothold.y(), 0.0);
-    } else {
-      lc.hip_H.emplace_back(p.x() - com.x(), p.y() - com.y(), 0.0);
-    }
-    surface_.push_back(s.type == rpc::mpc::ContactType::Surface ? 1 : 0);
-  }
-  lc.height = height_;
-  lc.foot_placement = cfg.foot_placement;
-  lc.foot_placement.height = height_;
-  lc.foot_placement.gravity = cc.gravity;
-  lc.contact_events = cfg.contact_events;
   try {
-    loco_ = std::make_unique<rpc::mpc::LocomotionMpc>(lc, stand_);
-    if (gait_.num_feet() != nc_) throw std::invalid_argument("gait '" + cfg.gait + "' does not have one entry per foot");
+    loco_ = std::make_unique<rpc::mpc::LocomotionMpc>(mm.config, stand_);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(where + ": " + e.what());
   }
@@ -215,7 +171,14 @@ void MpcCoordinator::start(double t) {
   arch_.wbc_solver().set_wbic_weights(cfg_.w_floating, cfg_.w_rf);
   if (cfg_.lambda_rf > 0.0) arch_.wbc_solver().set_ihwbc_lambda_rf(cfg_.lambda_rf);
   const int64_t t_us = std::llround(t * 1e6);
-  next_mpc_us_ = t_us;  // the first MPC update now
+  // The first MPC update now; with mpc.process at the next tick (its request is parked there:
+  // this tick is already running), with the reset.
+  next_mpc_us_ = cfg_.process ? t_us + 1 : t_us;
+  plan_valid_ = false;
+  reset_pending_ = true;
+  awaiting_ = received_ = lost_ = false;
+  misses_ = 0;
+  prepared_us_ = requested_us_ = -1;
   const int64_t b = boundary_us(cfg_);
   const int64_t earliest = t_us + std::llround(cfg_.start_delay * 1e6);
   gait_start_us_ = ((earliest + b - 1) / b) * b;
@@ -333,20 +296,39 @@ void MpcCoordinator::run_mpc(double t) {
   }
   in_.command = rpc::mpc::VelocityCommand{command_.x(), command_.y(), command_.z()};
   const rpc::mpc::MpcSolution& s = loco_->update(in_);
-  build_us_ = loco_->mpc().last_build_us();
-  solve_us_ = loco_->mpc().last_solve_us();
+  plan_.build_us = loco_->mpc().last_build_us();
+  plan_.solve_us = loco_->mpc().last_solve_us();
+  plan_.status = static_cast<int>(s.status);
+  plan_.ok = s.ok();
+  for (int c = 0; c < nc_; ++c) {
+    plan_.wrench.col(c) = s.wrench_at(0, c);
+    plan_.foot_target.col(c) = loco_->foot_target(c);
+  }
+  for (int k = 0; k < 2 && k + 1 < s.states.cols(); ++k) {
+    plan_.com_pos.col(k) = s.states.col(k + 1).segment<3>(rpc::mpc::kPos);
+    plan_.com_vel.col(k) = s.states.col(k + 1).segment<3>(rpc::mpc::kVel);
+  }
+  if (s.states.cols() < 3) plan_.ok = false;  // (the body targets need x_1, x_2)
+  plan_ready_ = true;
+  apply_plan(t);
+}
+
+// The plan in plan_ (the local MPC's or rpc_mpc's, plan_received()): forces, swing targets.
+void MpcCoordinator::apply_plan(double t) {
+  build_us_ = plan_.build_us;
+  solve_us_ = plan_.solve_us;
   ++updates_;
-  if (s.ok()) {
-    for (int c = 0; c < nc_; ++c) force_.col(c) = s.wrench_at(0, c);
+  if (plan_.ok) {
+    force_ = plan_.wrench;
+    plan_valid_ = true;
   } else {
     ++failures_;  // the previous forces stay
   }
   t_plan_ = t;
-  plan_ready_ = true;
   for (int c = 0; c < nc_; ++c) {
     const auto cu = static_cast<std::size_t>(c);
     if (contact_[cu] || !swing_[cu].active()) continue;
-    Eigen::Vector3d target = loco_->foot_target(c);
+    Eigen::Vector3d target = plan_.foot_target.col(c);
     target.z() = ground_z_[cu] - cfg_.touchdown_depth;
     swing_[cu].retarget(t, target);
     ori1_[cu] = sole_target(swing_[cu].t1() - t);
@@ -360,7 +342,7 @@ void MpcCoordinator::update_feet(double t) {
     const bool sched = gait.in_stance(c, t);
     if (contact_[cu]) {
       if (!sched && scheduled_[cu]) {  // scheduled lift-off
-        Eigen::Vector3d target = loco_->foot_target(c);
+        Eigen::Vector3d target = plan_.foot_target.col(c);
         target.z() = ground_z_[cu] - cfg_.touchdown_depth;
         if (swing_[cu].start(t, gait.next_touchdown(c, t), foot_pos_.col(c), target)) {
           contact_[cu] = 0;
@@ -478,28 +460,32 @@ void MpcCoordinator::update_body(double t, double dt) {
 // The CoM and heading targets from the MPC's prediction (states after step 0 and 1 of the last
 // plan, interpolated at t), so the CoM task does not fight the sway the MPC plans.
 void MpcCoordinator::update_body_from_mpc(double t, double dt) {
-  const rpc::mpc::MpcSolution& s = loco_->solution();
-  if (!s.ok() || s.states.cols() < 3) {
+  if (!plan_valid_ || !plan_.ok) {
     p_des_ = in_.x0.segment<3>(rpc::mpc::kPos);
   } else {
     const double h = loco_->config().mpc.dt;
     const double a = std::clamp((t - t_plan_) / h, 0.0, 2.0);
     const int k = a < 1.0 ? 0 : 1;
     const double w = a - k;
-    const auto x0 = s.states.col(k), x1 = s.states.col(k + 1);
-    p_des_ = (1.0 - w) * x0.segment<3>(rpc::mpc::kPos) + w * x1.segment<3>(rpc::mpc::kPos);
-    v_des_ = (1.0 - w) * x0.segment<3>(rpc::mpc::kVel) + w * x1.segment<3>(rpc::mpc::kVel);
+    // x_0 is the plan's input state (plan_x0_), x_1, x_2 its predictions
+    const Eigen::Vector3d p0 = k == 0 ? plan_x0_.segment<3>(rpc::mpc::kPos) : Eigen::Vector3d(plan_.com_pos.col(0));
+    const Eigen::Vector3d v0 = k == 0 ? plan_x0_.segment<3>(rpc::mpc::kVel) : Eigen::Vector3d(plan_.com_vel.col(0));
+    p_des_ = (1.0 - w) * p0 + w * plan_.com_pos.col(k);
+    v_des_ = (1.0 - w) * v0 + w * plan_.com_vel.col(k);
   }
   advance_heading(dt);
   set_body_targets(v_des_);
 }
 
-void MpcCoordinator::step(double t) {
-  const double dt = std::clamp(t - t_prev_, 0.0, 0.01);
-  t_prev_ = t;
+// The command ramp and the gait switches of the tick at t (once per tick: from request_due()
+// before the tick with mpc.process, else from step()).
+void MpcCoordinator::prepare(double t) {
   const int64_t t_us = std::llround(t * 1e6);
-  ramp_command(dt);
-  measure();
+  if (prepared_us_ == t_us) return;
+  prepared_us_ = t_us;
+  dt_ = std::clamp(t - t_prev_, 0.0, 0.01);
+  t_prev_ = t;
+  ramp_command(dt_);
   // gait switches
   if (standing_gait_ && !stopping_ && cfg_.gait != "stand" && t_us >= gait_start_us_) {
     loco_->set_gait(gait_);
@@ -517,11 +503,79 @@ void MpcCoordinator::step(double t) {
       next_mpc_us_ = t_us;
     }
   }
+}
+
+bool MpcCoordinator::request_due(double t) {
+  const int64_t t_us = std::llround(t * 1e6);
+  if (!running_ || !cfg_.process || lost_ || requested_us_ == t_us) return false;
+  prepare(t);
+  if (t_us < next_mpc_us_) return false;
+  // the request from the previous tick's state (measure() and update_feet() of that tick)
+  in_.time = t;
+  if (predictor_ != nullptr) predict_joints(t);
+  in_.foot_pos = foot_pos_;
+  for (int c = 0; c < nc_; ++c) {
+    in_.foot_yaw(c) = foot_yaw_(c);
+    in_.measured_contact[static_cast<std::size_t>(c)] = contact_[static_cast<std::size_t>(c)];
+  }
+  in_.command = rpc::mpc::VelocityCommand{command_.x(), command_.y(), command_.z()};
+  request_x0_ = in_.x0;
+  request_reset_ = reset_pending_;
+  reset_pending_ = false;
+  requested_us_ = t_us;
+  ++request_id_;
+  if (request_id_ <= 0) request_id_ = 1;
+  awaiting_ = true;
+  received_ = false;
+  return true;
+}
+
+void MpcCoordinator::plan_received() {
+  if (!awaiting_) return;
+  awaiting_ = false;
+  received_ = true;
+}
+
+void MpcCoordinator::plan_missed() {
+  if (!awaiting_) return;
+  awaiting_ = false;
+  received_ = false;
+}
+
+void MpcCoordinator::step(double t) {
+  const int64_t t_us = std::llround(t * 1e6);
+  prepare(t);
+  const double dt = dt_;
+  measure();
   if (t_us >= next_mpc_us_) {
-    run_mpc(t);
+    if (!cfg_.process) {
+      plan_x0_ = in_.x0;  // (run_mpc's input: this tick's state)
+      run_mpc(t);
+    } else if (requested_us_ == t_us && received_) {  // rpc_mpc's answer to this tick's request
+      plan_ = incoming_;  // (same sizes: no allocation)
+      plan_x0_ = request_x0_;
+      received_ = false;
+      misses_ = 0;
+      apply_plan(t);
+    } else if (!lost_) {  // no plan (timeout, or nobody asked): the previous forces and targets, counted
+      awaiting_ = false;
+      ++misses_;
+      ++misses_total_;
+      if (misses_ >= cfg_.process_max_misses && !lost_) {
+        lost_ = true;
+        request_stop();
+      }
+    }
     while (next_mpc_us_ <= t_us) next_mpc_us_ += dt_us_;
   }
   update_feet(t);
+  if (lost_ && standing_gait_) {  // no MPC any more: the feet down share the weight equally
+    int n = 0;
+    for (int c = 0; c < nc_; ++c) n += contact_[static_cast<std::size_t>(c)] ? 1 : 0;
+    const double fz = n > 0 ? -loco_->config().mpc.mass * loco_->config().mpc.gravity.z() / n : 0.0;
+    force_.setZero();
+    for (int c = 0; c < nc_; ++c) force_(2, c) = contact_[static_cast<std::size_t>(c)] ? fz : 0.0;
+  }
   // reaction forces of the stance feet
   const rpc::mpc::GaitTable& gait = loco_->gait();
   bool all_down = true;

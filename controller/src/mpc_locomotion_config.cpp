@@ -38,7 +38,7 @@ void load_mpc_locomotion_config(const Config& m, const rpc::robot::RobotDescript
   m.check_keys({"feet", "horizon", "dt", "gait", "gait_period", "height", "start_delay", "state_weight",
                 "terminal_weight_scale", "input_weight", "wbic", "force_ramp", "swing", "foot_placement",
                 "contact_events", "velocity", "position_error_max", "yaw_error_max", "stop", "double_support",
-                "body_reference", "ihwbc", "inertia", "angular_velocity"});
+                "body_reference", "ihwbc", "inertia", "angular_velocity", "process"});
   for (const Config& f : m.list("feet")) {
     f.check_keys({"contact", "pos_task", "ori_task", "foothold"});
     MpcFootSpec s;
@@ -160,6 +160,15 @@ void load_mpc_locomotion_config(const Config& m, const rpc::robot::RobotDescript
     s.check_keys({"speed", "settle_time"});
     cfg.stop_speed = positive(s, "speed", cfg.stop_speed);
     cfg.settle_time = non_negative(s, "settle_time", cfg.settle_time);
+  }
+  if (m.has("process")) {
+    const Config p = m.child("process");
+    p.check_keys({"enabled", "plan_timeout", "max_misses"});
+    cfg.process = p.get_or<bool>("enabled", cfg.process);
+    cfg.process_timeout = positive(p, "plan_timeout", cfg.process_timeout);
+    if (cfg.process_timeout > 1.5) throw ConfigError(p.where("plan_timeout", "must be <= 1.5 s (below the bridge's lockstep timeout)"));
+    cfg.process_max_misses = p.get_or<int>("max_misses", cfg.process_max_misses);
+    if (cfg.process_max_misses < 1) throw ConfigError(p.where("max_misses", "must be >= 1"));
   }
   try {
     cfg.swing.validate();

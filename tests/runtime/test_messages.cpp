@@ -10,6 +10,7 @@
 #include "rpc/joint_command_t.hpp"
 #include "rpc/locomotion_plan_t.hpp"
 #include "rpc/mpc_plan_t.hpp"
+#include "rpc/mpc_request_t.hpp"
 #include "rpc/process_status_t.hpp"
 #include "rpc/sensors_t.hpp"
 #include "rpc/state_t.hpp"
@@ -157,8 +158,34 @@ TEST(Messages, MpcPlanMultiDimensionalArrays) {
   m.com_pos.assign(10, std::vector<double>(3, 0.0));
   m.base_rpy.assign(10, std::vector<double>(3, 0.0));
   m.foot_target.assign(4, std::vector<double>(3, 0.0));
+  m.moment.assign(10, std::vector<std::vector<double>>(4, std::vector<double>(3, 0.0)));
+  m.moment[2][1][0] = -3.5;
+  m.com_vel.assign(10, std::vector<double>(3, 0.0));
+  m.com_vel[9][0] = 0.3;
+  m.request_id = 7;
   const auto back = decode<rpc::mpc_plan_t>(encode(m));
   EXPECT_DOUBLE_EQ(back.force[9][3][2], 42.0);
+  EXPECT_DOUBLE_EQ(back.moment[2][1][0], -3.5);
+  EXPECT_DOUBLE_EQ(back.com_vel[9][0], 0.3);
+  EXPECT_EQ(back.request_id, 7);
+}
+
+TEST(Messages, MpcRequestCountSizedArrays) {
+  rpc::mpc_request_t m{};
+  m.request_id = 3;
+  m.num_contacts = 2;
+  m.foot_pos.assign(2, std::vector<double>(3, 0.0));
+  m.foot_pos[1][2] = 0.01;
+  m.foot_yaw.assign(2, 0.0);
+  m.measured_contact.assign(2, 1);
+  m.num_joints = 27;
+  m.num_samples = 13;
+  m.joint_plan.assign(13, std::vector<double>(27, 0.0));
+  m.joint_plan[12][26] = 1.5;
+  const auto back = decode<rpc::mpc_request_t>(encode(m));
+  EXPECT_DOUBLE_EQ(back.foot_pos[1][2], 0.01);
+  EXPECT_DOUBLE_EQ(back.joint_plan[12][26], 1.5);
+  EXPECT_EQ(back.request_id, 3);
 }
 
 // Every message published at the servo rate must fit one UDP datagram so LCM

@@ -17,6 +17,7 @@
 #include "rpc/joint_command_t.hpp"
 #include "rpc/locomotion_plan_t.hpp"
 #include "rpc/mpc_plan_t.hpp"
+#include "rpc/mpc_request_t.hpp"
 #include "rpc/operator_command_t.hpp"
 #include "rpc/plan_request_t.hpp"
 #include "rpc/pose_t.hpp"
@@ -43,7 +44,7 @@ std::vector<uint8_t> encode(const Msg& m) {
 
 #define RPC_ALL_TYPES(X)                                                                             \
   X(contact_phase_t) X(controller_status_t) X(estop_t) X(footstep_t) X(ground_truth_t) X(hermite_segment_t) \
-  X(imu_t) X(joint_command_t) X(locomotion_plan_t) X(mpc_plan_t) X(operator_command_t) X(plan_request_t) \
+  X(imu_t) X(joint_command_t) X(locomotion_plan_t) X(mpc_plan_t) X(mpc_request_t) X(operator_command_t) X(plan_request_t) \
   X(pose_t) X(process_status_t) X(robot_description_t) X(sensors_t) X(state_t) X(task_gains_t)           \
   X(teleop_target_t) X(wrench_disturbance_t)
 

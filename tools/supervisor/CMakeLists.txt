@@ -2,7 +2,7 @@
 # process, --in-process).
 add_executable(rpc_supervisor supervisor_main.cpp launch_file.cpp process_group.cpp process_monitor.cpp in_process.cpp)
 target_link_libraries(rpc_supervisor PRIVATE rpc_bus rpc_auth rpc_config rpc_runtime rpc_node
-  rpc_sim_bridge_node rpc_estimator_node rpc_planner_node rpc_controller_node rpc_scenario_node rpc_pd_hold_node)
+  rpc_sim_bridge_node rpc_estimator_node rpc_planner_node rpc_controller_node rpc_mpc_node rpc_scenario_node rpc_pd_hold_node)
 target_compile_definitions(rpc_supervisor PRIVATE RPC_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 # rpc_heartbeat: the smallest real process (publishes PROCESS_STATUS at 10 Hz,

@@ -8,6 +8,7 @@
 #include "../pd_hold/pd_hold_node.hpp"
 #include "../scenario/scenario_node.hpp"
 #include "rpc/controller/controller_node.hpp"
+#include "rpc/controller/mpc_node.hpp"
 #include "rpc/estimator/estimator_node.hpp"
 #include "rpc/bus/log_writer.hpp"
 #include "rpc/node/in_process_host.hpp"
@@ -31,6 +32,7 @@ Factory factory_of(const std::string& exec) {
   if (name == "estimator") return &rpc::estimator::EstimatorNode::make;
   if (name == "planner") return &rpc::planner::PlannerNode::make;
   if (name == "controller") return &rpc::controller::ControllerNode::make;
+  if (name == "rpc_mpc") return &rpc::controller::MpcNode::make;
   if (name == "rpc_scenario") return &rpc::tools::ScenarioNode::make;
   if (name == "rpc_pd_hold") return &rpc::tools::PdHoldNode::make;
   return nullptr;

@@ -2,6 +2,7 @@
 //
 //   --config config/controller/<robot>.yaml [--input state|ground_truth] [--wbc ihwbc|wbic]
 //   [--mpc-inertia nominal|predicted]   (overrides wbc: and mpc.inertia of the file)
+//   [--mpc-process true|false]          (overrides mpc.process.enabled: the MPC in rpc_mpc)
 //
 // Every STATE (or, with --input ground_truth, every SENSORS + GROUND_TRUTH pair of the same seq,
 // assembled into a preallocated RobotState) runs one tick and publishes JOINT_COMMAND with the
@@ -22,6 +23,13 @@
 // and MPC_PLAN (forces, schedule, predicted CoM / rpy, foot targets, build and solve times) is
 // published after every MPC update (at the MPC rate, inside the tick). A STATE that is stale, out of order, of the wrong size or not finite is refused and
 // counted (no command: in lockstep the bridge times out and applies its policy).
+// mpc.process (the MPC in rpc_mpc): an MPC tick publishes MPC_REQUEST (the coordinator's request
+// from the previous tick's state, MpcCoordinator::request_due) and is held like the walking
+// plan's tick until the MPC_PLAN of that request_id arrives (the held tick then runs at once, in
+// the plan's handler) or mpc.process.plan_timeout of wall time passes (then it runs with the
+// previous forces: a miss, counted; max_misses in a row: mpc-stop). A plan for another request
+// or with counts that are not the config's is refused (counted). The controller publishes no
+// MPC_PLAN of its own then.
 // Real-time: the tick (decode, pairing, the architecture update, encode, publish) does not
 // allocate once warm (tests/controller: the node driven over a MemoryBus under an AllocGuard).
 #pragma once
@@ -41,6 +49,7 @@
 #include "rpc/joint_command_t.hpp"
 #include "rpc/locomotion_plan_t.hpp"
 #include "rpc/mpc_plan_t.hpp"
+#include "rpc/mpc_request_t.hpp"
 #include "rpc/node/event_queue.hpp"
 #include "rpc/node/node.hpp"
 #include "rpc/operator_command_t.hpp"
@@ -86,6 +95,8 @@ class ControllerNode final : public rpc::node::Node {
   /// Applies a TELEOP target; nullptr when taken, else the reason it was refused.
   const char* take_teleop(const rpc::teleop_target_t& m);
   void on_plan(const rpc::locomotion_plan_t& m);
+  void on_mpc_plan(const rpc::mpc_plan_t& m);
+  void publish_mpc_request(const rpc::interface::RobotState& s);
   void run_parked_tick(int64_t now_mono_us);
   void publish_plan_request();
   void publish_command(const rpc::interface::RobotState& s);
@@ -119,6 +130,7 @@ class ControllerNode final : public rpc::node::Node {
   rpc::controller_status_t status_msg_{};
   rpc::plan_request_t request_msg_{};
   rpc::mpc_plan_t mpc_plan_msg_{};  ///< sized once (MPC configs only)
+  rpc::mpc_request_t mpc_request_msg_{};  ///< sized once (mpc.process only)
   rpc::planning::PlanRequest request_;
   rpc::planning::LocomotionPlan incoming_;
   // timed events
@@ -133,6 +145,7 @@ class ControllerNode final : public rpc::node::Node {
   double now_ = 0.0;
   int64_t ticks_ = 0;
   bool parked_ = false;
+  bool parked_mpc_ = false;  ///< parked_ for an MPC_PLAN (else for a LOCOMOTION_PLAN)
   int64_t parked_deadline_us_ = 0;
   std::string plan_reason_;
 };

@@ -32,6 +32,17 @@
 //  6. body: CoM task = integrated command (kept within position_error_max of the measured
 //     CoM), height above the stance feet, commanded velocity; torso orientation = level at the
 //     integrated heading (within yaw_error_max), commanded yaw rate.
+// mpc.process (the MPC in its own process, rpc_mpc): the MPC tick is split. Before the tick's
+// update the node asks request_due(t): when the tick at t is an MPC tick the coordinator ramps
+// the command, switches the gait and fills input() from the previous tick's measured state
+// (feet, contact decisions, x0: one tick older than in the controller), with reset (the first
+// request after start()) and the gait (stand / configured) for rpc_mpc's LocomotionMpc; the node
+// publishes MPC_REQUEST and parks the tick until the MPC_PLAN of that request id
+// (incoming(), plan_received()) or the timeout (plan_missed()). The tick then applies the plan
+// where it would have read LocomotionMpc: first-step wrenches, foot targets, predicted CoM and
+// velocity of steps 1, 2 (body_reference: mpc), status, build / solve times. A missed plan keeps
+// the previous forces and targets (counted); process.max_misses consecutive misses stop the MPC
+// locomotion (request_stop(): feet down, Balance). The local LocomotionMpc then only holds the gait.
 // Real-time safety: everything is allocated in the constructor; start/step/finish and the
 // operator calls never allocate or throw (tests/controller: MpcTicksDoNotAllocate).
 #pragma once
@@ -54,6 +65,18 @@
 namespace rpc::controller {
 
 class ControlArchitecture;
+
+/// What the coordinator applies of an MPC plan (the controller's LocomotionMpc or MPC_PLAN).
+struct MpcPlanView {
+  explicit MpcPlanView(int num_feet = 0);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> wrench;       ///< first-step [f; m] of every foot, world
+  Eigen::Matrix<double, 3, Eigen::Dynamic> foot_target;  ///< next touchdown of every foot, world
+  Eigen::Matrix<double, 3, 2> com_pos = Eigen::Matrix<double, 3, 2>::Zero();  ///< x_1, x_2 CoM
+  Eigen::Matrix<double, 3, 2> com_vel = Eigen::Matrix<double, 3, 2>::Zero();  ///< x_1, x_2 CoM velocity
+  bool ok = false;   ///< the solve succeeded
+  int status = 0;    ///< solver status (0 ok)
+  double build_us = 0.0, solve_us = 0.0;
+};
 
 class MpcCoordinator {
  public:
@@ -97,12 +120,35 @@ class MpcCoordinator {
   double last_solve_us() const { return solve_us_; }
   int64_t mpc_updates() const { return updates_; }
   int64_t mpc_failures() const { return failures_; }
+  // ---- mpc.process: the MPC in rpc_mpc (see above) ----
+  bool remote() const { return cfg_.process; }
+  /// True (once per t) when the tick at t runs an MPC update remotely: input(), request_id(),
+  /// request_reset(), request_gait() are then the request to publish.
+  bool request_due(double t);
+  const rpc::mpc::LocomotionInput& input() const { return in_; }
+  int32_t request_id() const { return request_id_; }
+  bool request_reset() const { return request_reset_; }
+  /// 0: stand, 1: the configured gait.
+  int request_gait() const { return standing_gait_ ? 0 : 1; }
+  bool awaiting_plan() const { return awaiting_; }
+  /// The node writes the answer here, then calls plan_received().
+  MpcPlanView& incoming() { return incoming_; }
+  void plan_received();
+  /// The plan did not arrive in time (the tick runs with the previous forces).
+  void plan_missed();
+  int64_t plan_misses() const { return misses_total_; }
+  int consecutive_misses() const { return misses_; }
+  /// max_misses consecutive misses stopped the MPC locomotion (until the next start()).
+  bool process_lost() const { return lost_; }
+  const MpcPlanView& plan() const { return plan_; }
   bool foot_in_contact(int c) const { return contact_[static_cast<std::size_t>(c)] != 0; }
   const MpcLocomotionConfig& config() const { return cfg_; }
   /// VI-MPC: the predicted joints of the last MPC update (nq - 7 rows, column k at t + k dt).
   const Eigen::MatrixXd& joint_plan() const { return joint_plan_; }
 
  private:
+  void prepare(double t);
+  void apply_plan(double t);
   void measure();
   void predict_joints(double t);
   void run_mpc(double t);
@@ -150,6 +196,18 @@ class MpcCoordinator {
   bool plan_ready_ = false;
   double build_us_ = 0.0, solve_us_ = 0.0;
   int64_t updates_ = 0, failures_ = 0;
+  double dt_ = 0.0;          // this tick's dt (prepare())
+  int64_t prepared_us_ = -1;  // prepare() ran for this tick
+  MpcPlanView plan_, incoming_;
+  rpc::mpc::Vector12d plan_x0_ = rpc::mpc::Vector12d::Zero();     // the input state of plan_
+  rpc::mpc::Vector12d request_x0_ = rpc::mpc::Vector12d::Zero();  // that of the pending request
+  bool plan_valid_ = false;  // plan_ holds a plan since start()
+  // mpc.process
+  int64_t requested_us_ = -1;
+  int32_t request_id_ = 0;
+  bool request_reset_ = false, reset_pending_ = false, awaiting_ = false, received_ = false, lost_ = false;
+  int misses_ = 0;
+  int64_t misses_total_ = 0;
 };
 
 }  // namespace rpc::controller

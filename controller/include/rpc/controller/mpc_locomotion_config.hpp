@@ -46,6 +46,12 @@
 //     yaw_error_max: 0.2             # [rad] likewise for the heading
 //     stop: {speed: 0.05, settle_time: 0.3}   # mpc-stop: feet down once |command| < speed, then
 //                                    # stand this long before Balance
+//     process: {enabled: false, plan_timeout: 0.2, max_misses: 3}
+//                                    # enabled: the MPC runs in rpc_mpc (MPC_REQUEST -> MPC_PLAN,
+//                                    # the MPC tick parked until the plan; controller --mpc-process
+//                                    # true|false overrides it); plan_timeout [s] of wall time a parked tick waits
+//                                    # (then the previous forces, counted); after max_misses
+//                                    # consecutive misses: mpc-stop (feet down, Balance)
 #pragma once
 
 #include <Eigen/Core>
@@ -104,6 +110,9 @@ struct MpcLocomotionConfig {
   double yaw_error_max = 0.2;
   double stop_speed = 0.05;
   double settle_time = 0.3;
+  bool process = false;           ///< process.enabled: the MPC in rpc_mpc
+  double process_timeout = 0.2;   ///< process.plan_timeout [s] (wall time)
+  int process_max_misses = 3;     ///< process.max_misses
 
   bool enabled() const { return !feet.empty(); }
 };

@@ -39,7 +39,8 @@ class MemoryBus final : public Bus {
   };
   void push(std::string_view channel, const uint8_t* data, int size, uint64_t source);
   static constexpr std::size_t kChannelCapacity = 64;  ///< LCM's longest channel name
-  static constexpr std::size_t kDataCapacity = 2048;   ///< every servo-rate message fits
+  static constexpr std::size_t kDataCapacity = 8192;   ///< every servo-rate message fits, and MPC_PLAN /
+                                                         ///< MPC_REQUEST (~3 KB with the VI-MPC's joints)
   static void reserve(Slot& s);
 
   Bus* mirror_;
