@@ -8,6 +8,8 @@
 //   mpc-stop: back to Balance, every foot down, standing still.
 // MuJoCo and ODE, every case. Every case prints one [mpc] line (and the
 // forward runs the MPC's build / solve split and the controller tick, docs/performance.md).
+// The MPC in its own process (mpc.process, rpc_mpc; *_process launches): the humanoid walk and
+// the trot forward, same bounds, printed as "rpc_mpc" next to the in-controller lines.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -114,11 +116,40 @@ void report_timing(const MpcLog& r, const char* what) {
               what, p50, p99, mx, b50, b99);
 }
 
+/// The MPC in its own process (mpc.process): every MPC_PLAN is rpc_mpc's answer to a request, the
+/// ids in order, none missing (no timeout: the controller counted no miss).
+void expect_remote(const MpcLog& r, const char* what) {
+  ASSERT_FALSE(r.mpc_plans.empty());
+  int32_t prev = 0;
+  int gaps = 0, own = 0;
+  for (const auto& p : r.mpc_plans) {
+    if (p.request_id <= 0) ++own;
+    if (prev > 0 && p.request_id != prev + 1) ++gaps;
+    prev = p.request_id;
+  }
+  EXPECT_EQ(own, 0) << "MPC_PLANs not from rpc_mpc (the controller must not publish its own)";
+  EXPECT_EQ(gaps, 0) << "MPC_REQUESTs not answered in order";
+  int misses = 0;
+  for (const auto& ps : r.process) {
+    if (ps.name == "controller" && std::string(ps.last_error).find("MPC_PLAN") != std::string::npos) ++misses;
+  }
+  EXPECT_EQ(misses, 0) << "the controller reported a missed MPC_PLAN";
+  double b50 = 0.0, b99 = 0.0;
+  for (const auto& ps : r.process) {
+    if (ps.name != "rpc_mpc" || seconds(ps.utime) < kMeasureFrom) continue;
+    b50 = std::max(b50, ps.compute_p50_us);
+    b99 = std::max(b99, ps.compute_p99_us);
+  }
+  std::printf("[mpc] %s rpc_mpc: %zu plans for requests 1..%d; its handler (LocomotionMpc::update + MPC_PLAN fill) "
+              "worst window p50 %.0f us, p99 %.0f us\n",
+              what, r.mpc_plans.size(), prev, b50, b99);
+}
+
 class MpcTrotMujoco : public ::testing::TestWithParam<LaunchMode> {};
 class MpcTrotOde : public ::testing::TestWithParam<LaunchMode> {};
 class MpcTrotMujocoInProcess : public ::testing::TestWithParam<LaunchMode> {};  // (launch_mode.hpp)
 
-void forward(const char* launch, int salt, const char* what, LaunchMode mode) {
+void forward(const char* launch, int salt, const char* what, LaunchMode mode, bool remote = false) {
   const MpcLog r = run_mpc_launch(launch, salt, 600.0, mode);
   expect_ran(r, 17.5);
   const MeanVelocity m = mean_velocity(r, kMeasureFrom, kMeasureTo);
@@ -131,6 +162,7 @@ void forward(const char* launch, int salt, const char* what, LaunchMode mode) {
   EXPECT_NEAR(m.vx, 0.5, 0.05);
   EXPECT_NEAR(m.vy, 0.0, 0.05);
   report_timing(r, what);
+  if (remote) expect_remote(r, what);
   expect_stood(r, 15.0);
 }
 
@@ -180,7 +212,7 @@ void push(const char* launch, int salt, const char* what, LaunchMode mode) {
 // then [0.2, 0, 0.4] from 11 s to 15 s (a 90 deg left turn), mpc-stop, Balance.
 class MpcHumanoid : public ::testing::TestWithParam<LaunchMode> {};
 
-void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mode) {
+void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mode, bool remote = false) {
   const MpcLog r = run_mpc_launch(launch, salt, 1200.0, mode);
   expect_ran(r, 18.0);
   const MeanVelocity f = mean_velocity(r, 5.0, 11.0);
@@ -204,6 +236,7 @@ void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mo
   EXPECT_NEAR(t.yaw_rate, 0.4, 0.06);
   EXPECT_NEAR(turn_deg, 90.0, 13.5);
   report_timing(r, what);
+  if (remote) expect_remote(r, what);
   expect_stood(r, 15.0);
 }
 
@@ -290,6 +323,12 @@ TEST_P(MpcHumanoid, MuJoCoWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
 TEST_P(MpcHumanoid, OdeWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
   humanoid_walk("humanoid_walk_ode_kf", 932, "ODE", GetParam());
 }
+// The MPC in its own process (rpc_mpc; the controller's request from the previous tick's state,
+// the tick held until the plan): the same bounds as in the controller.
+TEST_P(MpcHumanoid, MuJoCoMpcProcessWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
+  const char* what = GetParam() == LaunchMode::kInProcess ? "MuJoCo rpc_mpc (in process)" : "MuJoCo rpc_mpc";
+  humanoid_walk("humanoid_walk_mujoco_kf_process", 941, what, GetParam(), true);
+}
 INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoid, kBothModes, mode_name);
 
 void vi_against_fixed_inertia(const std::string& engine, const char* what, int salt) {
@@ -324,6 +363,10 @@ TEST(ViMpcClosedLoop, OdeArmsSwingingWhileTurning) { vi_against_fixed_inertia("o
 
 TEST_P(MpcTrotMujoco, ForwardHalfAMetrePerSecondThenStop) {
   forward("trot_forward_mujoco_kf", 921, "MuJoCo", GetParam());
+}
+TEST_P(MpcTrotMujoco, MpcProcessForwardHalfAMetrePerSecondThenStop) {
+  const char* what = GetParam() == LaunchMode::kInProcess ? "MuJoCo rpc_mpc (in process)" : "MuJoCo rpc_mpc";
+  forward("trot_forward_mujoco_kf_process", 942, what, GetParam(), true);
 }
 TEST_P(MpcTrotMujocoInProcess, LateralPointThreeMetresPerSecond) { lateral("trot_lateral_mujoco_kf", 922, "MuJoCo", GetParam()); }
 TEST_P(MpcTrotMujocoInProcess, TurningHalfARadianPerSecond) { turn("trot_turn_mujoco_kf", 923, "MuJoCo", GetParam()); }

@@ -17,6 +17,8 @@
 #include "rpc/bus/typed.hpp"
 #include "rpc/codec/codec.hpp"
 #include "rpc/controller/controller_node.hpp"
+#include "rpc/controller/mpc_messages.hpp"
+#include "rpc/controller/mpc_node.hpp"
 #include "rpc/estimator/estimator_node.hpp"
 #include "rpc/planner/plan_builder.hpp"
 #include "rpc/planner/planner_node.hpp"
@@ -337,6 +339,176 @@ TEST(ControllerNode, MpcTrotTickDoesNotAllocate) {
   EXPECT_EQ(allocations, 0u) << "trotting ticks with the MPC";
   EXPECT_GE(plans - plans0, 15) << "MPC_PLAN at 33 Hz";
   EXPECT_EQ(ctl.arch().mpc()->mpc_failures(), 0);
+}
+
+// The same trot with the MPC in its own node (mpc.process, rpc_mpc on the same bus): the MPC
+// tick publishes MPC_REQUEST and is held until rpc_mpc's MPC_PLAN; the controller publishes no
+// MPC_PLAN of its own; both nodes' handling allocates nothing.
+TEST(ControllerNode, MpcProcessTrotTickDoesNotAllocate) {
+  Loop loop;
+  auto c1 = context(loop.bus, "sim_bridge", {"--config", "config/sim/quadruped_mujoco.yaml"});
+  auto& sim = loop.add<rpc::sim_bridge::SimBridgeNode>(rpc::sim_bridge::SimBridgeNode::make(c1));
+  auto c2 = context(loop.bus, "estimator", {"--config", "config/estimator/quadruped.yaml", "--mode", "kf"});
+  loop.add<rpc::estimator::EstimatorNode>(rpc::estimator::EstimatorNode::make(c2));
+  auto c4 = context(loop.bus, "rpc_mpc", {"--config", "config/controller/quadruped.yaml"});
+  auto& mpc = loop.add<rpc::controller::MpcNode>(rpc::controller::MpcNode::make(c4));
+  auto c3 = context(loop.bus, "controller", {"--config", "config/controller/quadruped.yaml", "--mpc-process", "true"});
+  auto& ctl = loop.add<rpc::controller::ControllerNode>(rpc::controller::ControllerNode::make(c3));
+  int plans = 0, own = 0, requests = 0;
+  rpc::bus::subscribe<rpc::mpc_plan_t>(loop.bus, "MPC_PLAN", [&](const rpc::mpc_plan_t& p) {
+    ++plans;
+    own += p.request_id <= 0;
+  });
+  rpc::bus::subscribe<rpc::mpc_request_t>(loop.bus, "MPC_REQUEST", [&](const rpc::mpc_request_t&) { ++requests; });
+  loop.start();
+  auto run_to = [&](double t) {
+    ASSERT_TRUE(loop.step_until([&] { return sim.utime() >= static_cast<int64_t>(t * 1e6); }));
+  };
+  run_to(1.5);  // Balance
+  ASSERT_EQ(ctl.arch().locomotion().current_name(), "Balance");
+  EXPECT_EQ(requests, 0) << "no MPC_REQUEST outside MPCLocomotion";
+  rpc::operator_command_t op{};
+  op.command = "mpc-start";
+  op.command_id = 1;
+  op.source = "test";
+  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  run_to(1.6);
+  op.command = "mpc-velocity";
+  op.command_id = 2;
+  op.values = {0.3, 0.0, 0.0};
+  op.num_values = 3;
+  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  run_to(2.5);  // trotting, every buffer at its size
+  ASSERT_EQ(ctl.arch().locomotion().current_name(), "MPCLocomotion");
+  const int plans0 = plans;
+  std::size_t allocations = 0;
+  for (int k = 0; k < 600; ++k) {
+    rpc::test::AllocGuard g;
+    loop.step();  // ... controller tick, every 30 ms MPC_REQUEST -> rpc_mpc -> MPC_PLAN -> the held tick
+    allocations += g.count();
+  }
+  EXPECT_EQ(allocations, 0u) << "trotting ticks with the MPC in its own node";
+  EXPECT_GE(plans - plans0, 15) << "MPC_PLAN at 33 Hz";
+  EXPECT_EQ(plans, requests) << "every request answered";
+  EXPECT_EQ(plans, mpc.plans());
+  EXPECT_EQ(own, 0) << "the controller published an MPC_PLAN of its own";
+  EXPECT_EQ(ctl.arch().mpc()->plan_misses(), 0);
+  EXPECT_EQ(ctl.arch().mpc()->mpc_failures(), 0);
+  EXPECT_GE(ctl.arch().mpc()->mpc_updates(), plans - 1);
+}
+
+// mpc.process with no rpc_mpc running: every MPC tick waits plan_timeout (wall time) and runs with
+// the previous forces (counted); max_misses in a row stop the MPC locomotion (feet down, Balance)
+// and no more requests are sent.
+TEST(ControllerNode, MpcProcessMissingStopsIntoBalance) {
+  Loop loop;
+  auto c1 = context(loop.bus, "sim_bridge", {"--config", "config/sim/quadruped_mujoco.yaml"});
+  auto& sim = loop.add<rpc::sim_bridge::SimBridgeNode>(rpc::sim_bridge::SimBridgeNode::make(c1));
+  auto c2 = context(loop.bus, "estimator", {"--config", "config/estimator/quadruped.yaml", "--mode", "kf"});
+  loop.add<rpc::estimator::EstimatorNode>(rpc::estimator::EstimatorNode::make(c2));
+  auto c3 = context(loop.bus, "controller", {"--config", "config/controller/quadruped.yaml", "--mpc-process", "true"});
+  auto& ctl = loop.add<rpc::controller::ControllerNode>(rpc::controller::ControllerNode::make(c3));
+  int requests = 0;
+  rpc::bus::subscribe<rpc::mpc_request_t>(loop.bus, "MPC_REQUEST", [&](const rpc::mpc_request_t&) { ++requests; });
+  std::vector<rpc::ground_truth_t> truth;
+  rpc::bus::subscribe<rpc::ground_truth_t>(loop.bus, "GROUND_TRUTH", [&](const rpc::ground_truth_t& g) { truth.push_back(g); });
+  loop.start();
+  auto run_to = [&](double t) {
+    ASSERT_TRUE(loop.step_until([&] { return sim.utime() >= static_cast<int64_t>(t * 1e6); }, 200000));
+  };
+  run_to(1.5);
+  ASSERT_EQ(ctl.arch().locomotion().current_name(), "Balance");
+  rpc::operator_command_t op{};
+  op.command = "mpc-start";
+  op.command_id = 1;
+  op.source = "test";
+  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  ASSERT_TRUE(loop.step_until([&] { return ctl.parked(); }, 50)) << "the first MPC tick waits for its plan";
+  const int64_t held = sim.seq();
+  const rpc::controller::MpcCoordinator& mpc = *ctl.arch().mpc();
+  const int max_misses = mpc.config().process_max_misses;
+  const double t0 = rpc::runtime::mono_us() * 1e-6;
+  while (ctl.parked() && rpc::runtime::mono_us() * 1e-6 - t0 < 5.0) loop.step();
+  ASSERT_FALSE(ctl.parked());
+  const double waited = rpc::runtime::mono_us() * 1e-6 - t0;
+  EXPECT_GT(sim.seq(), held - 1);
+  EXPECT_GE(waited, 0.9 * mpc.config().process_timeout) << "held for plan_timeout";
+  EXPECT_EQ(mpc.plan_misses(), 1);
+  EXPECT_EQ(ctl.arch().locomotion().current_name(), "MPCLocomotion") << "one miss: still walking (previous forces)";
+  const double t_lost = rpc::runtime::mono_us() * 1e-6;
+  while (!mpc.process_lost() && rpc::runtime::mono_us() * 1e-6 - t_lost < 10.0) loop.step();
+  run_to(2.5);
+  EXPECT_EQ(mpc.plan_misses(), max_misses);
+  EXPECT_TRUE(mpc.process_lost());
+  EXPECT_EQ(requests, max_misses) << "no request after the process was declared lost";
+  EXPECT_EQ(ctl.arch().locomotion().current_name(), "Balance") << "mpc-stop: feet down, Balance";
+  const char* reason = "";
+  const double v[3] = {0.3, 0.0, 0.0};
+  EXPECT_FALSE(ctl.arch().mpc()->set_velocity(v, 3, false, &reason)) << "not walking any more";
+  double min_z = 1e9;
+  for (const auto& g : truth) min_z = std::min(min_z, g.base_pos[2]);
+  EXPECT_GT(min_z, 0.15) << "stood throughout (the scenario's fall height)";
+}
+
+// rpc_mpc refuses (and counts) requests whose counts are not the config's or that are not finite
+// (LCM's decode trusts counts: the bus checked the encoding, the node checks the sizes), a zero
+// request included, and answers a good one with its request_id.
+TEST(MpcNode, RefusesMalformedRequestsAndAnswersGoodOnes) {
+  rpc::bus::MemoryBus bus;
+  auto ctx = context(bus, "rpc_mpc", {"--config", "config/controller/humanoid.yaml", "--mpc-inertia", "predicted"});
+  auto node = rpc::controller::MpcNode::make(ctx);
+  node->start();
+  std::vector<rpc::mpc_plan_t> plans;
+  rpc::bus::subscribe<rpc::mpc_plan_t>(bus, "MPC_PLAN", [&](const rpc::mpc_plan_t& p) { plans.push_back(p); });
+  const rpc::controller::ControllerConfig cfg = rpc::controller::load_controller_config("config/controller/humanoid.yaml");
+  const int N = cfg.mpc.horizon;
+  auto good = [&] {
+    rpc::mpc_request_t m{};
+    rpc::controller::size_mpc_request(m, 2, 0, 0);
+    m.request_id = 1;
+    m.time = 2.0;
+    m.reset = true;
+    m.x0[5] = 0.69;  // CoM z
+    m.foot_pos[0] = {0.0, 0.08, 0.0};
+    m.foot_pos[1] = {0.0, -0.08, 0.0};
+    m.measured_contact = {1, 1};
+    return m;
+  };
+  rpc::mpc_request_t zero{};
+  rpc::bus::publish(bus, "MPC_REQUEST", zero);
+  rpc::mpc_request_t feet = good();
+  rpc::controller::size_mpc_request(feet, 4, 0, 0);
+  rpc::bus::publish(bus, "MPC_REQUEST", feet);
+  rpc::mpc_request_t nan = good();
+  nan.x0[3] = std::numeric_limits<double>::quiet_NaN();
+  rpc::bus::publish(bus, "MPC_REQUEST", nan);
+  rpc::mpc_request_t joints = good();
+  rpc::controller::size_mpc_request(joints, 2, 5, N + 1);  // not nq - 7
+  joints.foot_pos = good().foot_pos;
+  joints.measured_contact = {1, 1};
+  rpc::bus::publish(bus, "MPC_REQUEST", joints);
+  rpc::mpc_request_t gait = good();
+  gait.gait = 7;
+  rpc::bus::publish(bus, "MPC_REQUEST", gait);
+  bus.handle(0);
+  EXPECT_TRUE(plans.empty()) << "malformed requests are not answered";
+  EXPECT_EQ(invalid(bus, "MPC_REQUEST"), 5);
+  rpc::bus::publish(bus, "MPC_REQUEST", good());
+  rpc::mpc_request_t second = good();
+  second.request_id = 2;
+  second.reset = false;
+  second.time = 2.05;
+  rpc::bus::publish(bus, "MPC_REQUEST", second);
+  bus.handle(0);
+  ASSERT_EQ(plans.size(), 2u);
+  EXPECT_EQ(plans[0].request_id, 1);
+  EXPECT_EQ(plans[1].request_id, 2);
+  EXPECT_EQ(plans[1].status, 0);
+  EXPECT_EQ(plans[1].horizon, N);
+  EXPECT_EQ(plans[1].num_contacts, 2);
+  ASSERT_EQ(plans[1].moment.size(), static_cast<std::size_t>(N));
+  ASSERT_EQ(plans[1].com_vel.size(), static_cast<std::size_t>(N));
+  EXPECT_GT(plans[1].force[0][0][2], 50.0) << "standing: the weight on both soles";
 }
 
 // ---- scenario ------------------------------------------------------------------------------------
