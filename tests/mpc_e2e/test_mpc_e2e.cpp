@@ -329,6 +329,45 @@ TEST_P(MpcHumanoid, MuJoCoMpcProcessWalksPointThreeMetresPerSecondAndTurnsNinety
   const char* what = GetParam() == LaunchMode::kInProcess ? "MuJoCo rpc_mpc (in process)" : "MuJoCo rpc_mpc";
   humanoid_walk("humanoid_walk_mujoco_kf_process", 941, what, GetParam(), true);
 }
+// mpc.process with no rpc_mpc running (real processes, real LCM): every MPC request times out
+// (plan_timeout of wall time, the previous forces), max_misses in a row stop the MPC locomotion
+// (feet down, Balance), the velocity command at 3 s is refused, the robot stands throughout.
+TEST_P(MpcHumanoid, MuJoCoMpcProcessMissingStopsIntoBalance) {
+  const MpcLog r = run_mpc_launch("humanoid_mpc_process_missing_mujoco", 943, 600.0, GetParam());
+  ASSERT_TRUE(r.exited_ok()) << "scenario exit status " << r.exit_status << " (4: fell)";
+  EXPECT_TRUE(r.mpc_plans.empty()) << "nobody answers, and the controller publishes no MPC_PLAN of its own";
+  bool walked = false, lost = false;
+  double t_mpc = -1.0, t_balance = -1.0;
+  for (const auto& s : r.status) {
+    if (s.locomotion_state == "MPCLocomotion" && !walked) {
+      walked = true;
+      t_mpc = seconds(s.utime);
+    }
+    if (walked && s.locomotion_state == "Balance" && t_balance < 0.0) t_balance = seconds(s.utime);
+  }
+  int misses = 0;
+  for (const auto& ps : r.process) {
+    if (ps.name != "controller") continue;
+    if (std::string(ps.last_error).find("rpc_mpc lost") != std::string::npos) lost = true;
+    if (std::string(ps.last_error).find("no MPC_PLAN") != std::string::npos) ++misses;
+  }
+  bool refused = false;
+  for (const auto& s : r.status) {
+    if (s.last_operator_command == "mpc-velocity" && !s.last_operator_accepted) refused = true;
+  }
+  double min_z = 1e9;
+  for (const auto& g : r.truth) min_z = std::min(min_z, g.base_pos[2]);
+  std::printf("[mpc] no rpc_mpc: MPCLocomotion at %.2f s, back in Balance at %.2f s, min base z %.3f m, "
+              "velocity command refused: %s\n",
+              t_mpc, t_balance, min_z, refused ? "yes" : "no");
+  EXPECT_TRUE(walked);
+  EXPECT_GT(t_balance, t_mpc) << "mpc-stop after the misses: back to Balance";
+  EXPECT_LT(t_balance, 3.0) << "within max_misses MPC ticks + the stop's settle time";
+  EXPECT_TRUE(lost) << "PROCESS_STATUS names the lost MPC process";
+  EXPECT_GT(misses, 0) << "the misses are reported";
+  EXPECT_TRUE(refused) << "no walking without the MPC";
+  EXPECT_EQ(r.status.back().locomotion_state, "Balance");
+}
 INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoid, kBothModes, mode_name);
 
 void vi_against_fixed_inertia(const std::string& engine, const char* what, int salt) {
