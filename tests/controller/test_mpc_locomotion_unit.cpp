@@ -275,4 +275,8 @@ TEST(MpcLocomotion, ConfigErrorsNameFileAndKey) {
   expect_error("mpc:\n  feet:\n    - {contact: paw, pos_task: fl}\n", path + ": mpc.feet[0].contact: 'paw' is not a foot");
   expect_error("mpc:\n  gait: stand\n  feet:\n    - {contact: fl_foot, pos_task: joint}\n", path + ": mpc.feet: pos_task 'joint'");
   expect_error("mpc:\n  feet:\n    - {contact: fl_foot, pos_task: fl}\n", path + ": mpc.feet: the quadruped gait 'trot' needs 4 feet");
+  expect_error(feet + "  process: {enabled: true, plan_timeout: 0}\n", path + ": mpc.process.plan_timeout: must be > 0");
+  expect_error(feet + "  process: {plan_timeout: 3}\n", path + ": mpc.process.plan_timeout: must be <= 1.5 s");
+  expect_error(feet + "  process: {max_misses: 0}\n", path + ": mpc.process.max_misses: must be >= 1");
+  expect_error(feet + "  process: {timeout: 0.1}\n", path + ": mpc.process.timeout: unknown key");
 }
