@@ -117,18 +117,21 @@ void report_timing(const MpcLog& r, const char* what) {
 }
 
 /// The MPC in its own process (mpc.process): every MPC_PLAN is rpc_mpc's answer to a request, the
-/// ids in order, none missing (no timeout: the controller counted no miss).
+/// ids in order, none missed (the controller reported no timeout). (Gaps in the logged ids are
+/// the lcm-logger's lost fragments in multi-process runs, MPC_PLAN being 3 datagrams: printed.)
 void expect_remote(const MpcLog& r, const char* what) {
   ASSERT_FALSE(r.mpc_plans.empty());
   int32_t prev = 0;
-  int gaps = 0, own = 0;
+  int gaps = 0, own = 0, disorder = 0;
   for (const auto& p : r.mpc_plans) {
     if (p.request_id <= 0) ++own;
-    if (prev > 0 && p.request_id != prev + 1) ++gaps;
+    if (prev > 0 && p.request_id > prev + 1) ++gaps;
+    if (prev > 0 && p.request_id <= prev) ++disorder;
     prev = p.request_id;
   }
   EXPECT_EQ(own, 0) << "MPC_PLANs not from rpc_mpc (the controller must not publish its own)";
-  EXPECT_EQ(gaps, 0) << "MPC_REQUESTs not answered in order";
+  EXPECT_EQ(disorder, 0) << "MPC_REQUESTs not answered in order";
+  if (gaps > 0) std::printf("[mpc] %s: %d gaps in the logged plan ids (logger)\n", what, gaps);
   int misses = 0;
   for (const auto& ps : r.process) {
     if (ps.name == "controller" && std::string(ps.last_error).find("MPC_PLAN") != std::string::npos) ++misses;
