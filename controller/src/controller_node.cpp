@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "rpc/auth/typed.hpp"
 #include "rpc/bus/typed.hpp"
@@ -103,6 +104,15 @@ std::unique_ptr<rpc::node::Node> ControllerNode::make(rpc::node::NodeContext& ct
     if (p != "true" && p != "false") throw std::invalid_argument("--mpc-process: expected true or false");
     if (p == "true" && !cfg.mpc.enabled()) throw std::invalid_argument("--mpc-process: " + cfg.file + " has no mpc: section");
     cfg.mpc.process = p == "true";
+  }
+  if (ctx.args.has("mpc-plan-timeout")) {  // --mpc-plan-timeout S overrides mpc.process.plan_timeout
+    const std::string a = ctx.args.get("mpc-plan-timeout");
+    char* end = nullptr;
+    const double v = std::strtod(a.c_str(), &end);
+    if (end == a.c_str() || *end != '\0' || !(v > 0.0) || v > 1.5) {
+      throw std::invalid_argument("--mpc-plan-timeout: expected seconds in (0, 1.5], got '" + a + "'");
+    }
+    cfg.mpc.process_timeout = v;
   }
   const std::string input = ctx.args.get("input", "state");
   if (input != "state" && input != "ground_truth") throw std::invalid_argument("--input: expected state or ground_truth");

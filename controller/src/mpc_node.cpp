@@ -68,6 +68,11 @@ void MpcNode::on_request(const rpc::mpc_request_t& m) {
     gait_in_use_ = m.gait;
   }
   if (m.reset) loco_->reset(m.time);
+  if (m.num_joints > 0 && !predictor_ && !warned_joints_) {
+    warned_joints_ = true;
+    log().warn("MPC_REQUEST carries predicted joints but this rpc_mpc uses the nominal inertia (--mpc-inertia "
+               "predicted, as the controller's): the joints are ignored");
+  }
   in_.joint_plan = has_joints ? &joint_plan_ : nullptr;
   loco_->update(in_);
   fill_mpc_plan(*loco_, Eigen::Vector3d(in_.command.vx, in_.command.vy, in_.command.yaw_rate), plan_msg_);

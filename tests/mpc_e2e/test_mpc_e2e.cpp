@@ -332,6 +332,11 @@ TEST_P(MpcHumanoid, MuJoCoMpcProcessWalksPointThreeMetresPerSecondAndTurnsNinety
   const char* what = GetParam() == LaunchMode::kInProcess ? "MuJoCo rpc_mpc (in process)" : "MuJoCo rpc_mpc";
   humanoid_walk("humanoid_walk_mujoco_kf_process", 941, what, GetParam(), true);
 }
+TEST_P(MpcHumanoid, OdeMpcProcessWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
+  const char* what = GetParam() == LaunchMode::kInProcess ? "ODE rpc_mpc (in process)" : "ODE rpc_mpc";
+  humanoid_walk("humanoid_walk_ode_kf_process", 944, what, GetParam(), true);
+}
+
 // mpc.process with no rpc_mpc running (real processes, real LCM): every MPC request times out
 // (plan_timeout of wall time, the previous forces), max_misses in a row stop the MPC locomotion
 // (feet down, Balance), the velocity command at 3 s is refused, the robot stands throughout.
@@ -400,6 +405,25 @@ void vi_against_fixed_inertia(const std::string& engine, const char* what, int s
   EXPECT_LE(vi.velocity, nominal.velocity);
 }
 
+// VI-MPC with the MPC in its own process: the predicted joints travel in MPC_REQUEST (27 x 13),
+// rpc_mpc's InertiaPredictor uses them; the same bounds as above, next to the in-controller run.
+TEST(ViMpcClosedLoop, MuJoCoMpcProcessArmsSwingingWhileTurning) {
+  const ArmsTurnErrors local = arms_turn("humanoid_arms_turn_mujoco_predicted", 946);
+  const ArmsTurnErrors remote = arms_turn("humanoid_arms_turn_mujoco_predicted_process", 945);
+  const std::pair<const char*, const ArmsTurnErrors*> rows[] = {{"predicted, in the controller", &local},
+                                                                {"predicted, rpc_mpc", &remote}};
+  for (const auto& [name, e] : rows) {
+    std::printf("[mpc] VI-MPC (MuJoCo, KF) | %s | avg yaw-rate err %.4f | base yaw-rate err %.4f | mean yaw rate %.3f | "
+                "velocity err %.4f | mean vx, vy %.3f, %.3f | max tilt %.3f | failed %d |\n",
+                name, e->avg_yaw_rate, e->yaw_rate, e->mean_yaw_rate, e->velocity, e->mean_vx, e->mean_vy, e->max_tilt,
+                e->failed);
+    EXPECT_EQ(e->failed, 0) << name;
+    EXPECT_NEAR(e->mean_yaw_rate, 0.5, 0.075) << name << ": the turn (15 %)";
+    EXPECT_NEAR(e->mean_vx, 0.3, 0.045) << name << ": forward (15 %)";
+    EXPECT_NEAR(e->mean_vy, 0.0, 0.1) << name;
+    EXPECT_LT(e->max_tilt, 0.1) << name;
+  }
+}
 TEST(ViMpcClosedLoop, MuJoCoArmsSwingingWhileTurning) { vi_against_fixed_inertia("mujoco", "MuJoCo", 931); }
 TEST(ViMpcClosedLoop, OdeArmsSwingingWhileTurning) { vi_against_fixed_inertia("ode", "ODE", 933); }
 

@@ -3,6 +3,7 @@
 //   --config config/controller/<robot>.yaml [--input state|ground_truth] [--wbc ihwbc|wbic]
 //   [--mpc-inertia nominal|predicted]   (overrides wbc: and mpc.inertia of the file)
 //   [--mpc-process true|false]          (overrides mpc.process.enabled: the MPC in rpc_mpc)
+//   [--mpc-plan-timeout S]              (overrides mpc.process.plan_timeout)
 //
 // Every STATE (or, with --input ground_truth, every SENSORS + GROUND_TRUTH pair of the same seq,
 // assembled into a preallocated RobotState) runs one tick and publishes JOINT_COMMAND with the

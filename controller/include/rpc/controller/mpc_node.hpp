@@ -46,6 +46,7 @@ class MpcNode final : public rpc::node::Node {
   rpc::bus::ChannelStats* requests_;
   int nc_ = 0;
   int gait_in_use_ = 0;  // 0 stand, 1 the configured gait
+  bool warned_joints_ = false;
   int64_t plans_ = 0;
 };
 
