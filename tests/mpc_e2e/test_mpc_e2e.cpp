@@ -8,6 +8,8 @@
 //   mpc-stop: back to Balance, every foot down, standing still.
 // MuJoCo and ODE, every case. Every case prints one [mpc] line (and the
 // forward runs the MPC's build / solve split and the controller tick, docs/performance.md).
+// The MPC in its own process (mpc.process, rpc_mpc; *_process launches): the humanoid walk and
+// the trot forward, same bounds, printed as "rpc_mpc" next to the in-controller lines.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -114,11 +116,43 @@ void report_timing(const MpcLog& r, const char* what) {
               what, p50, p99, mx, b50, b99);
 }
 
+/// The MPC in its own process (mpc.process): every MPC_PLAN is rpc_mpc's answer to a request, the
+/// ids in order, none missed (the controller reported no timeout). (Gaps in the logged ids are
+/// the lcm-logger's lost fragments in multi-process runs, MPC_PLAN being 3 datagrams: printed.)
+void expect_remote(const MpcLog& r, const char* what) {
+  ASSERT_FALSE(r.mpc_plans.empty());
+  int32_t prev = 0;
+  int gaps = 0, own = 0, disorder = 0;
+  for (const auto& p : r.mpc_plans) {
+    if (p.request_id <= 0) ++own;
+    if (prev > 0 && p.request_id > prev + 1) ++gaps;
+    if (prev > 0 && p.request_id <= prev) ++disorder;
+    prev = p.request_id;
+  }
+  EXPECT_EQ(own, 0) << "MPC_PLANs not from rpc_mpc (the controller must not publish its own)";
+  EXPECT_EQ(disorder, 0) << "MPC_REQUESTs not answered in order";
+  if (gaps > 0) std::printf("[mpc] %s: %d gaps in the logged plan ids (logger)\n", what, gaps);
+  int misses = 0;
+  for (const auto& ps : r.process) {
+    if (ps.name == "controller" && std::string(ps.last_error).find("MPC_PLAN") != std::string::npos) ++misses;
+  }
+  EXPECT_EQ(misses, 0) << "the controller reported a missed MPC_PLAN";
+  double b50 = 0.0, b99 = 0.0;
+  for (const auto& ps : r.process) {
+    if (ps.name != "rpc_mpc" || seconds(ps.utime) < kMeasureFrom) continue;
+    b50 = std::max(b50, ps.compute_p50_us);
+    b99 = std::max(b99, ps.compute_p99_us);
+  }
+  std::printf("[mpc] %s rpc_mpc: %zu plans for requests 1..%d; its handler (LocomotionMpc::update + MPC_PLAN fill) "
+              "worst window p50 %.0f us, p99 %.0f us\n",
+              what, r.mpc_plans.size(), prev, b50, b99);
+}
+
 class MpcTrotMujoco : public ::testing::TestWithParam<LaunchMode> {};
 class MpcTrotOde : public ::testing::TestWithParam<LaunchMode> {};
 class MpcTrotMujocoInProcess : public ::testing::TestWithParam<LaunchMode> {};  // (launch_mode.hpp)
 
-void forward(const char* launch, int salt, const char* what, LaunchMode mode) {
+void forward(const char* launch, int salt, const char* what, LaunchMode mode, bool remote = false) {
   const MpcLog r = run_mpc_launch(launch, salt, 600.0, mode);
   expect_ran(r, 17.5);
   const MeanVelocity m = mean_velocity(r, kMeasureFrom, kMeasureTo);
@@ -131,6 +165,7 @@ void forward(const char* launch, int salt, const char* what, LaunchMode mode) {
   EXPECT_NEAR(m.vx, 0.5, 0.05);
   EXPECT_NEAR(m.vy, 0.0, 0.05);
   report_timing(r, what);
+  if (remote) expect_remote(r, what);
   expect_stood(r, 15.0);
 }
 
@@ -181,7 +216,7 @@ void push(const char* launch, int salt, const char* what, LaunchMode mode) {
 class MpcHumanoid : public ::testing::TestWithParam<LaunchMode> {};
 class MpcHumanoidInProcess : public ::testing::TestWithParam<LaunchMode> {};
 
-void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mode) {
+void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mode, bool remote = false) {
   const MpcLog r = run_mpc_launch(launch, salt, 1200.0, mode);
   expect_ran(r, 18.0);
   const MeanVelocity f = mean_velocity(r, 5.0, 11.0);
@@ -205,6 +240,7 @@ void humanoid_walk(const char* launch, int salt, const char* what, LaunchMode mo
   EXPECT_NEAR(t.yaw_rate, 0.4, 0.06);
   EXPECT_NEAR(turn_deg, 90.0, 13.5);
   report_timing(r, what);
+  if (remote) expect_remote(r, what);
   expect_stood(r, 15.0);
 }
 
@@ -292,6 +328,56 @@ TEST_P(MpcHumanoidInProcess, OdeWalksPointThreeMetresPerSecondAndTurnsNinetyDegr
   humanoid_walk("humanoid_walk_ode_kf", 932, "ODE", GetParam());
 }
 // MuJoCo in both launch modes (the same numbers); ODE in process only (suite time).
+// The MPC in its own process (rpc_mpc; the controller's request from the previous tick's state,
+// the tick held until the plan): the same bounds as in the controller.
+TEST_P(MpcHumanoid, MuJoCoMpcProcessWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
+  const char* what = GetParam() == LaunchMode::kInProcess ? "MuJoCo rpc_mpc (in process)" : "MuJoCo rpc_mpc";
+  humanoid_walk("humanoid_walk_mujoco_kf_process", 941, what, GetParam(), true);
+}
+TEST_P(MpcHumanoidInProcess, OdeMpcProcessWalksPointThreeMetresPerSecondAndTurnsNinetyDegrees) {
+  const char* what = GetParam() == LaunchMode::kInProcess ? "ODE rpc_mpc (in process)" : "ODE rpc_mpc";
+  humanoid_walk("humanoid_walk_ode_kf_process", 944, what, GetParam(), true);
+}
+
+// mpc.process with no rpc_mpc running (real processes, real LCM): every MPC request times out
+// (plan_timeout of wall time, the previous forces), max_misses in a row stop the MPC locomotion
+// (feet down, Balance), the velocity command at 3 s is refused, the robot stands throughout.
+TEST_P(MpcHumanoid, MuJoCoMpcProcessMissingStopsIntoBalance) {
+  const MpcLog r = run_mpc_launch("humanoid_mpc_process_missing_mujoco", 943, 600.0, GetParam());
+  ASSERT_TRUE(r.exited_ok()) << "scenario exit status " << r.exit_status << " (4: fell)";
+  EXPECT_TRUE(r.mpc_plans.empty()) << "nobody answers, and the controller publishes no MPC_PLAN of its own";
+  bool walked = false, lost = false;
+  double t_mpc = -1.0, t_balance = -1.0;
+  for (const auto& s : r.status) {
+    if (s.locomotion_state == "MPCLocomotion" && !walked) {
+      walked = true;
+      t_mpc = seconds(s.utime);
+    }
+    if (walked && s.locomotion_state == "Balance" && t_balance < 0.0) t_balance = seconds(s.utime);
+  }
+  int misses = 0;
+  for (const auto& ps : r.process) {
+    if (ps.name != "controller") continue;
+    if (std::string(ps.last_error).find("rpc_mpc lost") != std::string::npos) lost = true;
+    if (std::string(ps.last_error).find("no MPC_PLAN") != std::string::npos) ++misses;
+  }
+  bool refused = false;
+  for (const auto& s : r.status) {
+    if (s.last_operator_command == "mpc-velocity" && !s.last_operator_accepted) refused = true;
+  }
+  double min_z = 1e9;
+  for (const auto& g : r.truth) min_z = std::min(min_z, g.base_pos[2]);
+  std::printf("[mpc] no rpc_mpc: MPCLocomotion at %.2f s, back in Balance at %.2f s, min base z %.3f m, "
+              "velocity command refused: %s\n",
+              t_mpc, t_balance, min_z, refused ? "yes" : "no");
+  EXPECT_TRUE(walked);
+  EXPECT_GT(t_balance, t_mpc) << "mpc-stop after the misses: back to Balance";
+  EXPECT_LT(t_balance, 3.0) << "within max_misses MPC ticks + the stop's settle time";
+  EXPECT_TRUE(lost) << "PROCESS_STATUS names the lost MPC process";
+  EXPECT_GT(misses, 0) << "the misses are reported";
+  EXPECT_TRUE(refused) << "no walking without the MPC";
+  EXPECT_EQ(r.status.back().locomotion_state, "Balance");
+}
 INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoid, kBothModes, mode_name);
 INSTANTIATE_TEST_SUITE_P(Modes, MpcHumanoidInProcess, kInProcessOnly, mode_name);
 
@@ -322,11 +408,33 @@ void vi_against_fixed_inertia(const std::string& engine, const char* what, int s
   EXPECT_LE(vi.velocity, nominal.velocity);
 }
 
-TEST(ViMpcClosedLoop, MuJoCoArmsSwingingWhileTurning) { vi_against_fixed_inertia("mujoco", "MuJoCo", 941); }
-TEST(ViMpcClosedLoop, OdeArmsSwingingWhileTurning) { vi_against_fixed_inertia("ode", "ODE", 943); }
+// VI-MPC with the MPC in its own process: the predicted joints travel in MPC_REQUEST (27 x 13),
+// rpc_mpc's InertiaPredictor uses them; the same bounds as above, next to the in-controller run.
+TEST(ViMpcClosedLoop, MuJoCoMpcProcessArmsSwingingWhileTurning) {
+  // (the in-controller run of the same manoeuvre is ViMpcClosedLoop.MuJoCoArmsSwingingWhileTurning's)
+  const ArmsTurnErrors remote = arms_turn("humanoid_arms_turn_mujoco_predicted_process", 945);
+  const std::pair<const char*, const ArmsTurnErrors*> rows[] = {{"predicted, rpc_mpc", &remote}};
+  for (const auto& [name, e] : rows) {
+    std::printf("[mpc] VI-MPC (MuJoCo, KF) | %s | avg yaw-rate err %.4f | base yaw-rate err %.4f | mean yaw rate %.3f | "
+                "velocity err %.4f | mean vx, vy %.3f, %.3f | max tilt %.3f | failed %d |\n",
+                name, e->avg_yaw_rate, e->yaw_rate, e->mean_yaw_rate, e->velocity, e->mean_vx, e->mean_vy, e->max_tilt,
+                e->failed);
+    EXPECT_EQ(e->failed, 0) << name;
+    EXPECT_NEAR(e->mean_yaw_rate, 0.5, 0.075) << name << ": the turn (15 %)";
+    EXPECT_NEAR(e->mean_vx, 0.3, 0.045) << name << ": forward (15 %)";
+    EXPECT_NEAR(e->mean_vy, 0.0, 0.1) << name;
+    EXPECT_LT(e->max_tilt, 0.1) << name;
+  }
+}
+TEST(ViMpcClosedLoop, MuJoCoArmsSwingingWhileTurning) { vi_against_fixed_inertia("mujoco", "MuJoCo", 951); }
+TEST(ViMpcClosedLoop, OdeArmsSwingingWhileTurning) { vi_against_fixed_inertia("ode", "ODE", 953); }
 
 TEST_P(MpcTrotMujoco, ForwardHalfAMetrePerSecondThenStop) {
   forward("trot_forward_mujoco_kf", 921, "MuJoCo", GetParam());
+}
+TEST_P(MpcTrotMujoco, MpcProcessForwardHalfAMetrePerSecondThenStop) {
+  const char* what = GetParam() == LaunchMode::kInProcess ? "MuJoCo rpc_mpc (in process)" : "MuJoCo rpc_mpc";
+  forward("trot_forward_mujoco_kf_process", 942, what, GetParam(), true);
 }
 TEST_P(MpcTrotMujocoInProcess, LateralPointThreeMetresPerSecond) { lateral("trot_lateral_mujoco_kf", 922, "MuJoCo", GetParam()); }
 TEST_P(MpcTrotMujocoInProcess, TurningHalfARadianPerSecond) { turn("trot_turn_mujoco_kf", 923, "MuJoCo", GetParam()); }
