@@ -286,7 +286,9 @@ void MpcCoordinator::predict_joints(double t) {
   }
 }
 
-void MpcCoordinator::run_mpc(double t) {
+// The MPC's input at t: the measured state of the last measure(), the feet and their contact
+// decisions, the command, the VI-MPC's predicted joints. (Both the in-tick and the rpc_mpc path.)
+void MpcCoordinator::fill_input(double t) {
   in_.time = t;
   if (predictor_ != nullptr) predict_joints(t);
   in_.foot_pos = foot_pos_;
@@ -295,6 +297,10 @@ void MpcCoordinator::run_mpc(double t) {
     in_.measured_contact[static_cast<std::size_t>(c)] = contact_[static_cast<std::size_t>(c)];
   }
   in_.command = rpc::mpc::VelocityCommand{command_.x(), command_.y(), command_.z()};
+}
+
+void MpcCoordinator::run_mpc(double t) {
+  fill_input(t);
   const rpc::mpc::MpcSolution& s = loco_->update(in_);
   plan_.build_us = loco_->mpc().last_build_us();
   plan_.solve_us = loco_->mpc().last_solve_us();
@@ -510,15 +516,7 @@ bool MpcCoordinator::request_due(double t) {
   if (!running_ || !cfg_.process || lost_ || requested_us_ == t_us) return false;
   prepare(t);
   if (t_us < next_mpc_us_) return false;
-  // the request from the previous tick's state (measure() and update_feet() of that tick)
-  in_.time = t;
-  if (predictor_ != nullptr) predict_joints(t);
-  in_.foot_pos = foot_pos_;
-  for (int c = 0; c < nc_; ++c) {
-    in_.foot_yaw(c) = foot_yaw_(c);
-    in_.measured_contact[static_cast<std::size_t>(c)] = contact_[static_cast<std::size_t>(c)];
-  }
-  in_.command = rpc::mpc::VelocityCommand{command_.x(), command_.y(), command_.z()};
+  fill_input(t);  // the request from the previous tick's state (measure() and update_feet() of that tick)
   request_x0_ = in_.x0;
   request_reset_ = reset_pending_;
   reset_pending_ = false;

@@ -66,6 +66,17 @@ struct Loop {
   }
 };
 
+// An OPERATOR command from the test.
+void send_operator(rpc::bus::Bus& bus, int id, const std::string& command, const std::vector<double>& values = {}) {
+  rpc::operator_command_t op{};
+  op.command = command;
+  op.command_id = id;
+  op.source = "test";
+  op.values = values;
+  op.num_values = static_cast<int16_t>(values.size());
+  rpc::bus::publish(bus, "OPERATOR", op);
+}
+
 // A SENSORS sample of the humanoid standing in its initial posture (read from MuJoCo).
 rpc::sensors_t standing_sensors(int64_t seq) {
   const auto c = rpc::config::Config::load("config/sim/humanoid_mujoco.yaml");
@@ -316,17 +327,9 @@ TEST(ControllerNode, MpcTrotTickDoesNotAllocate) {
   };
   run_to(1.5);  // Balance
   ASSERT_EQ(ctl.arch().locomotion().current_name(), "Balance");
-  rpc::operator_command_t op{};
-  op.command = "mpc-start";
-  op.command_id = 1;
-  op.source = "test";
-  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  send_operator(loop.bus, 1, "mpc-start");
   run_to(1.6);
-  op.command = "mpc-velocity";
-  op.command_id = 2;
-  op.values = {0.3, 0.0, 0.0};
-  op.num_values = 3;
-  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  send_operator(loop.bus, 2, "mpc-velocity", {0.3, 0.0, 0.0});
   run_to(2.5);  // trotting, every buffer at its size
   ASSERT_EQ(ctl.arch().locomotion().current_name(), "MPCLocomotion");
   const int plans0 = plans;
@@ -367,17 +370,9 @@ TEST(ControllerNode, MpcProcessTrotTickDoesNotAllocate) {
   run_to(1.5);  // Balance
   ASSERT_EQ(ctl.arch().locomotion().current_name(), "Balance");
   EXPECT_EQ(requests, 0) << "no MPC_REQUEST outside MPCLocomotion";
-  rpc::operator_command_t op{};
-  op.command = "mpc-start";
-  op.command_id = 1;
-  op.source = "test";
-  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  send_operator(loop.bus, 1, "mpc-start");
   run_to(1.6);
-  op.command = "mpc-velocity";
-  op.command_id = 2;
-  op.values = {0.3, 0.0, 0.0};
-  op.num_values = 3;
-  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  send_operator(loop.bus, 2, "mpc-velocity", {0.3, 0.0, 0.0});
   run_to(2.5);  // trotting, every buffer at its size
   ASSERT_EQ(ctl.arch().locomotion().current_name(), "MPCLocomotion");
   const int plans0 = plans;
@@ -418,11 +413,7 @@ TEST(ControllerNode, MpcProcessMissingStopsIntoBalance) {
   };
   run_to(1.5);
   ASSERT_EQ(ctl.arch().locomotion().current_name(), "Balance");
-  rpc::operator_command_t op{};
-  op.command = "mpc-start";
-  op.command_id = 1;
-  op.source = "test";
-  rpc::bus::publish(loop.bus, "OPERATOR", op);
+  send_operator(loop.bus, 1, "mpc-start");
   ASSERT_TRUE(loop.step_until([&] { return ctl.parked(); }, 50)) << "the first MPC tick waits for its plan";
   const int64_t held = sim.seq();
   const rpc::controller::MpcCoordinator& mpc = *ctl.arch().mpc();

@@ -151,6 +151,7 @@ class MpcCoordinator {
   void apply_plan(double t);
   void measure();
   void predict_joints(double t);
+  void fill_input(double t);
   void run_mpc(double t);
   void update_feet(double t);
   void update_body(double t, double dt);
